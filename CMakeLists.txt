@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.16)
+project(Surface_partitioning VERSION 0.1 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE) # CGAL warns when unset
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(SP_BUILD_TESTS "Build the Catch2 tests" ON)
+option(SP_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+# ---- dependencies -----------------------------------------------------------
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED)
+include(CGAL_Eigen3_support)
+if(NOT TARGET CGAL::Eigen3_support)
+  message(FATAL_ERROR "CGAL::Eigen3_support is required (libeigen3-dev)")
+endif()
+find_package(TBB QUIET)
+if(TBB_FOUND)
+  include(CGAL_TBB_support)
+endif()
+
+# ---- the header-only package ------------------------------------------------
+add_library(Surface_partitioning INTERFACE)
+add_library(CGAL::Surface_partitioning ALIAS Surface_partitioning)
+target_include_directories(Surface_partitioning INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(Surface_partitioning INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+if(TARGET CGAL::TBB_support)
+  target_link_libraries(Surface_partitioning INTERFACE CGAL::TBB_support)
+  message(STATUS "Surface_partitioning: TBB found, parallel stages enabled")
+else()
+  message(STATUS "Surface_partitioning: TBB not found, sequential only")
+endif()
+
+function(sp_add_program name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE CGAL::Surface_partitioning)
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+endfunction()
+
+add_subdirectory(tools)
+add_subdirectory(examples)
+if(SP_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark)
+endif()
+if(SP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()

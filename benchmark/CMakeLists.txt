@@ -1,0 +1,1 @@
+sp_add_program(score_against_ground_truth score_against_ground_truth.cpp)

@@ -1,0 +1,129 @@
+// Scores the partition against the ground-truth labels of ../shared/data/cad: for every
+// part, density and element type, the G1 stage (against .g1labels), the hybrid pipeline
+// (against .labels) and CGAL's PMP::sharp_edges_segmentation (against .labels: it cannot
+// split tangent fillets). Area-weighted Rand index (RI), matched accuracy (MA, best
+// one-to-one matching), and patch counts.
+//
+//   build/bin/score_against_ground_truth [DATA_DIR] [--g2 auto|single] [--planar] [--filter SUBSTRING]
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/Real_timer.h>
+
+#include <CGAL/Surface_partitioning/hybrid_partition.h>
+#include <CGAL/Surface_partitioning/IO/polygon_mesh_io.h>
+
+#include "partition_scoring.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <dirent.h>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+namespace SP = CGAL::Surface_partitioning;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+static bool exists(const std::string& p) { std::ifstream f(p); return bool(f); }
+
+// Reads a plain or gzip-compressed text file through zcat into a temporary copy.
+static std::string plain_copy(const std::string& path, const std::string& tmp)
+{
+  if(exists(path)) return path;
+  if(!exists(path + ".gz")) return "";
+  const std::string cmd = "zcat '" + path + ".gz' > '" + tmp + "'";
+  if(std::system(cmd.c_str()) != 0) return "";
+  return tmp;
+}
+
+static std::vector<long> read_labels(const std::string& path)
+{
+  std::vector<long> v;
+  std::ifstream in(path);
+  for(long x; in >> x;) v.push_back(x);
+  return v;
+}
+
+int main(int argc, char** argv)
+{
+  std::string dir = "../shared/data/cad", filter;
+  SP::G2_mode mode = SP::G2_mode::AUTOMATIC;
+  bool planar = false, with_fine = false;
+  for(int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if(a == "--g2" && i + 1 < argc) { const std::string m = argv[++i]; mode = m == "single" ? SP::G2_mode::SINGLE : SP::G2_mode::AUTOMATIC; }
+    else if(a == "--planar") planar = true;
+    else if(a == "--fine") with_fine = true;
+    else if(a == "--filter" && i + 1 < argc) filter = argv[++i];
+    else dir = a;
+  }
+  std::vector<std::string> parts;
+  if(DIR* d = opendir(dir.c_str()))
+  {
+    while(dirent* e = readdir(d))
+      if(e->d_name[0] != '.') parts.push_back(e->d_name);
+    closedir(d);
+  }
+  if(parts.empty()) { std::cerr << "no data in " << dir << "\n"; return 1; }
+  std::sort(parts.begin(), parts.end());
+  std::printf("%-18s %-7s %-5s %7s | %-22s | %-22s | %-22s | %6s\n", "part", "density", "elem", "faces",
+              "G1 RI / MA / n (truth)", "hybrid RI / MA / n (truth)", "CGAL sharp RI / MA / n", "time s");
+  double sum_ri = 0.; int count = 0, exact = 0;
+  for(const std::string& part : parts)
+    for(const char* density : {"coarse", "medium", "fine"})
+      for(const char* elem : {"tri", "quad"})
+      {
+        if(std::string(density) == "fine" && !with_fine) continue;
+        const std::string stem = dir + "/" + part + "/" + part + "_" + density + "_" + elem;
+        if(!filter.empty() && stem.find(filter) == std::string::npos) continue;
+        const std::string off = plain_copy(stem + ".off", "/tmp/sp_score.off");
+        if(off.empty()) continue;
+        const std::vector<long> truth = read_labels(plain_copy(stem + ".labels", "/tmp/sp_score.labels"));
+        const std::vector<long> g1truth = read_labels(plain_copy(stem + ".g1labels", "/tmp/sp_score.g1labels"));
+        Mesh mesh;
+        SP::IO::Input_summary in;
+        try { in = SP::IO::read_polygon_mesh_in_order(off, mesh); }
+        catch(const std::exception& e) { std::cerr << e.what() << "\n"; continue; }
+        std::vector<double> area(in.polygons.size(), 0.);
+        for(auto f : mesh.faces())
+        {
+          K::Vector_3 n(0, 0, 0);
+          for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+            n = n + CGAL::cross_product(mesh.point(mesh.source(h)) - CGAL::ORIGIN, mesh.point(mesh.target(h)) - CGAL::ORIGIN);
+          area[f.idx()] = 0.5 * std::sqrt(n.squared_length());
+        }
+        CGAL::Real_timer t;
+        t.start();
+        SP::Hybrid_partitioner hp(mesh, SP::parameters::g2_mode(mode).use_planar_regions(planar));
+        t.stop();
+        std::vector<long> hybrid(hp.face_patches().begin(), hp.face_patches().end());
+        std::vector<long> g1(hp.face_g1_patches().begin(), hp.face_g1_patches().end());
+
+        auto pid = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:pid", 0).first;
+        auto eif = mesh.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
+        PMP::sharp_edges_segmentation(mesh, 30., eif, pid);
+        std::vector<long> sharp(in.polygons.size());
+        for(auto f : mesh.faces()) sharp[f.idx()] = long(pid[f]);
+
+        const sp_bench::Scores sg = sp_bench::score(g1, g1truth, area);
+        const sp_bench::Scores sh = sp_bench::score(hybrid, truth, area);
+        const sp_bench::Scores sc = sp_bench::score(sharp, truth, area);
+        char a[64], b[64], c[64];
+        std::snprintf(a, sizeof a, "%.3f / %.3f / %zu (%zu)", sg.rand_index, sg.matched_accuracy, sg.patches, sg.truth_patches);
+        std::snprintf(b, sizeof b, "%.3f / %.3f / %zu (%zu)", sh.rand_index, sh.matched_accuracy, sh.patches, sh.truth_patches);
+        std::snprintf(c, sizeof c, "%.3f / %.3f / %zu", sc.rand_index, sc.matched_accuracy, sc.patches);
+        std::printf("%-18s %-7s %-5s %7zu | %-22s | %-26s | %-22s | %6.2f\n", part.c_str(), density, elem,
+                    in.polygons.size(), a, b, c, t.time());
+        sum_ri += sh.rand_index; ++count; exact += (sh.patches == sh.truth_patches && sh.rand_index >= 0.99);
+      }
+  std::printf("hybrid: mean RI %.4f over %d meshes; RI >= 0.99 with the exact count on %d of %d\n", sum_ri / count,
+              count, exact, count);
+  return 0;
+}

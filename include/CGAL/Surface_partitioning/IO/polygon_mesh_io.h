@@ -1,0 +1,318 @@
+// Copyright (c) 2026 The Surface_partitioning authors.
+// This file is part of Surface_partitioning, a CGAL-style package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Reading meshes with their input order kept, and writing partitions: labels, PLY with a
+// per-face `patch` property and colours, OFF with face colours. Every output is written to
+// a temporary file next to the target and renamed into place, so that a failed or
+// interrupted run never leaves a half-written file and never touches the input.
+
+#ifndef CGAL_SURFACE_PARTITIONING_IO_POLYGON_MESH_IO_H
+#define CGAL_SURFACE_PARTITIONING_IO_POLYGON_MESH_IO_H
+
+#include <CGAL/Surface_partitioning/errors.h>
+
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_partitioning {
+namespace IO {
+
+/*!
+ * \ingroup PkgSurfacePartitioningIO
+ * \brief what `read_polygon_mesh_in_order()` found in the input file.
+ */
+struct Input_summary
+{
+  std::size_t number_of_points = 0;             ///< vertices of the file
+  std::size_t number_of_polygons = 0;           ///< faces of the file
+  std::size_t number_of_triangles = 0;          ///< faces with 3 corners
+  std::size_t number_of_quads = 0;              ///< faces with 4 corners
+  std::size_t number_of_other_polygons = 0;     ///< faces with more corners
+  std::size_t number_of_non_manifold_edges = 0; ///< edges of more than two faces (split into borders)
+  std::size_t number_of_dropped_faces = 0;      ///< faces with fewer than 3 distinct vertices
+  std::size_t number_of_reoriented_faces = 0;   ///< faces flipped to make the orientation consistent
+  std::size_t number_of_duplicated_vertices = 0;///< vertices duplicated to make the mesh manifold
+  /// `face_of_polygon[i]`: the mesh face index of input face i, or -1 if it was dropped
+  std::vector<long> face_of_polygon;
+  /// the input polygons (as read), for writing outputs in input order
+  std::vector<std::vector<std::size_t>> polygons;
+  /// the input points
+  std::vector<std::array<double, 3>> points;
+};
+
+/*!
+ * \ingroup PkgSurfacePartitioningIO
+ * \brief reads OFF, OBJ, PLY or STL into `mesh` (a `CGAL::Surface_mesh`), keeping the input
+ * order: mesh face i comes from the i-th kept input face, and mesh vertex i is input vertex
+ * i (vertices duplicated to repair non-manifold spots come after).
+ *
+ * Repairs: repeated consecutive indices are removed; faces left with fewer than 3 distinct
+ * vertices are dropped (`face_of_polygon` says -1); orientation is made consistent and
+ * non-manifold edges and vertices are split by `CGAL::Polygon_mesh_processing::orient_polygon_soup()`.
+ * \throws Invalid_input naming the file and the problem: unreadable or unknown format,
+ * no faces, an index out of range, a non-finite coordinate
+ */
+template <typename Mesh>
+Input_summary read_polygon_mesh_in_order(const std::string& path, Mesh& mesh)
+{
+  typedef typename boost::property_traits<typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type Point;
+  Input_summary s;
+  struct stat st;
+  if(::stat(path.c_str(), &st) != 0) throw Invalid_input(path + ": no such file");
+  if(S_ISDIR(st.st_mode)) throw Invalid_input(path + ": is a directory, not a mesh file");
+  std::string ext = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  if(ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".stl")
+    throw Invalid_input(path + ": unknown format '" + ext + "' (expected .off, .obj, .ply or .stl)");
+
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  bool ok = false;
+  try { ok = CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false)); }
+  catch(const std::exception& e) { throw Invalid_input(path + ": cannot be read (" + e.what() + ")"); }
+  if(!ok) throw Invalid_input(path + ": cannot be read as " + ext.substr(1) + " (malformed or truncated)");
+  if(polygons.empty()) throw Invalid_input(path + ": the mesh has no faces");
+
+  s.number_of_points = points.size();
+  s.number_of_polygons = polygons.size();
+  for(std::size_t i = 0; i < points.size(); ++i)
+  {
+    const double x = CGAL::to_double(points[i].x()), y = CGAL::to_double(points[i].y()), z = CGAL::to_double(points[i].z());
+    if(!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+      throw Invalid_input(path + ": vertex " + std::to_string(i) + " has a non-finite coordinate");
+    s.points.push_back({x, y, z});
+  }
+  s.polygons = polygons;
+
+  // Clean each polygon; keep the map from input face to kept face.
+  std::vector<std::vector<std::size_t>> kept;
+  kept.reserve(polygons.size());
+  s.face_of_polygon.assign(polygons.size(), -1);
+  for(std::size_t i = 0; i < polygons.size(); ++i)
+  {
+    const auto& p = polygons[i];
+    if(p.size() == 3) ++s.number_of_triangles;
+    else if(p.size() == 4) ++s.number_of_quads;
+    else ++s.number_of_other_polygons;
+    std::vector<std::size_t> q;
+    for(std::size_t v : p)
+    {
+      if(v >= points.size())
+        throw Invalid_input(path + ": face " + std::to_string(i) + " has vertex index " + std::to_string(v) +
+                            " out of range (" + std::to_string(points.size()) + " vertices)");
+      if(q.empty() || q.back() != v) q.push_back(v);
+    }
+    while(q.size() > 1 && q.front() == q.back()) q.pop_back();
+    std::vector<std::size_t> sorted = q;
+    std::sort(sorted.begin(), sorted.end());
+    const bool repeated = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+    if(q.size() < 3 || repeated) { ++s.number_of_dropped_faces; continue; }
+    s.face_of_polygon[i] = long(kept.size());
+    kept.push_back(std::move(q));
+  }
+  if(kept.empty()) throw Invalid_input(path + ": no face has 3 distinct vertices");
+
+  {
+    std::unordered_map<std::uint64_t, std::uint32_t> edge_use;
+    edge_use.reserve(kept.size() * 2);
+    for(const auto& q : kept)
+      for(std::size_t j = 0; j < q.size(); ++j)
+      {
+        std::uint64_t a = q[j], b = q[(j + 1) % q.size()];
+        if(a > b) std::swap(a, b);
+        if(++edge_use[(a << 32) | b] == 3) ++s.number_of_non_manifold_edges;
+      }
+  }
+
+  const std::vector<std::vector<std::size_t>> before = kept;
+  CGAL::Polygon_mesh_processing::orient_polygon_soup(points, kept);
+  s.number_of_duplicated_vertices = points.size() - s.number_of_points;
+  for(std::size_t i = 0; i < kept.size(); ++i)
+    if(kept[i].size() == before[i].size() && kept[i] != before[i]) ++s.number_of_reoriented_faces;
+  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(kept))
+    throw Invalid_input(path + ": the faces cannot be assembled into a surface mesh");
+  mesh.clear();
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, kept, mesh);
+  if(num_faces(mesh) != kept.size() || num_vertices(mesh) < s.number_of_points)
+    throw Invalid_input(path + ": the faces cannot be assembled into a surface mesh");
+  return s;
+}
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+inline std::vector<std::string>& pending_temporary_files()
+{
+  static std::vector<std::string> files;
+  return files;
+}
+
+} // namespace internal
+/// \endcond
+
+/*!
+ * \ingroup PkgSurfacePartitioningIO
+ * \brief writes a file atomically: `write(stream)` fills a temporary file next to `path`,
+ * which is renamed to `path` only if everything succeeded. On failure the temporary file
+ * is removed, any existing `path` is left untouched, and `Invalid_input` is thrown.
+ * Temporary files still open are listed in `pending_temporary_files()` so that a signal
+ * handler can remove them.
+ */
+inline void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& write,
+                             bool binary = false)
+{
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  internal::pending_temporary_files().push_back(tmp);
+  auto forget = [&]() {
+    auto& v = internal::pending_temporary_files();
+    v.erase(std::remove(v.begin(), v.end(), tmp), v.end());
+  };
+  {
+    std::ofstream out(tmp, binary ? std::ios::binary : std::ios::out);
+    if(!out) { forget(); throw Invalid_input(path + ": cannot be written"); }
+    try { write(out); }
+    catch(...) { out.close(); std::remove(tmp.c_str()); forget(); throw; }
+    out.flush();
+    if(!out) { out.close(); std::remove(tmp.c_str()); forget(); throw Invalid_input(path + ": write failed"); }
+  }
+  if(std::rename(tmp.c_str(), path.c_str()) != 0)
+  {
+    std::remove(tmp.c_str());
+    forget();
+    throw Invalid_input(path + ": cannot be renamed into place");
+  }
+  forget();
+}
+
+/// a distinct colour for each patch id (golden-ratio hues)
+inline std::array<unsigned char, 3> patch_color(std::size_t id)
+{
+  const double h = std::fmod(0.61803398875 * double(id) + 0.1, 1.0) * 6.;
+  const double s = 0.65, v = (id % 2) ? 0.95 : 0.8;
+  const int i = int(h);
+  const double f = h - i, p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
+  double r, g, b;
+  switch(i % 6)
+  {
+    case 0: r = v; g = t; b = p; break;
+    case 1: r = q; g = v; b = p; break;
+    case 2: r = p; g = v; b = t; break;
+    case 3: r = p; g = q; b = v; break;
+    case 4: r = t; g = p; b = v; break;
+    default: r = v; g = p; b = q; break;
+  }
+  return {static_cast<unsigned char>(r * 255), static_cast<unsigned char>(g * 255), static_cast<unsigned char>(b * 255)};
+}
+
+/*!
+ * \ingroup PkgSurfacePartitioningIO
+ * \brief writes the input mesh (input order) with one label per input face: binary PLY
+ * with a per-face `int patch` and `uchar red, green, blue`, or OFF with face colours.
+ * Dropped faces are omitted. The format follows the extension of `path`.
+ */
+inline void write_partitioned_mesh(const std::string& path, const Input_summary& in, const std::vector<long>& labels)
+{
+  std::string ext = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  std::size_t kept = 0;
+  for(long f : in.face_of_polygon) kept += (f >= 0);
+  if(ext == ".ply")
+    write_atomically(path, [&](std::ostream& out) {
+      out << "ply\nformat binary_little_endian 1.0\ncomment Surface_partitioning patches\n"
+          << "element vertex " << in.points.size() << "\nproperty double x\nproperty double y\nproperty double z\n"
+          << "element face " << kept << "\nproperty list uchar int vertex_indices\nproperty int patch\n"
+          << "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
+      for(const auto& p : in.points) out.write(reinterpret_cast<const char*>(p.data()), 3 * sizeof(double));
+      for(std::size_t i = 0; i < in.polygons.size(); ++i)
+      {
+        if(in.face_of_polygon[i] < 0) continue;
+        const unsigned char k = static_cast<unsigned char>(std::min<std::size_t>(in.polygons[i].size(), 255));
+        out.write(reinterpret_cast<const char*>(&k), 1);
+        for(std::size_t j = 0; j < k; ++j)
+        {
+          const std::int32_t v = static_cast<std::int32_t>(in.polygons[i][j]);
+          out.write(reinterpret_cast<const char*>(&v), 4);
+        }
+        const std::int32_t id = static_cast<std::int32_t>(labels[i]);
+        out.write(reinterpret_cast<const char*>(&id), 4);
+        const auto c = patch_color(std::size_t(labels[i] < 0 ? 0 : labels[i]));
+        out.write(reinterpret_cast<const char*>(c.data()), 3);
+      }
+    }, true);
+  else if(ext == ".off")
+    write_atomically(path, [&](std::ostream& out) {
+      out.precision(17);
+      out << "OFF\n" << in.points.size() << ' ' << kept << " 0\n";
+      for(const auto& p : in.points) out << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+      for(std::size_t i = 0; i < in.polygons.size(); ++i)
+      {
+        if(in.face_of_polygon[i] < 0) continue;
+        out << in.polygons[i].size();
+        for(std::size_t v : in.polygons[i]) out << ' ' << v;
+        const auto c = patch_color(std::size_t(labels[i] < 0 ? 0 : labels[i]));
+        out << ' ' << int(c[0]) << ' ' << int(c[1]) << ' ' << int(c[2]) << '\n';
+      }
+    });
+  else
+    throw Invalid_input(path + ": unknown output format '" + ext + "' (expected .ply or .off)");
+}
+
+/*!
+ * \ingroup PkgSurfacePartitioningIO
+ * \brief maps labels of mesh faces back to the input faces; a dropped input face takes the
+ * label of the first kept face sharing one of its vertices (0 if none).
+ */
+inline std::vector<long> labels_in_input_order(const Input_summary& in, const std::vector<std::size_t>& mesh_face_labels)
+{
+  std::vector<long> out(in.face_of_polygon.size(), -1);
+  std::vector<long> vertex_label(in.points.size(), -1);
+  for(std::size_t i = 0; i < out.size(); ++i)
+    if(in.face_of_polygon[i] >= 0)
+    {
+      out[i] = long(mesh_face_labels[std::size_t(in.face_of_polygon[i])]);
+      for(std::size_t v : in.polygons[i])
+        if(vertex_label[v] < 0) vertex_label[v] = out[i];
+    }
+  for(std::size_t i = 0; i < out.size(); ++i)
+    if(out[i] < 0)
+    {
+      out[i] = 0;
+      for(std::size_t v : in.polygons[i])
+        if(v < vertex_label.size() && vertex_label[v] >= 0) { out[i] = vertex_label[v]; break; }
+    }
+  return out;
+}
+
+/// writes one integer per line, atomically
+inline void write_labels(const std::string& path, const std::vector<long>& labels)
+{
+  write_atomically(path, [&](std::ostream& out) {
+    std::string buffer;
+    buffer.reserve(labels.size() * 4);
+    for(long l : labels) { buffer += std::to_string(l); buffer += '\n'; }
+    out << buffer;
+  });
+}
+
+} // namespace IO
+} // namespace Surface_partitioning
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_PARTITIONING_IO_POLYGON_MESH_IO_H

@@ -1,0 +1,142 @@
+// Copyright (c) 2026 The Surface_partitioning authors.
+// This file is part of Surface_partitioning, a CGAL-style package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The nodal curvature of one vertex seen from one G1 patch (paper section 2.2.1), and the
+// five curvature types of the paper (section 2.2.2). Sign convention of the whole package:
+// convex with respect to the outward (face-orientation) normal is positive; k1 >= k2.
+
+#ifndef CGAL_SURFACE_PARTITIONING_CURVATURE_RECORD_H
+#define CGAL_SURFACE_PARTITIONING_CURVATURE_RECORD_H
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+
+namespace CGAL {
+namespace Surface_partitioning {
+
+/*!
+ * \ingroup PkgSurfacePartitioningRef
+ * \brief the five curvature types of the paper (section 2.2.2).
+ */
+enum class Curvature_type
+{
+  GAUSSIAN,          ///< K = k1 k2
+  MEAN,              ///< H = (k1 + k2) / 2
+  MAXIMUM_PRINCIPAL, ///< k1
+  MINIMUM_PRINCIPAL, ///< k2
+  K12                ///< the principal twist (k1 - k2) / 2 (our reconstruction of the paper's k12; see the manual)
+};
+
+/// the name used by the command-line tool and the reports: gaussian, mean, k1, k2, k12.
+inline const char* curvature_type_name(Curvature_type t)
+{
+  switch(t)
+  {
+    case Curvature_type::GAUSSIAN: return "gaussian";
+    case Curvature_type::MEAN: return "mean";
+    case Curvature_type::MAXIMUM_PRINCIPAL: return "k1";
+    case Curvature_type::MINIMUM_PRINCIPAL: return "k2";
+    case Curvature_type::K12: return "k12";
+  }
+  return "unknown";
+}
+
+/// parses a name of `curvature_type_name()` (also `max`, `min`); returns false if unknown.
+inline bool parse_curvature_type(const std::string& s, Curvature_type& t)
+{
+  if(s == "gaussian" || s == "K") t = Curvature_type::GAUSSIAN;
+  else if(s == "mean" || s == "H") t = Curvature_type::MEAN;
+  else if(s == "k1" || s == "max") t = Curvature_type::MAXIMUM_PRINCIPAL;
+  else if(s == "k2" || s == "min") t = Curvature_type::MINIMUM_PRINCIPAL;
+  else if(s == "k12") t = Curvature_type::K12;
+  else return false;
+  return true;
+}
+
+/*!
+ * \ingroup PkgSurfacePartitioningRef
+ * \brief the curvature of one vertex within one patch: principal curvatures and directions,
+ * the normal, and the symmetric 2x2 curvature tensor in an orthonormal tangent basis.
+ *
+ * An invalid record (`valid == false`: too few distinct points in the patch, or a fit that
+ * stays singular) holds NaN curvatures and must be skipped; the package never mixes it
+ * into histograms or region growing.
+ */
+struct Curvature_record
+{
+  typedef std::array<double, 3> Vector;
+
+  double k1 = std::numeric_limits<double>::quiet_NaN(); ///< maximum principal curvature
+  double k2 = std::numeric_limits<double>::quiet_NaN(); ///< minimum principal curvature
+  Vector normal{{0., 0., 0.}};                          ///< unit normal, outward
+  Vector max_direction{{0., 0., 0.}};                   ///< unit direction of k1
+  Vector min_direction{{0., 0., 0.}};                   ///< unit direction of k2
+  Vector tangent_u{{0., 0., 0.}};                       ///< first vector of the tangent basis of `tensor`
+  Vector tangent_v{{0., 0., 0.}};                       ///< second vector, `normal` x `tangent_u`
+  std::array<double, 3> tensor{{0., 0., 0.}};           ///< (S_uu, S_uv, S_vv), convex-positive
+  std::uint32_t number_of_points = 0;                   ///< points of the fit, the vertex included
+  std::uint8_t number_of_rings = 0;                     ///< rings of the neighbourhood
+  bool valid = false;                                   ///< false when no estimate exists
+
+  double mean() const { return 0.5 * (k1 + k2); }
+  double gaussian() const { return k1 * k2; }
+  double k12() const { return 0.5 * (k1 - k2); }
+
+  /// the nodal value of a curvature type
+  double value(Curvature_type t) const
+  {
+    switch(t)
+    {
+      case Curvature_type::GAUSSIAN: return gaussian();
+      case Curvature_type::MEAN: return mean();
+      case Curvature_type::MAXIMUM_PRINCIPAL: return k1;
+      case Curvature_type::MINIMUM_PRINCIPAL: return k2;
+      case Curvature_type::K12: return k12();
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+
+  /// the normal curvature t^T S t along `direction` projected on the tangent plane (Euler's formula)
+  double normal_curvature(const Vector& direction) const
+  {
+    double a, b;
+    if(!tangent_components(direction, a, b)) return value(Curvature_type::MEAN);
+    return tensor[0] * a * a + 2. * tensor[1] * a * b + tensor[2] * b * b;
+  }
+
+  /// the geodesic torsion (n x t)^T S t along `direction`: (k2 - k1) sin(theta) cos(theta)
+  double geodesic_torsion(const Vector& direction) const
+  {
+    double a, b;
+    if(!tangent_components(direction, a, b)) return 0.;
+    return tensor[1] * (a * a - b * b) + (tensor[2] - tensor[0]) * a * b;
+  }
+
+  /// the directional value used by G2 region growing (method.md): the nodal value for K, H,
+  /// k1 and k2, and the geodesic torsion along the edge for k12
+  double directional_value(Curvature_type t, const Vector& direction) const
+  {
+    return t == Curvature_type::K12 ? geodesic_torsion(direction) : value(t);
+  }
+
+private:
+  bool tangent_components(const Vector& d, double& a, double& b) const
+  {
+    a = d[0] * tangent_u[0] + d[1] * tangent_u[1] + d[2] * tangent_u[2];
+    b = d[0] * tangent_v[0] + d[1] * tangent_v[1] + d[2] * tangent_v[2];
+    const double l = std::sqrt(a * a + b * b);
+    if(!(l > 0.)) return false;
+    a /= l;
+    b /= l;
+    return true;
+  }
+};
+
+} // namespace Surface_partitioning
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_PARTITIONING_CURVATURE_RECORD_H

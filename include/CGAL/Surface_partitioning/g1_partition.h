@@ -1,0 +1,311 @@
+// Copyright (c) 2026 The Surface_partitioning authors.
+// This file is part of Surface_partitioning, a CGAL-style package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Paper section 2.1: surface partitioning by G1 discontinuity. Breadth-first region
+// growing over faces that stops where the angle between two face normals exceeds a
+// threshold, and at border edges.
+
+#ifndef CGAL_SURFACE_PARTITIONING_G1_PARTITION_H
+#define CGAL_SURFACE_PARTITIONING_G1_PARTITION_H
+
+#include <CGAL/Surface_partitioning/parameters.h>
+#include <CGAL/Surface_partitioning/errors.h>
+#include <CGAL/Surface_partitioning/internal/face_graph_arrays.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include <cmath>
+#include <deque>
+#include <functional>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_partitioning {
+
+/*!
+ * \ingroup PkgSurfacePartitioningRef
+ * \brief counts what the partition met in the input. Pass one by reference with
+ * `parameters::partition_statistics(std::ref(stats))`.
+ */
+struct Partition_statistics
+{
+  std::size_t number_of_faces = 0;             ///< faces of the mesh
+  std::size_t number_of_degenerate_faces = 0;  ///< faces without a normal (zero area); they join a neighbouring patch
+  std::size_t number_of_border_edges = 0;      ///< edges with a face on one side only
+  std::size_t number_of_g1_edges = 0;          ///< interior edges whose normal angle exceeds the threshold
+  std::size_t number_of_isolated_vertices = 0; ///< vertices without faces; ignored
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+inline double checked_angle(double degrees, const char* name)
+{
+  if(!std::isfinite(degrees) || degrees < 0. || degrees > 180.)
+    throw Invalid_input(std::string(name) + " must be in [0, 180] degrees, got " + std::to_string(degrees));
+  return degrees;
+}
+
+// The edge (corner c, c+1) of face f is a G1 discontinuity. Degenerate faces have no normal:
+// their edges never stop growth here; the faces are assigned afterwards (method.md).
+inline bool is_g1_edge(const Vec3& nf, const Vec3& ng, double cos_threshold)
+{
+  return dot(nf, ng) < cos_threshold;
+}
+
+// Core of the G1 partition on arrays: writes patch ids 0..n-1 (ordered by their smallest face
+// index) and returns n. `is_feature_corner`, when not null, receives one flag per corner.
+inline std::size_t g1_partition_on_arrays(const Face_graph_arrays& a, const std::vector<Vec3>& normals,
+                                          double angle_degrees, std::vector<Index>& patch,
+                                          Partition_statistics& stats,
+                                          std::vector<char>* is_feature_corner = nullptr)
+{
+  // cos() of the threshold, nudged so that an angle equal to the threshold does not split
+  // after rounding; 180 degrees never splits.
+  const double cos_threshold = angle_degrees >= 180. ? -2. : std::cos(angle_degrees * CGAL_PI / 180.) - 1e-12;
+  const std::size_t nf = a.number_of_faces;
+  patch.assign(nf, NO_FACE);
+  stats = Partition_statistics();
+  stats.number_of_faces = nf;
+  if(is_feature_corner) is_feature_corner->assign(a.corner_vertex.size(), 0);
+
+  for(Index f = 0; f < nf; ++f)
+  {
+    const bool degenerate_f = is_degenerate(normals[f]);
+    if(degenerate_f) ++stats.number_of_degenerate_faces;
+    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+    {
+      const Index g = a.corner_neighbor[c];
+      bool feature = false;
+      if(g == NO_FACE) { feature = true; ++stats.number_of_border_edges; }
+      else if(!degenerate_f && !is_degenerate(normals[g]) && is_g1_edge(normals[f], normals[g], cos_threshold))
+      {
+        feature = true;
+        if(f < g) ++stats.number_of_g1_edges;
+      }
+      if(is_feature_corner) (*is_feature_corner)[c] = feature;
+    }
+  }
+  for(std::size_t v = 0; v < a.number_of_vertices; ++v)
+    if(a.vertex_start[v] == a.vertex_start[v + 1]) ++stats.number_of_isolated_vertices;
+
+  // Breadth-first growth over non-degenerate faces (FIFO: linear time).
+  std::size_t n = 0;
+  std::vector<Index> queue;
+  queue.reserve(nf);
+  for(Index seed = 0; seed < nf; ++seed)
+  {
+    if(patch[seed] != NO_FACE || is_degenerate(normals[seed])) continue;
+    const Index id = static_cast<Index>(n++);
+    patch[seed] = id;
+    queue.clear();
+    queue.push_back(seed);
+    for(std::size_t head = 0; head < queue.size(); ++head)
+    {
+      const Index f = queue[head];
+      for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+      {
+        const Index g = a.corner_neighbor[c];
+        if(g == NO_FACE || patch[g] != NO_FACE || is_degenerate(normals[g])) continue;
+        if(is_g1_edge(normals[f], normals[g], cos_threshold)) continue;
+        patch[g] = id;
+        queue.push_back(g);
+      }
+    }
+  }
+
+  // Degenerate faces join the patch of a neighbour, reached breadth-first from the grown
+  // patches; a cluster of degenerate faces that touches no patch becomes its own patch.
+  if(stats.number_of_degenerate_faces > 0)
+  {
+    queue.clear();
+    for(Index f = 0; f < nf; ++f)
+      if(patch[f] != NO_FACE) queue.push_back(f);
+    for(std::size_t head = 0; head < queue.size(); ++head)
+    {
+      const Index f = queue[head];
+      for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+      {
+        const Index g = a.corner_neighbor[c];
+        if(g == NO_FACE || patch[g] != NO_FACE) continue;
+        patch[g] = patch[f];
+        queue.push_back(g);
+      }
+    }
+    for(Index seed = 0; seed < nf; ++seed)
+    {
+      if(patch[seed] != NO_FACE) continue;
+      const Index id = static_cast<Index>(n++);
+      patch[seed] = id;
+      queue.assign(1, seed);
+      for(std::size_t head = 0; head < queue.size(); ++head)
+        for(std::size_t c = a.face_start[queue[head]]; c < a.face_start[queue[head] + 1]; ++c)
+        {
+          const Index g = a.corner_neighbor[c];
+          if(g == NO_FACE || patch[g] != NO_FACE) continue;
+          patch[g] = id;
+          queue.push_back(g);
+        }
+    }
+  }
+  return n;
+}
+
+template <typename PolygonMesh, typename NamedParameters>
+struct Mesh_maps
+{
+  typedef typename GetVertexPointMap<PolygonMesh, NamedParameters>::const_type VPM;
+  typedef typename GetInitializedVertexIndexMap<PolygonMesh, NamedParameters>::const_type VIM;
+  typedef typename GetInitializedFaceIndexMap<PolygonMesh, NamedParameters>::const_type FIM;
+};
+
+// Builds the arrays from the mesh and the CGAL parameters of `np` (vertex_point_map,
+// vertex_index_map, face_index_map).
+template <typename PolygonMesh, typename NamedParameters>
+void build_arrays_from_parameters(const PolygonMesh& pmesh, const NamedParameters& np, Face_graph_arrays& a)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typename Mesh_maps<PolygonMesh, NamedParameters>::VPM vpm =
+    choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, pmesh));
+  build_face_graph_arrays(pmesh, vpm, CGAL::get_initialized_vertex_index_map(pmesh, np),
+                          CGAL::get_initialized_face_index_map(pmesh, np), a);
+}
+
+// Writes per-face values (in face index order) to a face property map.
+template <typename PolygonMesh, typename NamedParameters, typename FaceMap, typename Values>
+void write_face_values(const PolygonMesh& pmesh, const NamedParameters& np, FaceMap map, const Values& values)
+{
+  typedef typename boost::property_traits<FaceMap>::value_type Value;
+  auto fim = CGAL::get_initialized_face_index_map(pmesh, np);
+  for(auto f : faces(pmesh))
+    put(map, f, static_cast<Value>(values[static_cast<std::size_t>(get(fim, f))]));
+}
+
+// Writes one flag per corner (the order of build_face_graph_arrays) to an edge map.
+template <typename PolygonMesh, typename NamedParameters, typename EdgeMap>
+void write_corner_flags_to_edges(const PolygonMesh& pmesh, const NamedParameters& np, EdgeMap eif,
+                                 const Face_graph_arrays& a, const std::vector<char>& flags)
+{
+  std::vector<typename boost::graph_traits<PolygonMesh>::face_descriptor> by_index(a.number_of_faces);
+  auto fim = CGAL::get_initialized_face_index_map(pmesh, np);
+  for(auto f : faces(pmesh)) by_index[static_cast<std::size_t>(get(fim, f))] = f;
+  for(auto e : edges(pmesh)) put(eif, e, false);
+  std::size_t c = 0;
+  for(std::size_t fi = 0; fi < a.number_of_faces; ++fi)
+    for(auto h : CGAL::halfedges_around_face(halfedge(by_index[fi], pmesh), pmesh))
+    {
+      if(flags[c]) put(eif, edge(h, pmesh), true);
+      ++c;
+    }
+}
+
+template <typename FaceMap>
+void check_face_id_map()
+{
+  typedef typename boost::property_traits<FaceMap>::value_type Value;
+  static_assert(std::is_integral<Value>::value,
+                "Surface_partitioning: the face patch id map must have an integral value type");
+}
+
+} // namespace internal
+/// \endcond
+
+/*!
+ * \ingroup PkgSurfacePartitioningRef
+ *
+ * \brief partitions a polygon mesh into patches bounded by G1 discontinuities (paper,
+ * section 2.1): faces are grown breadth-first, and growth stops at an edge where the angle
+ * between the two face normals exceeds `dihedral_angle_threshold`, and at border edges.
+ *
+ * Face normals are Newell normals, so quads and general polygons work. A degenerate face
+ * (zero area, hence no normal) joins a neighbouring patch after growing, and is counted in
+ * `Partition_statistics::number_of_degenerate_faces`. Non-manifold edges cannot occur in a
+ * `FaceListGraph`; readers that split them (`CGAL::Polygon_mesh_processing::orient_polygon_soup()`)
+ * turn them into border edges, which always bound a patch.
+ *
+ * \tparam PolygonMesh a model of `FaceListGraph`
+ * \tparam FacePatchIdMap a model of `WritablePropertyMap` with `boost::graph_traits<PolygonMesh>::%face_descriptor`
+ *         as key type and an integral value type
+ * \tparam NamedParameters a sequence of named parameters
+ *
+ * \param pmesh the polygon mesh
+ * \param face_patch_id_map receives the patch id of each face, from 0 to n-1; patches are
+ *        numbered in the order of their smallest face index
+ * \param np an optional sequence of named parameters among the ones listed below
+ *
+ * \cgalNamedParamsBegin
+ *   \cgalParamNBegin{dihedral_angle_threshold}
+ *     \cgalParamDescription{the largest angle, in degrees, between the normals of two adjacent faces of one patch}
+ *     \cgalParamType{`double`, in [0, 180]}
+ *     \cgalParamDefault{30}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{edge_is_feature_map}
+ *     \cgalParamDescription{receives `true` for the G1 edges (angle above the threshold) and the border edges, `false` for the others}
+ *     \cgalParamType{a model of `WritablePropertyMap` with `boost::graph_traits<PolygonMesh>::%edge_descriptor` as key type and `bool` as value type}
+ *     \cgalParamDefault{not written}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{partition_statistics}
+ *     \cgalParamDescription{receives the counts of faces, degenerate faces, border edges, G1 edges and isolated vertices}
+ *     \cgalParamType{`std::reference_wrapper<Partition_statistics>`}
+ *     \cgalParamDefault{not written}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{vertex_point_map}
+ *     \cgalParamDescription{a property map associating points to the vertices of `pmesh`}
+ *     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<PolygonMesh>::%vertex_descriptor` as key type and a 3D point as value type}
+ *     \cgalParamDefault{`boost::get(CGAL::vertex_point, pmesh)`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{vertex_index_map}
+ *     \cgalParamDescription{a property map associating to each vertex of `pmesh` a unique index between 0 and `num_vertices(pmesh) - 1`}
+ *     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<PolygonMesh>::%vertex_descriptor` as key type and `std::size_t` as value type}
+ *     \cgalParamDefault{an automatically indexed internal map}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{face_index_map}
+ *     \cgalParamDescription{a property map associating to each face of `pmesh` a unique index between 0 and `num_faces(pmesh) - 1`}
+ *     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<PolygonMesh>::%face_descriptor` as key type and `std::size_t` as value type}
+ *     \cgalParamDefault{an automatically indexed internal map}
+ *   \cgalParamNEnd
+ * \cgalNamedParamsEnd
+ *
+ * \returns the number of patches
+ * \throws Invalid_input if `pmesh` has no face, a coordinate is not finite, or the threshold is outside [0, 180]
+ */
+template <typename PolygonMesh, typename FacePatchIdMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+std::size_t g1_partition(const PolygonMesh& pmesh, FacePatchIdMap face_patch_id_map,
+                         const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  internal::check_face_id_map<FacePatchIdMap>();
+
+  const double angle = internal::checked_angle(
+    choose_parameter(get_parameter(np, internal_np::dihedral_angle_threshold), 30.), "dihedral_angle_threshold");
+
+  internal::Face_graph_arrays a;
+  internal::build_arrays_from_parameters(pmesh, np, a);
+  std::vector<internal::Vec3> normals;
+  internal::compute_newell_normals(a, normals);
+
+  const bool want_edges = !parameters::is_default_parameter<NamedParameters, internal_np::edge_is_feature_t>::value;
+  std::vector<char> feature_corners;
+  std::vector<internal::Index> patch;
+  Partition_statistics local_stats;
+  Partition_statistics& stats =
+    choose_parameter(parameters::get_parameter_reference(np, internal_np::partition_statistics), local_stats);
+  const std::size_t n = internal::g1_partition_on_arrays(a, normals, angle, patch, stats,
+                                                         want_edges ? &feature_corners : nullptr);
+  internal::write_face_values(pmesh, np, face_patch_id_map, patch);
+  if constexpr(!parameters::is_default_parameter<NamedParameters, internal_np::edge_is_feature_t>::value)
+    internal::write_corner_flags_to_edges(pmesh, np, get_parameter(np, internal_np::edge_is_feature), a,
+                                          feature_corners);
+  return n;
+}
+
+} // namespace Surface_partitioning
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_PARTITIONING_G1_PARTITION_H

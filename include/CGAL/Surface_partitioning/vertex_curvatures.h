@@ -1,0 +1,390 @@
+// Copyright (c) 2026 The Surface_partitioning authors.
+// This file is part of Surface_partitioning, a CGAL-style package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Paper section 2.2.1: discrete nodal curvatures, estimated inside each G1 patch. The
+// neighbourhood of vertex v in patch P uses only faces of P, so a vertex on the border
+// between patches has one record per patch, each "on the side of the interior".
+
+#ifndef CGAL_SURFACE_PARTITIONING_VERTEX_CURVATURES_H
+#define CGAL_SURFACE_PARTITIONING_VERTEX_CURVATURES_H
+
+#include <CGAL/Surface_partitioning/parameters.h>
+#include <CGAL/Surface_partitioning/errors.h>
+#include <CGAL/Surface_partitioning/curvature_record.h>
+#include <CGAL/Surface_partitioning/internal/face_graph_arrays.h>
+#include <CGAL/Surface_partitioning/internal/polynomial_fitting.h>
+#include <CGAL/Surface_partitioning/internal/jet_fitting.h>
+#include <CGAL/Surface_partitioning/g1_partition.h>
+
+#include <CGAL/tags.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
+#include <algorithm>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_partitioning {
+
+/*!
+ * \ingroup PkgSurfacePartitioningRef
+ * \brief the nodal curvature estimators.
+ */
+enum class Curvature_estimator
+{
+  QUADRIC, ///< the paper's PCA-oriented quadric fit on the adaptive 1-ring (default)
+  QUARTIC, ///< our degree-4 fit on the adaptive 2-ring
+  JET2,    ///< `CGAL::Monge_via_jet_fitting`, d = d' = 2, on the quadric's neighbourhoods (cross-check)
+  JET4     ///< `CGAL::Monge_via_jet_fitting`, d = d' = 4, on the quartic's neighbourhoods (cross-check)
+};
+
+/// the name used by the command-line tool: quadric, quartic, jet2, jet4.
+inline const char* curvature_estimator_name(Curvature_estimator e)
+{
+  switch(e)
+  {
+    case Curvature_estimator::QUADRIC: return "quadric";
+    case Curvature_estimator::QUARTIC: return "quartic";
+    case Curvature_estimator::JET2: return "jet2";
+    case Curvature_estimator::JET4: return "jet4";
+  }
+  return "unknown";
+}
+
+/// parses a name of `curvature_estimator_name()`; returns false if unknown.
+inline bool parse_curvature_estimator(const std::string& s, Curvature_estimator& e)
+{
+  if(s == "quadric") e = Curvature_estimator::QUADRIC;
+  else if(s == "quartic") e = Curvature_estimator::QUARTIC;
+  else if(s == "jet2") e = Curvature_estimator::JET2;
+  else if(s == "jet4") e = Curvature_estimator::JET4;
+  else return false;
+  return true;
+}
+
+/*!
+ * \ingroup PkgSurfacePartitioningRef
+ * \brief the curvature records of a mesh, one per (vertex, patch) pair.
+ *
+ * Vertices are addressed by their index in the vertex index map and patches by their id.
+ * The records of vertex `v` are `records()[i]` for `i` in `[first_record(v), first_record(v+1))`,
+ * with `record_patch()[i]` their patch, in increasing patch order.
+ */
+class Patch_curvatures
+{
+public:
+  /// the record of vertex `v` in `patch`, or `nullptr` if `v` has no face in `patch`
+  const Curvature_record* find(std::size_t v, std::size_t patch) const
+  {
+    for(std::size_t i = m_start[v]; i < m_start[v + 1]; ++i)
+      if(m_patch[i] == patch) return &m_records[i];
+    return nullptr;
+  }
+  std::size_t number_of_vertices() const { return m_start.empty() ? 0 : m_start.size() - 1; }
+  std::size_t first_record(std::size_t v) const { return m_start[v]; }
+  const std::vector<Curvature_record>& records() const { return m_records; }
+  const std::vector<std::uint32_t>& record_patch() const { return m_patch; }
+  /// the number of records with `valid == false`
+  std::size_t number_of_invalid_records() const
+  {
+    return std::size_t(std::count_if(m_records.begin(), m_records.end(),
+                                     [](const Curvature_record& r) { return !r.valid; }));
+  }
+
+  /// \cond SKIP_IN_MANUAL
+  std::vector<std::size_t> m_start;
+  std::vector<std::uint32_t> m_patch;
+  std::vector<Curvature_record> m_records;
+  /// \endcond
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+struct Neighborhood_scratch
+{
+  std::vector<std::uint32_t> stamp;
+  std::uint32_t generation = 0;
+  std::vector<Index> ring, next_ring;
+  std::vector<Vec3> points;
+};
+
+// Collects the vertex (first) and its k-rings within the faces of `patch`, growing ring by
+// ring from `first_rings` until at least `min_neighbors` neighbours are found, up to
+// `max_rings`. Returns the number of rings used.
+inline int grow_patch_neighborhood(const Face_graph_arrays& a, const std::vector<Index>& face_patch, Index v,
+                                   Index patch, int first_rings, int max_rings, std::size_t min_neighbors,
+                                   Neighborhood_scratch& s)
+{
+  if(s.stamp.size() != a.number_of_vertices) { s.stamp.assign(a.number_of_vertices, 0); s.generation = 0; }
+  if(++s.generation == 0) { std::fill(s.stamp.begin(), s.stamp.end(), 0); s.generation = 1; }
+  const std::uint32_t g = s.generation;
+  s.points.clear();
+  s.points.push_back(a.point(v));
+  s.stamp[v] = g;
+  s.ring.assign(1, v);
+  int rings = 0;
+  while(rings < max_rings && !s.ring.empty())
+  {
+    s.next_ring.clear();
+    for(Index u : s.ring)
+      for(std::size_t i = a.vertex_start[u]; i < a.vertex_start[u + 1]; ++i)
+      {
+        const Index f = a.vertex_faces[i];
+        if(face_patch[f] != patch) continue;
+        for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+        {
+          const Index w = a.corner_vertex[c];
+          if(s.stamp[w] == g) continue;
+          s.stamp[w] = g;
+          s.next_ring.push_back(w);
+          s.points.push_back(a.point(w));
+        }
+      }
+    ++rings;
+    s.ring.swap(s.next_ring);
+    if(rings >= first_rings && s.points.size() - 1 >= min_neighbors) break;
+  }
+  return rings;
+}
+
+// Points that coincide with the vertex do not count as distinct neighbours.
+inline std::size_t count_distinct_from_first(const std::vector<Vec3>& pts)
+{
+  std::size_t n = 0;
+  for(std::size_t i = 1; i < pts.size(); ++i)
+    if(sub(pts[i], pts[0]) != Vec3{0., 0., 0.}) ++n;
+  return n;
+}
+
+struct Estimator_settings
+{
+  Curvature_estimator estimator = Curvature_estimator::QUADRIC;
+  int first_rings = 1;
+  int max_rings = 5;
+  std::size_t min_neighbors = 6;
+};
+
+inline Estimator_settings estimator_settings(Curvature_estimator e, std::size_t min_fit_points)
+{
+  Estimator_settings s;
+  s.estimator = e;
+  const bool quartic = (e == Curvature_estimator::QUARTIC || e == Curvature_estimator::JET4);
+  s.first_rings = quartic ? 2 : 1;
+  // method.md: grow while there are fewer than 6 neighbours; the degree-4 fits have 14
+  // (ours) or 15 (jet) unknowns and need a margin over them.
+  s.min_neighbors = min_fit_points > 0 ? min_fit_points : (quartic ? 18 : 6);
+  return s;
+}
+
+// One record: grow the neighbourhood, fit, and grow again while the fit is ill-conditioned.
+inline void estimate_record(const Face_graph_arrays& a, const std::vector<Index>& face_patch,
+                            const std::vector<Vec3>& face_normals, const std::vector<double>& face_areas, Index v,
+                            Index patch, const Estimator_settings& settings, Neighborhood_scratch& s,
+                            Curvature_record& rec)
+{
+  rec = Curvature_record();
+  Vec3 mean_normal{0., 0., 0.};
+  for(std::size_t i = a.vertex_start[v]; i < a.vertex_start[v + 1]; ++i)
+  {
+    const Index f = a.vertex_faces[i];
+    if(face_patch[f] == patch) mean_normal = add(mean_normal, scale(face_normals[f], face_areas[f]));
+  }
+  if(!(norm(mean_normal) > 0.)) return; // only degenerate faces around v in this patch
+
+  std::size_t wanted = settings.min_neighbors;
+  int rings = settings.first_rings;
+  for(int attempt = 0; attempt < settings.max_rings; ++attempt)
+  {
+    const int used = grow_patch_neighborhood(a, face_patch, v, patch, rings, settings.max_rings, wanted, s);
+    const bool exhausted = s.ring.empty() || used >= settings.max_rings; // no more points to offer
+    if(exhausted && count_distinct_from_first(s.points) < 5) break; // fewer than 6 distinct points: invalid
+    Fit_status st = Fit_status::TOO_FEW_POINTS;
+    switch(settings.estimator)
+    {
+      case Curvature_estimator::QUADRIC: st = fit_polynomial<2>(s.points, mean_normal, rec); break;
+      case Curvature_estimator::QUARTIC:
+        st = fit_polynomial<4>(s.points, mean_normal, rec);
+        // A patch too small for degree 4 still gets the quadric (documented).
+        if(st != Fit_status::OK && exhausted) st = fit_polynomial<2>(s.points, mean_normal, rec);
+        break;
+      case Curvature_estimator::JET2: st = fit_jet(s.points, mean_normal, 2, rec); break;
+      case Curvature_estimator::JET4: st = fit_jet(s.points, mean_normal, 4, rec); break;
+    }
+    if(st == Fit_status::OK && std::isfinite(rec.k1) && std::isfinite(rec.k2))
+    {
+      rec.valid = true;
+      rec.number_of_points = static_cast<std::uint32_t>(s.points.size());
+      rec.number_of_rings = static_cast<std::uint8_t>(used);
+      return;
+    }
+    if(exhausted) break;
+    rings = used + 1;
+    wanted = 0;
+  }
+  rec = Curvature_record();
+}
+
+template <typename ConcurrencyTag, typename Function>
+void for_each_index(std::size_t n, const Function& f)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value)
+  {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 512),
+                      [&](const tbb::blocked_range<std::size_t>& r) { f(r.begin(), r.end()); });
+    return;
+  }
+#else
+  static_assert(!std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value,
+                "Surface_partitioning: CGAL::Parallel_tag needs TBB (CGAL_LINKED_WITH_TBB)");
+#endif
+  f(std::size_t(0), n);
+}
+
+// Estimates the records of every (vertex, patch) pair; every record is computed on its own,
+// so parallel and sequential runs give bit-identical results.
+template <typename ConcurrencyTag>
+void estimate_curvatures_on_arrays(const Face_graph_arrays& a, const std::vector<Index>& face_patch,
+                                   const std::vector<Vec3>& face_normals, const std::vector<double>& face_areas,
+                                   const Estimator_settings& settings, Patch_curvatures& out)
+{
+  const std::size_t nv = a.number_of_vertices;
+  out.m_start.assign(nv + 1, 0);
+  out.m_patch.clear();
+  out.m_patch.reserve(nv + nv / 4);
+  for(Index v = 0; v < nv; ++v)
+  {
+    const std::size_t first = out.m_patch.size();
+    for(std::size_t i = a.vertex_start[v]; i < a.vertex_start[v + 1]; ++i)
+    {
+      const Index p = face_patch[a.vertex_faces[i]];
+      if(std::find(out.m_patch.begin() + first, out.m_patch.end(), p) == out.m_patch.end())
+        out.m_patch.push_back(p);
+    }
+    std::sort(out.m_patch.begin() + first, out.m_patch.end());
+    out.m_start[v + 1] = out.m_patch.size();
+  }
+  out.m_records.assign(out.m_patch.size(), Curvature_record());
+
+  // Map each record back to its vertex, so that records run in parallel.
+  std::vector<Index> record_vertex(out.m_patch.size());
+  for(Index v = 0; v < nv; ++v)
+    for(std::size_t i = out.m_start[v]; i < out.m_start[v + 1]; ++i) record_vertex[i] = v;
+
+  for_each_index<ConcurrencyTag>(out.m_records.size(), [&](std::size_t b, std::size_t e) {
+    Neighborhood_scratch scratch;
+    for(std::size_t i = b; i < e; ++i)
+      estimate_record(a, face_patch, face_normals, face_areas, record_vertex[i], out.m_patch[i], settings,
+                      scratch, out.m_records[i]);
+  });
+}
+
+template <typename PolygonMesh, typename FacePatchIdMap, typename NamedParameters>
+void read_face_patches(const PolygonMesh& pmesh, FacePatchIdMap face_patch_id_map, const NamedParameters& np,
+                       std::size_t nf, std::vector<Index>& patch)
+{
+  patch.assign(nf, NO_FACE);
+  auto fim = CGAL::get_initialized_face_index_map(pmesh, np);
+  for(auto f : faces(pmesh))
+  {
+    const auto id = get(face_patch_id_map, f);
+    if(id < 0 || static_cast<unsigned long long>(id) >= static_cast<unsigned long long>(NO_FACE))
+      throw Invalid_input("face patch id out of range: " + std::to_string(static_cast<long long>(id)));
+    patch[static_cast<std::size_t>(get(fim, f))] = static_cast<Index>(id);
+  }
+}
+
+} // namespace internal
+/// \endcond
+
+/*!
+ * \ingroup PkgSurfacePartitioningRef
+ *
+ * \brief estimates the nodal curvatures of every vertex within every patch it belongs to
+ * (paper, section 2.2.1).
+ *
+ * The neighbourhood of vertex `v` in patch `P` starts with the vertices of the faces of `P`
+ * incident to `v` (the 1-ring; the 2-ring for the degree-4 estimators), and grows ring by
+ * ring, never leaving `P`, while it has too few points or the fit is ill-conditioned. A
+ * vertex whose patch offers fewer than 6 distinct points gets an invalid record
+ * (`Curvature_record::valid == false`, NaN curvatures). The quartic estimator falls back
+ * to the quadric on patches too small for degree 4.
+ *
+ * \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+ *         `CGAL::Parallel_if_available_tag` (the default); results are identical
+ * \tparam PolygonMesh a model of `FaceListGraph`
+ * \tparam FacePatchIdMap a model of `ReadablePropertyMap` with `boost::graph_traits<PolygonMesh>::%face_descriptor`
+ *         as key type and an integral value type (for example the output of `g1_partition()`)
+ * \tparam NamedParameters a sequence of named parameters
+ *
+ * \param pmesh the polygon mesh
+ * \param face_patch_id_map the patch of each face
+ * \param np an optional sequence of named parameters among the ones listed below
+ *
+ * \cgalNamedParamsBegin
+ *   \cgalParamNBegin{curvature_estimator}
+ *     \cgalParamDescription{the estimator}
+ *     \cgalParamType{`Curvature_estimator`}
+ *     \cgalParamDefault{`Curvature_estimator::QUADRIC`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{minimum_fit_points}
+ *     \cgalParamDescription{the number of neighbours (the vertex excluded) below which the neighbourhood grows by one more ring}
+ *     \cgalParamType{`std::size_t`}
+ *     \cgalParamDefault{6 for the degree-2 estimators, 18 for the degree-4 ones}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{vertex_point_map}
+ *     \cgalParamDescription{a property map associating points to the vertices of `pmesh`}
+ *     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<PolygonMesh>::%vertex_descriptor` as key type and a 3D point as value type}
+ *     \cgalParamDefault{`boost::get(CGAL::vertex_point, pmesh)`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{vertex_index_map}
+ *     \cgalParamDescription{a property map associating to each vertex of `pmesh` a unique index between 0 and `num_vertices(pmesh) - 1`; records are addressed by it}
+ *     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<PolygonMesh>::%vertex_descriptor` as key type and `std::size_t` as value type}
+ *     \cgalParamDefault{an automatically indexed internal map}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{face_index_map}
+ *     \cgalParamDescription{a property map associating to each face of `pmesh` a unique index between 0 and `num_faces(pmesh) - 1`}
+ *     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<PolygonMesh>::%face_descriptor` as key type and `std::size_t` as value type}
+ *     \cgalParamDefault{an automatically indexed internal map}
+ *   \cgalParamNEnd
+ * \cgalNamedParamsEnd
+ *
+ * \returns the records, one per (vertex, patch) pair
+ * \throws Invalid_input if `pmesh` has no face, a coordinate is not finite or a patch id is negative
+ */
+template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename PolygonMesh,
+          typename FacePatchIdMap, typename NamedParameters = parameters::Default_named_parameters>
+Patch_curvatures estimate_patch_vertex_curvatures(const PolygonMesh& pmesh, FacePatchIdMap face_patch_id_map,
+                                                  const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const Curvature_estimator estimator =
+    choose_parameter(get_parameter(np, internal_np::curvature_estimator), Curvature_estimator::QUADRIC);
+  const std::size_t min_points = choose_parameter(get_parameter(np, internal_np::minimum_fit_points), std::size_t(0));
+
+  internal::Face_graph_arrays a;
+  internal::build_arrays_from_parameters(pmesh, np, a);
+  std::vector<internal::Vec3> normals;
+  std::vector<double> areas;
+  internal::compute_newell_normals(a, normals, &areas);
+  std::vector<internal::Index> patch;
+  internal::read_face_patches(pmesh, face_patch_id_map, np, a.number_of_faces, patch);
+
+  Patch_curvatures out;
+  internal::estimate_curvatures_on_arrays<ConcurrencyTag>(a, patch, normals, areas,
+                                                          internal::estimator_settings(estimator, min_points), out);
+  return out;
+}
+
+} // namespace Surface_partitioning
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_PARTITIONING_VERTEX_CURVATURES_H

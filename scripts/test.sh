@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# Quick start, step 2: the same set-up, then the whole test suite through ctest.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/setup.sh -DSP_BUILD_TESTS=ON
+jobs=$(nproc 2>/dev/null || echo 2)
+ctest --test-dir build --output-on-failure -j"$jobs"

@@ -1,0 +1,1 @@
+sp_add_program(surface_partitioning surface_partitioning.cpp)

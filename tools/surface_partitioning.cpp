@@ -1,0 +1,371 @@
+// surface_partitioning: the command-line tool over the Surface_partitioning headers.
+//
+//   surface_partitioning partition INPUT [-o OUTPUT] [--labels FILE] [--report FILE]
+//                        [--g1-angle DEG] [--planar] [--planar-angle DEG] [--g2 auto|single|off]
+//                        [--curvature TYPE] [--bins N] [--markers P:x1,x2,...] [--estimator E] [--quiet]
+//   surface_partitioning curvature INPUT -o FILE [--estimator quadric|quartic|jet2|jet4] [--g1-angle DEG]
+//   surface_partitioning histogram INPUT --patch P [--curvature TYPE] [--bins N] [--g1-angle DEG] -o FILE.json|FILE.svg
+//
+// Exit status: 0 success, 1 bad input (the message names the file and the problem), 2 bad usage.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Real_timer.h>
+
+#include <CGAL/Surface_partitioning/hybrid_partition.h>
+#include <CGAL/Surface_partitioning/IO/polygon_mesh_io.h>
+#include <CGAL/Surface_partitioning/IO/histogram_io.h>
+
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace SP = CGAL::Surface_partitioning;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+
+namespace {
+
+struct Usage_error : std::runtime_error { using std::runtime_error::runtime_error; };
+
+const char* usage_text =
+  "usage:\n"
+  "  surface_partitioning partition INPUT [-o OUTPUT.ply|.off] [--labels FILE] [--report FILE.json]\n"
+  "                       [--g1-angle DEG] [--planar] [--planar-angle DEG] [--g2 auto|single|off]\n"
+  "                       [--curvature gaussian|mean|k1|k2|k12] [--bins N] [--markers P:x1,x2,...]\n"
+  "                       [--estimator quadric|quartic|jet2|jet4] [--quiet]\n"
+  "  surface_partitioning curvature INPUT -o FILE [--estimator quadric|quartic|jet2|jet4] [--g1-angle DEG]\n"
+  "  surface_partitioning histogram INPUT --patch P [--curvature TYPE] [--bins N] [--g1-angle DEG] -o FILE.json|FILE.svg\n"
+  "INPUT is OFF, OBJ, PLY or STL. Patch ids P of --markers and --patch are G1 patch ids.\n";
+
+extern "C" void on_signal(int sig)
+{
+  for(const std::string& f : SP::IO::internal::pending_temporary_files()) std::remove(f.c_str());
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+double parse_number(const std::string& opt, const std::string& s)
+{
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if(s.empty() || *end != '\0' || !std::isfinite(v)) throw Usage_error(opt + ": not a number: '" + s + "'");
+  return v;
+}
+
+std::size_t parse_count(const std::string& opt, const std::string& s)
+{
+  char* end = nullptr;
+  const long long v = std::strtoll(s.c_str(), &end, 10);
+  if(s.empty() || *end != '\0' || v < 0) throw Usage_error(opt + ": not a non-negative integer: '" + s + "'");
+  return std::size_t(v);
+}
+
+struct Options
+{
+  std::string command, input, output, labels, report;
+  double g1_angle = 30., planar_angle = 5.;
+  bool planar = false, quiet = false, curvature_given = false;
+  std::string g2 = "auto";
+  SP::Curvature_type type = SP::Curvature_type::MEAN;
+  SP::Curvature_estimator estimator = SP::Curvature_estimator::QUADRIC;
+  std::size_t bins = 50;
+  long patch = -1;
+  std::map<std::size_t, std::vector<double>> markers;
+};
+
+Options parse(int argc, char** argv)
+{
+  if(argc < 2) throw Usage_error("missing command");
+  Options o;
+  o.command = argv[1];
+  if(o.command == "-h" || o.command == "--help") { std::cout << usage_text; std::exit(0); }
+  if(o.command != "partition" && o.command != "curvature" && o.command != "histogram")
+    throw Usage_error("unknown command '" + o.command + "'");
+  for(int i = 2; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if(i + 1 >= argc) throw Usage_error(a + " needs a value");
+      return argv[++i];
+    };
+    if(a == "-o") o.output = value();
+    else if(a == "--labels" && o.command == "partition") o.labels = value();
+    else if(a == "--report" && o.command == "partition") o.report = value();
+    else if(a == "--g1-angle") o.g1_angle = parse_number(a, value());
+    else if(a == "--planar" && o.command == "partition") o.planar = true;
+    else if(a == "--planar-angle" && o.command == "partition") o.planar_angle = parse_number(a, value());
+    else if(a == "--g2" && o.command == "partition")
+    {
+      o.g2 = value();
+      if(o.g2 != "auto" && o.g2 != "single" && o.g2 != "off") throw Usage_error("--g2 must be auto, single or off");
+    }
+    else if(a == "--curvature" && o.command != "curvature")
+    {
+      const std::string t = value();
+      if(!SP::parse_curvature_type(t, o.type)) throw Usage_error("--curvature: unknown type '" + t + "'");
+      o.curvature_given = true;
+    }
+    else if(a == "--estimator")
+    {
+      const std::string e = value();
+      if(!SP::parse_curvature_estimator(e, o.estimator)) throw Usage_error("--estimator: unknown estimator '" + e + "'");
+    }
+    else if(a == "--bins" && o.command != "curvature") o.bins = parse_count(a, value());
+    else if(a == "--patch" && o.command == "histogram") o.patch = long(parse_count(a, value()));
+    else if(a == "--markers" && o.command == "partition")
+    {
+      const std::string v = value();
+      const std::size_t colon = v.find(':');
+      if(colon == std::string::npos) throw Usage_error("--markers must be P:x1,x2,...");
+      const std::size_t p = parse_count(a, v.substr(0, colon));
+      std::vector<double> xs;
+      std::stringstream ss(v.substr(colon + 1));
+      for(std::string item; std::getline(ss, item, ',');) xs.push_back(parse_number(a, item));
+      o.markers[p] = xs;
+    }
+    else if(a == "--quiet") o.quiet = true;
+    else if(!a.empty() && a[0] == '-') throw Usage_error("unknown option '" + a + "' for " + o.command);
+    else if(o.input.empty()) o.input = a;
+    else throw Usage_error("unexpected argument '" + a + "'");
+  }
+  if(o.input.empty()) throw Usage_error("missing INPUT");
+  if((o.command == "curvature" || o.command == "histogram") && o.output.empty()) throw Usage_error("-o FILE is required");
+  if(o.command == "histogram" && o.patch < 0) throw Usage_error("--patch P is required");
+  if(o.bins < 3) throw Usage_error("--bins must be at least 3");
+  for(double d : {o.g1_angle, o.planar_angle})
+    if(d < 0. || d > 180.) throw Usage_error("angles must be in [0, 180] degrees");
+  return o;
+}
+
+struct Stage_timer
+{
+  bool quiet;
+  CGAL::Real_timer t;
+  std::vector<std::pair<std::string, double>> stages;
+  void start() { t.reset(); t.start(); }
+  void stop(const std::string& name)
+  {
+    t.stop();
+    stages.emplace_back(name, t.time());
+    if(!quiet && t.time() > 1.) std::cerr << "surface_partitioning: " << name << " took " << t.time() << " s\n";
+  }
+};
+
+std::string json_escape(const std::string& s)
+{
+  std::string o;
+  for(char c : s)
+  {
+    if(c == '"' || c == '\\') { o += '\\'; o += c; }
+    else if(static_cast<unsigned char>(c) < 0x20) { char b[8]; std::snprintf(b, sizeof b, "\\u%04x", c); o += b; }
+    else o += c;
+  }
+  return o;
+}
+
+template <typename Params>
+SP::Hybrid_partitioner make_partitioner(const Mesh& mesh, const Params& np) { return SP::Hybrid_partitioner(mesh, np); }
+
+int run_partition(const Options& o)
+{
+  Stage_timer timer{o.quiet, {}, {}};
+  timer.start();
+  Mesh mesh;
+  const SP::IO::Input_summary in = SP::IO::read_polygon_mesh_in_order(o.input, mesh);
+  timer.stop("read");
+
+  timer.start();
+  const SP::G2_mode mode = o.g2 == "off" ? SP::G2_mode::OFF : o.g2 == "single" ? SP::G2_mode::SINGLE : SP::G2_mode::AUTOMATIC;
+  auto base = SP::parameters::dihedral_angle_threshold(o.g1_angle)
+                .use_planar_regions(o.planar)
+                .planar_angle_threshold(o.planar_angle)
+                .curvature_estimator(o.estimator)
+                .g2_mode(mode)
+                .number_of_bins(o.bins)
+                .user_markers(o.markers);
+  // An explicit --curvature restricts the automatic mode to that type.
+  SP::Hybrid_partitioner partitioner = o.curvature_given ? make_partitioner(mesh, base.curvature_type(o.type))
+                                                         : make_partitioner(mesh, base);
+  timer.stop("partition");
+  for(const auto& m : o.markers)
+    if(m.first >= partitioner.number_of_g1_patches())
+      throw SP::Invalid_input(o.input + ": --markers names G1 patch " + std::to_string(m.first) + " but there are " +
+                              std::to_string(partitioner.number_of_g1_patches()));
+
+  const std::vector<std::size_t> mesh_labels(partitioner.face_patches().begin(), partitioner.face_patches().end());
+  const std::vector<long> labels = SP::IO::labels_in_input_order(in, mesh_labels);
+
+  timer.start();
+  if(!o.labels.empty()) SP::IO::write_labels(o.labels, labels);
+  if(!o.output.empty()) SP::IO::write_partitioned_mesh(o.output, in, labels);
+  timer.stop("write");
+
+  const std::size_t np = partitioner.number_of_patches();
+  std::vector<std::size_t> faces(np, 0);
+  std::vector<double> area(np, 0.);
+  std::vector<char> planar(np, 1);
+  for(std::size_t f = 0; f < mesh_labels.size(); ++f)
+  {
+    ++faces[mesh_labels[f]];
+    if(!partitioner.face_is_planar()[f]) planar[mesh_labels[f]] = 0;
+  }
+  {
+    auto vpm = get(CGAL::vertex_point, mesh);
+    for(auto f : mesh.faces())
+    {
+      // Newell area, so that quads and polygons count right
+      K::Vector_3 n(0, 0, 0);
+      for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+        n = n + CGAL::cross_product(get(vpm, mesh.source(h)) - CGAL::ORIGIN, get(vpm, mesh.target(h)) - CGAL::ORIGIN);
+      area[mesh_labels[f.idx()]] += 0.5 * std::sqrt(n.squared_length());
+    }
+  }
+
+  if(!o.report.empty())
+  {
+    const SP::Partition_statistics& st = partitioner.statistics();
+    std::size_t border_edges = 0;
+    for(auto e : mesh.edges()) border_edges += mesh.is_border(e);
+    SP::IO::write_atomically(o.report, [&](std::ostream& out) {
+      out.precision(10);
+      out << "{\n  \"input\": {\"file\": \"" << json_escape(o.input) << "\", \"vertices\": " << in.number_of_points
+          << ", \"faces\": " << in.number_of_polygons << ", \"triangles\": " << in.number_of_triangles
+          << ", \"quads\": " << in.number_of_quads << ", \"other_polygons\": " << in.number_of_other_polygons
+          << ", \"border_edges\": " << border_edges << ", \"non_manifold_edges\": " << in.number_of_non_manifold_edges
+          << ", \"degenerate_faces\": " << st.number_of_degenerate_faces + in.number_of_dropped_faces
+          << ", \"dropped_faces\": " << in.number_of_dropped_faces
+          << ", \"reoriented_faces\": " << in.number_of_reoriented_faces
+          << ", \"duplicated_vertices\": " << in.number_of_duplicated_vertices
+          << ", \"isolated_vertices\": " << st.number_of_isolated_vertices << "},\n";
+      const SP::Hybrid_settings& s = partitioner.settings();
+      out << "  \"parameters\": {\"g1_angle_deg\": " << s.dihedral_angle_threshold << ", \"planar\": "
+          << (s.use_planar_regions ? "true" : "false") << ", \"planar_angle_deg\": " << s.planar_angle_threshold
+          << ", \"g2\": \"" << o.g2 << "\", \"curvature\": \"" << (o.curvature_given ? SP::curvature_type_name(o.type) : "auto")
+          << "\", \"estimator\": \"" << SP::curvature_estimator_name(s.estimator) << "\", \"bins\": " << s.number_of_bins
+          << ", \"peak_concavity_ratio\": " << s.markers.peak_concavity_ratio
+          << ", \"peak_population_ratio\": " << s.markers.peak_population_ratio
+          << ", \"plateau_tolerance\": " << s.markers.plateau_tolerance
+          << ", \"minimum_cluster_size\": " << s.rules.minimum_cluster_size
+          << ", \"minimum_cluster_ratio\": " << s.rules.minimum_cluster_ratio << "},\n";
+      out << "  \"g1_patches\": " << partitioner.number_of_g1_patches() << ",\n  \"patches\": [\n";
+      for(std::size_t p = 0; p < np; ++p)
+      {
+        out << "    {\"id\": " << p << ", \"faces\": " << faces[p] << ", \"area\": " << area[p]
+            << ", \"g1_patch\": " << partitioner.parent_g1_patch(p) << ", \"planar\": " << (planar[p] ? "true" : "false")
+            << ", \"curvature\": \"" << SP::curvature_type_name(partitioner.patch_marker_type(p)) << "\", \"markers\": [";
+        const auto& mk = partitioner.patch_markers(p);
+        for(std::size_t i = 0; i < mk.size(); ++i) out << (i ? ", " : "") << mk[i];
+        out << "]}" << (p + 1 < np ? "," : "") << "\n";
+      }
+      out << "  ],\n  \"timings_s\": {";
+      for(std::size_t i = 0; i < timer.stages.size(); ++i)
+        out << (i ? ", " : "") << '"' << timer.stages[i].first << "\": " << timer.stages[i].second;
+      out << "}\n}\n";
+    });
+  }
+  if(!o.quiet)
+  {
+    std::cout << o.input << ": " << in.number_of_polygons << " faces, " << partitioner.number_of_g1_patches()
+              << " G1 patches, " << np << " patches\n";
+    if(in.number_of_dropped_faces || partitioner.statistics().number_of_degenerate_faces)
+      std::cout << "  degenerate faces: " << in.number_of_dropped_faces + partitioner.statistics().number_of_degenerate_faces << "\n";
+  }
+  return 0;
+}
+
+int run_curvature(const Options& o)
+{
+  Mesh mesh;
+  const SP::IO::Input_summary in = SP::IO::read_polygon_mesh_in_order(o.input, mesh);
+  auto g1 = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:g1", 0).first;
+  SP::g1_partition(mesh, g1, SP::parameters::dihedral_angle_threshold(o.g1_angle));
+  const SP::Patch_curvatures curv =
+    SP::estimate_patch_vertex_curvatures(mesh, g1, SP::parameters::curvature_estimator(o.estimator));
+  // A vertex on several G1 patches reports the patch with the most faces around it.
+  std::size_t invalid = 0;
+  SP::IO::write_atomically(o.output, [&](std::ostream& out) {
+    out.precision(10);
+    out << "# k1 k2 mean gaussian k12 (convex-positive; estimator " << SP::curvature_estimator_name(o.estimator)
+        << ", G1 angle " << o.g1_angle << " deg)\n";
+    for(std::size_t v = 0; v < in.number_of_points; ++v)
+    {
+      const Mesh::Vertex_index vd(static_cast<Mesh::size_type>(v));
+      std::map<std::size_t, int> count;
+      for(auto f : CGAL::faces_around_target(mesh.halfedge(vd), mesh))
+        if(f != Mesh::null_face()) ++count[g1[f]];
+      const SP::Curvature_record* best = nullptr;
+      int best_count = 0;
+      for(const auto& c : count)
+        if(c.second > best_count) { best_count = c.second; best = curv.find(v, c.first); }
+      if(best == nullptr || !best->valid) { ++invalid; out << "nan nan nan nan nan\n"; continue; }
+      out << best->k1 << ' ' << best->k2 << ' ' << best->mean() << ' ' << best->gaussian() << ' ' << best->k12() << '\n';
+    }
+  });
+  if(invalid) std::cerr << "surface_partitioning: " << invalid << " vertices without a valid estimate (written as nan)\n";
+  return 0;
+}
+
+int run_histogram(const Options& o)
+{
+  Mesh mesh;
+  SP::IO::read_polygon_mesh_in_order(o.input, mesh);
+  SP::Hybrid_partitioner partitioner(mesh, SP::parameters::dihedral_angle_threshold(o.g1_angle)
+                                             .g2_mode(SP::G2_mode::OFF)
+                                             .number_of_bins(o.bins));
+  if(std::size_t(o.patch) >= partitioner.number_of_patches())
+    throw SP::Invalid_input(o.input + ": there is no G1 patch " + std::to_string(o.patch) + " (there are " +
+                            std::to_string(partitioner.number_of_patches()) + ")");
+  const SP::Curvature_histogram h = partitioner.histogram(std::size_t(o.patch), o.type);
+  const std::string ext = o.output.size() >= 4 ? o.output.substr(o.output.size() - 4) : "";
+  if(ext == ".svg") SP::IO::write_histogram_svg(o.output, h, "G1 patch " + std::to_string(o.patch));
+  else if(ext == "json") SP::IO::write_histogram_json(o.output, h);
+  else throw Usage_error("-o must end in .json or .svg");
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  Options o;
+  try { o = parse(argc, argv); }
+  catch(const Usage_error& e)
+  {
+    std::cerr << "surface_partitioning: " << e.what() << "\n" << usage_text;
+    return 2;
+  }
+  try
+  {
+    if(o.command == "partition") return run_partition(o);
+    if(o.command == "curvature") return run_curvature(o);
+    return run_histogram(o);
+  }
+  catch(const Usage_error& e)
+  {
+    std::cerr << "surface_partitioning: " << e.what() << "\n" << usage_text;
+    return 2;
+  }
+  catch(const SP::Invalid_input& e)
+  {
+    std::cerr << "surface_partitioning: " << e.what() << "\n";
+    return 1;
+  }
+  catch(const std::bad_alloc&)
+  {
+    std::cerr << "surface_partitioning: " << o.input << ": out of memory\n";
+    return 1;
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "surface_partitioning: " << o.input << ": " << e.what() << "\n";
+    return 1;
+  }
+}

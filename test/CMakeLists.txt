@@ -1,1 +1,28 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
 
+function(sp_add_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE CGAL::Surface_partitioning Catch2::Catch2)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  target_compile_definitions(${name} PRIVATE
+    SP_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data"
+    SP_EXAMPLE_DATA_DIR="${CMAKE_SOURCE_DIR}/examples/data")
+  catch_discover_tests(${name})
+endfunction()
+
+sp_add_test(test_parameters)
+sp_add_test(test_g1_partition)
+sp_add_test(test_g1_ground_truth)
+sp_add_test(test_planar_regions)
+sp_add_test(test_vertex_curvatures)
+sp_add_test(test_curvature_histogram)
+sp_add_test(test_g2_partition)
+
+# The command-line tool and the examples, run as programs.
+add_test(NAME tool_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_tool.sh $<TARGET_FILE:surface_partitioning>
+         ${CMAKE_SOURCE_DIR}/examples/data)
+foreach(ex g1_partition_example hybrid_partition_example interactive_refinement_example)
+  add_test(NAME example_${ex} COMMAND ${ex})
+endforeach()

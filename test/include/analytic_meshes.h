@@ -197,6 +197,110 @@ inline Soup ellipsoid_soup(double a, double b, double c, int levels, double jitt
   return s;
 }
 
+
+// A 2D profile made of pieces, each sampled at its own count; consecutive pieces share their
+// junction point, so the mesh conforms to the G2 boundaries.
+struct Profile
+{
+  std::vector<std::array<double, 2>> points; // (a, b): (x, y) for extrusion, (r, z) for revolution
+  void add_line(double a0, double b0, double a1, double b1, int n)
+  {
+    for(int i = points.empty() ? 0 : 1; i <= n; ++i)
+      points.push_back({a0 + (a1 - a0) * i / n, b0 + (b1 - b0) * i / n});
+  }
+  // arc of centre (ca, cb) and radius r from angle t0 to t1 (radians)
+  void add_arc(double ca, double cb, double r, double t0, double t1, int n)
+  {
+    for(int i = points.empty() ? 0 : 1; i <= n; ++i)
+    {
+      const double t = t0 + (t1 - t0) * i / n;
+      points.push_back({ca + r * std::cos(t), cb + r * std::sin(t)});
+    }
+  }
+};
+
+// The profile (x, y) extruded along z over [0, length] with `rows` cells; open surface.
+inline Soup extrusion_soup(const Profile& profile, double length, int rows)
+{
+  Soup s;
+  const int n = int(profile.points.size());
+  for(int j = 0; j <= rows; ++j)
+    for(const auto& p : profile.points) s.points.emplace_back(p[0], p[1], length * j / rows);
+  for(int j = 0; j < rows; ++j)
+    for(int i = 0; i + 1 < n; ++i)
+    {
+      const std::size_t a = std::size_t(j * n + i), b = a + 1, c = a + 1 + std::size_t(n), d = a + std::size_t(n);
+      if((i + j) % 2) { s.faces.push_back({a, b, c}); s.faces.push_back({a, c, d}); }
+      else { s.faces.push_back({a, b, d}); s.faces.push_back({b, c, d}); }
+    }
+  return s;
+}
+
+// The profile (r, z) revolved around z with `sectors` cells; a profile point with r = 0 is a
+// pole (a fan). The profile runs from bottom to top so that normals point outward.
+inline Soup revolution_soup(const Profile& profile, int sectors)
+{
+  Soup s;
+  std::vector<std::vector<std::size_t>> ring;
+  for(const auto& p : profile.points)
+  {
+    std::vector<std::size_t> r;
+    if(p[0] <= 1e-12) { s.points.emplace_back(0., 0., p[1]); r.assign(std::size_t(sectors), s.points.size() - 1); }
+    else
+      for(int k = 0; k < sectors; ++k)
+      {
+        const double t = 2. * CGAL_PI * k / sectors;
+        s.points.emplace_back(p[0] * std::cos(t), p[0] * std::sin(t), p[1]);
+        r.push_back(s.points.size() - 1);
+      }
+    ring.push_back(r);
+  }
+  for(std::size_t j = 0; j + 1 < ring.size(); ++j)
+    for(int k = 0; k < sectors; ++k)
+    {
+      const std::size_t k1 = std::size_t((k + 1) % sectors);
+      const std::size_t a = ring[j][std::size_t(k)], b = ring[j][k1], c = ring[j + 1][k1], d = ring[j + 1][std::size_t(k)];
+      if(a == b) s.faces.push_back({a, c, d});
+      else if(c == d) s.faces.push_back({a, b, c});
+      else { s.faces.push_back({a, b, c}); s.faces.push_back({a, c, d}); }
+    }
+  return s;
+}
+
+// A tube of radius rho around a centreline in the xy-plane: a straight leg along +y from
+// (0, -leg) to (0, 0), a bend of radius R turning to +x, and a straight leg; open ends.
+// Pieces are sampled with n_leg, n_bend and n_leg rows; `around` cells around the tube.
+inline Soup pipe_elbow_soup(double R, double rho, double leg, int n_leg, int n_bend, int around)
+{
+  struct Frame { std::array<double, 3> c, n, b; };
+  std::vector<Frame> frames;
+  for(int i = 0; i <= n_leg; ++i) frames.push_back({{0., -leg + leg * i / n_leg, 0.}, {1., 0., 0.}, {0., 0., 1.}});
+  for(int i = 1; i <= n_bend; ++i)
+  {
+    const double t = 0.5 * CGAL_PI * i / n_bend; // centre of the bend at (R, 0)
+    frames.push_back({{R - R * std::cos(t), R * std::sin(t), 0.}, {std::cos(t), -std::sin(t), 0.}, {0., 0., 1.}});
+  }
+  for(int i = 1; i <= n_leg; ++i) frames.push_back({{R + leg * i / n_leg, R, 0.}, {0., -1., 0.}, {0., 0., 1.}});
+  Soup s;
+  for(const Frame& f : frames)
+    for(int k = 0; k < around; ++k)
+    {
+      const double t = 2. * CGAL_PI * k / around;
+      s.points.emplace_back(f.c[0] + rho * (std::cos(t) * f.n[0] + std::sin(t) * f.b[0]),
+                            f.c[1] + rho * (std::cos(t) * f.n[1] + std::sin(t) * f.b[1]),
+                            f.c[2] + rho * (std::cos(t) * f.n[2] + std::sin(t) * f.b[2]));
+    }
+  for(std::size_t j = 0; j + 1 < frames.size(); ++j)
+    for(int k = 0; k < around; ++k)
+    {
+      const std::size_t a = j * std::size_t(around) + std::size_t(k), b = j * std::size_t(around) + std::size_t((k + 1) % around);
+      const std::size_t c = b + std::size_t(around), d = a + std::size_t(around);
+      s.faces.push_back({a, c, b});
+      s.faces.push_back({a, d, c});
+    }
+  return s;
+}
+
 } // namespace sp_test
 
 #endif // SP_TEST_ANALYTIC_MESHES_H

@@ -413,8 +413,7 @@ private:
         m_peak_separation[std::size_t(t)] = m_settings.peak_separation_factor * quantile(std::move(v), 0.98);
       }
 
-    // Algorithm 1, step 2: G2 on every non-planar domain.
-    if(m_settings.mode == G2_mode::OFF) { renumber(); return; }
+    // Algorithm 1, step 2: G2 on every non-planar domain (user markers apply in every mode).
     const std::size_t domains = m_number_of_patches;
     for(std::size_t d = number_of_planar; d < domains; ++d)
     {
@@ -426,6 +425,7 @@ private:
         apply_split(d, m_settings.type, um->second);
         continue;
       }
+      if(m_settings.mode == G2_mode::OFF) continue;
       if(m_settings.mode == G2_mode::SINGLE)
       {
         Curvature_histogram h = domain_histogram(faces, m_settings.type, false);

@@ -1,0 +1,213 @@
+// G2 partition and the hybrid pipeline on analytic shapes that are G1-smooth everywhere, so
+// that only curvature can separate their pieces.
+#define CATCH_CONFIG_MAIN
+#include <catch2/catch.hpp>
+
+#include "analytic_meshes.h"
+
+#include <CGAL/Surface_partitioning/hybrid_partition.h>
+
+#include <map>
+#include <set>
+
+namespace SP = CGAL::Surface_partitioning;
+using namespace sp_test;
+
+namespace {
+
+// plane | quarter-circle fillet of radius r | plane, extruded: a box edge rounded with r = 1
+Mesh rounded_edge(int arc_cells = 12)
+{
+  Profile p;
+  p.add_line(-6., 0., 0., 0., 24);
+  p.add_arc(0., 1., 1., -0.5 * CGAL_PI, 0., arc_cells);
+  p.add_line(1., 1., 1., 7., 24);
+  return to_mesh(extrusion_soup(p, 6., 24));
+}
+
+// hemisphere | cylinder | hemisphere, radius 1, cylinder height 4 (closed, G1-smooth)
+Mesh capsule()
+{
+  Profile p;
+  p.add_arc(0., 0., 1., -0.5 * CGAL_PI, 0., 16);
+  p.add_line(1., 0., 1., 4., 32);
+  p.add_arc(0., 4., 1., 0., 0.5 * CGAL_PI, 16);
+  return to_mesh(revolution_soup(p, 64));
+}
+
+// a plane continued by a tangent half cylinder of radius 1
+Mesh plane_and_cylinder()
+{
+  Profile p;
+  p.add_line(-8., 0., 0., 0., 32);
+  p.add_arc(0., 1., 1., -0.5 * CGAL_PI, 0.5 * CGAL_PI, 24);
+  return to_mesh(extrusion_soup(p, 8., 32));
+}
+
+std::size_t count_patches(const Mesh& m, const SP::Hybrid_partitioner& hp) { CGAL_USE(m); return hp.number_of_patches(); }
+
+} // namespace
+
+TEST_CASE("a box with one rounded edge: plane / fillet / plane", "[g2]")
+{
+  Mesh m = rounded_edge();
+  auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+  auto g1 = m.add_property_map<Mesh::Face_index, std::size_t>("f:g1", 0).first;
+  std::vector<std::size_t> parent;
+  CHECK(SP::hybrid_partition(m, pid, SP::parameters::face_g1_patch_id_map(g1).patch_parent_output(std::ref(parent))) == 3);
+  for(auto f : m.faces()) CHECK(g1[f] == 0); // G1-smooth: one G1 patch
+  CHECK(parent == std::vector<std::size_t>{0, 0, 0});
+  // the paper's single pass with the mean curvature separates it too
+  CHECK(SP::hybrid_partition(m, pid, SP::parameters::g2_mode(SP::G2_mode::SINGLE)) == 3);
+  CHECK(SP::hybrid_partition(m, pid, SP::parameters::g2_mode(SP::G2_mode::OFF)) == 1);
+  // k1 separates planes (0) from the fillet (1)
+  CHECK(SP::hybrid_partition(m, pid, SP::parameters::curvature_type(SP::Curvature_type::MAXIMUM_PRINCIPAL)) == 3);
+}
+
+TEST_CASE("a capsule split by Gaussian curvature", "[g2]")
+{
+  Mesh m = capsule();
+  auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+  const std::size_t n = SP::hybrid_partition(m, pid, SP::parameters::g2_mode(SP::G2_mode::SINGLE)
+                                                        .curvature_type(SP::Curvature_type::GAUSSIAN));
+  CHECK(n == 3);
+  // the cylinder's faces (|z - 2| < 1.5) share one patch, the caps' (beyond the ends) others
+  std::set<std::size_t> mid, ends;
+  for(auto f : m.faces())
+  {
+    double z = 0.;
+    int k = 0;
+    for(auto v : CGAL::vertices_around_face(m.halfedge(f), m)) { z += m.point(v).z(); ++k; }
+    z /= k;
+    if(std::abs(z - 2.) < 1.5) mid.insert(pid[f]);
+    if(z < -0.3 || z > 4.3) ends.insert(pid[f]);
+  }
+  CHECK(mid.size() == 1);
+  CHECK(ends.size() == 2);
+  CHECK(ends.count(*mid.begin()) == 0);
+  CHECK(SP::hybrid_partition(m, pid) == 3); // the automatic mode
+}
+
+TEST_CASE("a plane with a tangent cylinder", "[g2]")
+{
+  Mesh m = plane_and_cylinder();
+  auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+  CHECK(SP::hybrid_partition(m, pid) == 2);
+  CHECK(SP::hybrid_partition(m, pid, SP::parameters::g2_mode(SP::G2_mode::SINGLE)) == 2);
+}
+
+TEST_CASE("a pipe elbow: what growing by curvature intervals reaches", "[g2]")
+{
+  // Torus section (bend radius 5, tube radius 1) between two tangent cylinders. On the torus
+  // k2 and K pass through the cylinder's values, and along the lines where the curvature
+  // jump vanishes a region grown by intervals leaks (method.md, "Automatic mode"). The
+  // method reaches a split of the elbow from at least one leg; exact thirds need a
+  // primitive-aware test, which we have not built.
+  Mesh m = to_mesh(pipe_elbow_soup(5., 1., 6., 24, 40, 32));
+  auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+  const std::size_t n = SP::hybrid_partition(m, pid);
+  CHECK(n >= 2);
+  CHECK(n <= 8);
+}
+
+TEST_CASE("user markers give the regions the markers define", "[g2][interactive]")
+{
+  Mesh m = rounded_edge();
+  SP::Hybrid_partitioner hp(m, SP::parameters::g2_mode(SP::G2_mode::OFF));
+  REQUIRE(hp.number_of_patches() == 1);
+  // mean curvature: planes 0, fillet 1/2; one marker between them
+  const SP::G2_preview p = hp.preview(0, SP::Curvature_type::MEAN, {0.25});
+  CHECK(p.number_of_sub_patches == 3);
+  // faces whose nodes are all well inside one interval are in a patch of that interval
+  std::map<std::size_t, std::set<int>> side;
+  for(auto f : m.faces())
+  {
+    double lo = 1e9, hi = -1e9;
+    for(auto v : CGAL::vertices_around_face(m.halfedge(f), m))
+    {
+      const SP::Curvature_record* r = hp.curvatures().find(v.idx(), 0);
+      lo = std::min(lo, r->mean());
+      hi = std::max(hi, r->mean());
+    }
+    const auto it = std::lower_bound(p.faces.begin(), p.faces.end(), std::size_t(f.idx()));
+    const std::size_t sub = p.sub_patch[std::size_t(it - p.faces.begin())];
+    if(hi < 0.2) side[sub].insert(0);
+    if(lo > 0.3) side[sub].insert(1);
+  }
+  for(const auto& s : side) CHECK(s.second.size() == 1);
+  // two markers outside the range give no split
+  CHECK(hp.preview(0, SP::Curvature_type::MEAN, {-10., -5.}).number_of_sub_patches == 1);
+}
+
+TEST_CASE("the interactive path equals the one-off function", "[g2][interactive]")
+{
+  Mesh m = capsule();
+  const std::vector<double> markers{0.5};
+  SP::Hybrid_partitioner hp(m, SP::parameters::g2_mode(SP::G2_mode::SINGLE).user_markers(std::map<std::size_t, std::vector<double>>{}));
+  SP::Hybrid_partitioner g1only(m, SP::parameters::g2_mode(SP::G2_mode::OFF));
+  const SP::G2_preview p = g1only.preview(0, SP::Curvature_type::GAUSSIAN, markers);
+  auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+  const std::size_t n = SP::hybrid_partition(
+    m, pid, SP::parameters::g2_mode(SP::G2_mode::OFF).curvature_type(SP::Curvature_type::GAUSSIAN)
+              .user_markers(std::map<std::size_t, std::vector<double>>{{0, markers}}));
+  CHECK(n == p.number_of_sub_patches);
+  // same partition up to renaming
+  std::map<std::size_t, std::size_t> a2b;
+  bool same = true;
+  for(std::size_t i = 0; i < p.faces.size(); ++i)
+  {
+    const auto r = a2b.emplace(p.sub_patch[i], pid[Mesh::Face_index(Mesh::size_type(p.faces[i]))]);
+    same = same && r.first->second == pid[Mesh::Face_index(Mesh::size_type(p.faces[i]))];
+  }
+  CHECK(same);
+  // apply, undo, redo
+  g1only.apply(p);
+  CHECK(g1only.number_of_patches() == n);
+  CHECK(g1only.undo());
+  CHECK(g1only.number_of_patches() == 1);
+  CHECK(g1only.redo());
+  CHECK(g1only.number_of_patches() == n);
+  CHECK_FALSE(g1only.redo());
+  // recursing on a sub-patch works on the sub-patch only
+  const SP::Curvature_histogram h = g1only.histogram(1, SP::Curvature_type::MEAN);
+  CHECK(h.number_of_values > 0);
+  CHECK(count_patches(m, hp) == 3);
+}
+
+TEST_CASE("G2 bad input", "[g2][bad-input]")
+{
+  // a patch smaller than the bin count
+  Soup s = plane_soup(1., 2);
+  s.points[4] = Point(0.5, 0.5, 0.1);
+  Mesh small = to_mesh(s);
+  auto pid = small.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+  CHECK(SP::hybrid_partition(small, pid, SP::parameters::g2_mode(SP::G2_mode::SINGLE)) >= 1);
+  CHECK(SP::hybrid_partition(small, pid) >= 1);
+  // all nodal values equal: one patch
+  Mesh flat = to_mesh(plane_soup(1., 10));
+  auto fp = flat.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+  CHECK(SP::hybrid_partition(flat, fp) == 1);
+  CHECK(SP::hybrid_partition(flat, fp, SP::parameters::g2_mode(SP::G2_mode::SINGLE)) == 1);
+  // NaN records (a lone triangle beside a patch) are excluded from histograms and counted
+  Soup two = plane_soup(1., 10);
+  const std::size_t b = two.points.size();
+  two.points.push_back(Point(5, 5, 5));
+  two.points.push_back(Point(6, 5, 5));
+  two.points.push_back(Point(5, 6, 5));
+  two.faces.push_back({b, b + 1, b + 2});
+  Mesh lone = to_mesh(two);
+  SP::Hybrid_partitioner hp(lone);
+  CHECK(hp.number_of_patches() == 2);
+  CHECK(hp.curvatures().number_of_invalid_records() == 3);
+  const SP::Curvature_histogram h = hp.histogram(1, SP::Curvature_type::MEAN);
+  CHECK(h.number_of_excluded == 3);
+  CHECK(h.number_of_values == 0);
+  // markers: outside the range is allowed (no split); unsorted or NaN is rejected
+  CHECK(hp.preview(0, SP::Curvature_type::MEAN, {100.}).number_of_sub_patches == 1);
+  CHECK_THROWS_WITH(hp.preview(0, SP::Curvature_type::MEAN, {0.2, 0.1}), Catch::Contains("increasing"));
+  CHECK_THROWS_AS(hp.preview(7, SP::Curvature_type::MEAN, {}), SP::Invalid_input);
+  auto lp = lone.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+  CHECK_THROWS_AS(SP::hybrid_partition(lone, lp, SP::parameters::number_of_bins(1)), SP::Invalid_input);
+  CHECK_THROWS_AS(SP::hybrid_partition(lone, lp, SP::parameters::user_markers(std::map<std::size_t, std::vector<double>>{{0, {1., 0.}}})),
+                  SP::Invalid_input);
+}

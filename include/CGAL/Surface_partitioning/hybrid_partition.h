@@ -80,6 +80,9 @@ struct Hybrid_settings
   double peak_separation_factor = 0.3;          ///< automatic: delta = factor * 98% quantile of |value| over the mesh
   double spread_guard_factor = 0.1;             ///< automatic: no split below this fraction of the largest |value|
   std::size_t maximum_depth = 8;                ///< automatic: recursion depth
+  /// automatic: a split is kept only if the curvature variance between its pieces is at
+  /// least this fraction of the patch's total variance (a jump, not a continuous ramp)
+  double minimum_separability = 0.85;
   std::map<std::size_t, std::vector<double>> user_markers; ///< G1 patch -> markers (single pass with them)
 };
 
@@ -482,6 +485,7 @@ private:
         if(h.markers.empty()) continue;
         const G2_preview p = preview(patch, t, h.markers);
         if(p.number_of_sub_patches < 2) continue;
+        if(separability(p, t) < m_settings.minimum_separability) continue;
         const std::size_t before = m_number_of_patches;
         apply_without_history(p);
         work.emplace_back(patch, depth + 1);
@@ -489,6 +493,35 @@ private:
         break;
       }
     }
+  }
+
+  // Between-piece share of the variance of the face values (Otsu's criterion): near 1 when
+  // the pieces have distinct, nearly constant curvatures; 0.75 for a uniform ramp cut in two.
+  double separability(const G2_preview& p, Curvature_type type) const
+  {
+    std::vector<double> sum(p.number_of_sub_patches, 0.), count(p.number_of_sub_patches, 0.);
+    std::vector<double> value(p.faces.size());
+    double total = 0., n = 0.;
+    for(std::size_t i = 0; i < p.faces.size(); ++i)
+    {
+      value[i] = internal::face_value(m_state, Index(p.faces[i]), type);
+      if(!std::isfinite(value[i])) continue;
+      sum[p.sub_patch[i]] += value[i];
+      count[p.sub_patch[i]] += 1.;
+      total += value[i];
+      n += 1.;
+    }
+    if(n < 2.) return 0.;
+    const double mean = total / n;
+    double within = 0., all = 0.;
+    for(std::size_t i = 0; i < p.faces.size(); ++i)
+    {
+      if(!std::isfinite(value[i])) continue;
+      const double group_mean = sum[p.sub_patch[i]] / count[p.sub_patch[i]];
+      within += (value[i] - group_mean) * (value[i] - group_mean);
+      all += (value[i] - mean) * (value[i] - mean);
+    }
+    return all > 0. ? 1. - within / all : 0.;
   }
 
   double domain_diagonal(const std::vector<Index>& faces) const
@@ -652,3 +685,4 @@ std::size_t hybrid_partition(const PolygonMesh& pmesh, FacePatchIdMap face_patch
 } // namespace CGAL
 
 #endif // CGAL_SURFACE_PARTITIONING_HYBRID_PARTITION_H
+

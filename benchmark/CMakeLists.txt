@@ -1,1 +1,2 @@
 sp_add_program(score_against_ground_truth score_against_ground_truth.cpp)
+sp_add_program(bench_pipeline bench_pipeline.cpp)

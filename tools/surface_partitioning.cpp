@@ -261,7 +261,19 @@ int run_partition(const Options& o)
             << ", \"curvature\": \"" << SP::curvature_type_name(partitioner.patch_marker_type(p)) << "\", \"markers\": [";
         const auto& mk = partitioner.patch_markers(p);
         for(std::size_t i = 0; i < mk.size(); ++i) out << (i ? ", " : "") << mk[i];
-        out << "]}" << (p + 1 < np ? "," : "") << "\n";
+        const SP::Patch_surface s = partitioner.surface(p);
+        auto vec = [&out](const std::array<double, 3>& v) { out << '[' << v[0] << ", " << v[1] << ", " << v[2] << ']'; };
+        auto num = [&out](double x) { if(std::isfinite(x)) out << x; else out << "null"; };
+        out << "], \"surface\": {\"type\": \"" << SP::surface_type_name(s.type) << "\", \"median_k1\": " << s.median_k1
+            << ", \"median_k2\": " << s.median_k2;
+        if(s.type == SP::Surface_type::PLANE) { out << ", \"normal\": "; vec(s.normal); out << ", \"point\": "; vec(s.point); }
+        if(s.type == SP::Surface_type::SPHERE) { out << ", \"center\": "; vec(s.point); }
+        if(s.type == SP::Surface_type::CYLINDER || s.type == SP::Surface_type::TORUS) { out << ", \"axis\": "; vec(s.axis); out << ", \"axis_point\": "; vec(s.point); }
+        if(s.type == SP::Surface_type::CONE) { out << ", \"axis\": "; vec(s.axis); out << ", \"apex\": "; vec(s.point); out << ", \"half_angle_deg\": "; num(s.half_angle); }
+        if(s.type == SP::Surface_type::SPHERE || s.type == SP::Surface_type::CYLINDER || s.type == SP::Surface_type::TORUS) { out << ", \"radius\": "; num(s.radius); }
+        if(s.type == SP::Surface_type::TORUS) { out << ", \"major_radius\": "; num(s.major_radius); }
+        if(s.type != SP::Surface_type::FREEFORM && s.type != SP::Surface_type::TORUS) { out << ", \"rms_residual\": "; num(s.rms_residual); }
+        out << "}}" << (p + 1 < np ? "," : "") << "\n";
       }
       out << "  ],\n  \"timings_s\": {";
       for(std::size_t i = 0; i < timer.stages.size(); ++i)

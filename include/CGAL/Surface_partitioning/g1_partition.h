@@ -15,8 +15,8 @@
 
 #include <boost/property_map/property_map.hpp>
 
+#include <algorithm>
 #include <cmath>
-#include <deque>
 #include <functional>
 #include <string>
 #include <type_traits>
@@ -70,7 +70,10 @@ inline std::size_t g1_partition_on_arrays(const Face_graph_arrays& a, const std:
   patch.assign(nf, NO_FACE);
   stats = Partition_statistics();
   stats.number_of_faces = nf;
-  if(is_feature_corner) is_feature_corner->assign(a.corner_vertex.size(), 0);
+  // One pass classifies every corner's edge; the growth below only reads the flags.
+  std::vector<char> local_flags;
+  std::vector<char>& feature_corner = is_feature_corner ? *is_feature_corner : local_flags;
+  feature_corner.assign(a.corner_vertex.size(), 0);
 
   for(Index f = 0; f < nf; ++f)
   {
@@ -86,11 +89,14 @@ inline std::size_t g1_partition_on_arrays(const Face_graph_arrays& a, const std:
         feature = true;
         if(f < g) ++stats.number_of_g1_edges;
       }
-      if(is_feature_corner) (*is_feature_corner)[c] = feature;
+      feature_corner[c] = feature;
     }
   }
-  for(std::size_t v = 0; v < a.number_of_vertices; ++v)
-    if(a.vertex_start[v] == a.vertex_start[v + 1]) ++stats.number_of_isolated_vertices;
+  {
+    std::vector<char> used(a.number_of_vertices, 0);
+    for(Index v : a.corner_vertex) used[v] = 1;
+    stats.number_of_isolated_vertices = std::size_t(std::count(used.begin(), used.end(), 0));
+  }
 
   // Breadth-first growth over non-degenerate faces (FIFO: linear time).
   std::size_t n = 0;
@@ -109,8 +115,7 @@ inline std::size_t g1_partition_on_arrays(const Face_graph_arrays& a, const std:
       for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
       {
         const Index g = a.corner_neighbor[c];
-        if(g == NO_FACE || patch[g] != NO_FACE || is_degenerate(normals[g])) continue;
-        if(is_g1_edge(normals[f], normals[g], cos_threshold)) continue;
+        if(feature_corner[c] || patch[g] != NO_FACE || is_degenerate(normals[g])) continue;
         patch[g] = id;
         queue.push_back(g);
       }
@@ -165,14 +170,15 @@ struct Mesh_maps
 // Builds the arrays from the mesh and the CGAL parameters of `np` (vertex_point_map,
 // vertex_index_map, face_index_map).
 template <typename PolygonMesh, typename NamedParameters>
-void build_arrays_from_parameters(const PolygonMesh& pmesh, const NamedParameters& np, Face_graph_arrays& a)
+void build_arrays_from_parameters(const PolygonMesh& pmesh, const NamedParameters& np, Face_graph_arrays& a,
+                                  bool with_vertex_faces = true)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
   typename Mesh_maps<PolygonMesh, NamedParameters>::VPM vpm =
     choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, pmesh));
   build_face_graph_arrays(pmesh, vpm, CGAL::get_initialized_vertex_index_map(pmesh, np),
-                          CGAL::get_initialized_face_index_map(pmesh, np), a);
+                          CGAL::get_initialized_face_index_map(pmesh, np), a, with_vertex_faces);
 }
 
 // Writes per-face values (in face index order) to a face property map.
@@ -286,7 +292,7 @@ std::size_t g1_partition(const PolygonMesh& pmesh, FacePatchIdMap face_patch_id_
     choose_parameter(get_parameter(np, internal_np::dihedral_angle_threshold), 30.), "dihedral_angle_threshold");
 
   internal::Face_graph_arrays a;
-  internal::build_arrays_from_parameters(pmesh, np, a);
+  internal::build_arrays_from_parameters(pmesh, np, a, false);
   std::vector<internal::Vec3> normals;
   internal::compute_newell_normals(a, normals);
 

@@ -24,6 +24,7 @@
 #include <CGAL/Surface_partitioning/curvature_histogram.h>
 #include <CGAL/Surface_partitioning/g2_partition.h>
 #include <CGAL/Surface_partitioning/internal/mesh_state.h>
+#include <CGAL/Surface_partitioning/surface_classification.h>
 
 #include <algorithm>
 #include <map>
@@ -279,6 +280,13 @@ public:
     markers.resize(n);
     m_patch_markers.swap(markers);
     rebuild_patch_faces();
+  }
+
+  /// the surface type and fitted primitive of a patch (beyond the paper; see `Patch_surface`)
+  Patch_surface surface(std::size_t patch) const
+  {
+    check_patch(patch);
+    return internal::classify_patch(m_state, m_patch_faces[patch]);
   }
 
   /// the histograms computed on the top-level G2 domains, with their markers

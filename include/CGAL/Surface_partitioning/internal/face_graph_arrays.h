@@ -80,10 +80,12 @@ struct Face_graph_arrays
   }
 };
 
+inline void build_vertex_faces(Face_graph_arrays& a);
+
 // Builds the arrays; throws Invalid_input on an empty mesh or a non-finite coordinate.
 template <typename PolygonMesh, typename VertexPointMap, typename VertexIndexMap, typename FaceIndexMap>
 void build_face_graph_arrays(const PolygonMesh& pmesh, VertexPointMap vpm, VertexIndexMap vim,
-                             FaceIndexMap fim, Face_graph_arrays& a)
+                             FaceIndexMap fim, Face_graph_arrays& a, bool with_vertex_faces = true)
 {
   typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
 
@@ -132,6 +134,12 @@ void build_face_graph_arrays(const PolygonMesh& pmesh, VertexPointMap vpm, Verte
     a.face_start[fi + 1] = a.corner_vertex.size();
   }
 
+  if(with_vertex_faces) build_vertex_faces(a);
+}
+
+// The faces incident to each vertex (CSR); only the curvature stage needs them.
+inline void build_vertex_faces(Face_graph_arrays& a)
+{
   a.vertex_start.assign(a.number_of_vertices + 1, 0);
   for(Index v : a.corner_vertex) ++a.vertex_start[v + 1];
   for(std::size_t v = 0; v < a.number_of_vertices; ++v) a.vertex_start[v + 1] += a.vertex_start[v];

@@ -1,0 +1,194 @@
+// Speed of every stage of the hybrid pipeline against peers measured in the same run, on
+// the same meshes: CGAL::IO::read_polygon_mesh, PMP::sharp_edges_segmentation, and
+// CGAL::Monge_via_jet_fitting (degree 2 and 4) on the same neighbourhoods as ours.
+//
+//   build/bin/bench_pipeline [--quick] [--large PATH.off(.gz)] [--threads N]
+//
+// Prints, per mesh and stage: median wall time over repetitions, items per second, the
+// process's peak resident memory after the stage, and the ratio to the peer.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Real_timer.h>
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
+
+#include <CGAL/Surface_partitioning/hybrid_partition.h>
+#include <CGAL/Surface_partitioning/IO/polygon_mesh_io.h>
+
+#include "../test/include/analytic_meshes.h"
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+namespace SP = CGAL::Surface_partitioning;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+namespace {
+
+double peak_rss_mb()
+{
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / 1024.;
+}
+
+double median_time(int reps, const std::function<void()>& f)
+{
+  std::vector<double> t;
+  for(int i = 0; i < reps; ++i)
+  {
+    CGAL::Real_timer timer;
+    timer.start();
+    f();
+    timer.stop();
+    t.push_back(timer.time());
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+void row(const std::string& mesh, const std::string& stage, std::size_t items, const char* unit, double seconds,
+         double peer_seconds = 0., const std::string& peer = "")
+{
+  std::printf("%-22s %-34s %9.4f s %9.3f M%s/s %8.0f MB", mesh.c_str(), stage.c_str(), seconds,
+              double(items) / seconds / 1e6, unit, peak_rss_mb());
+  if(peer_seconds > 0.) std::printf("   %6.2fx vs %s", peer_seconds / seconds, peer.c_str());
+  std::printf("\n");
+  std::fflush(stdout);
+}
+
+struct Case { std::string name, path; };
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  bool quick = false;
+  std::string large = "../shared/data/cad/fused_primitives/fused_primitives_large_tri.off.gz";
+  int threads = 0;
+  for(int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if(a == "--quick") quick = true;
+    else if(a == "--large" && i + 1 < argc) large = argv[++i];
+    else if(a == "--threads" && i + 1 < argc) threads = std::atoi(argv[++i]);
+  }
+  // Meshes: irregular tori from ~20k to 2M faces (4M without --quick), and the 2M-face part.
+  std::vector<Case> cases;
+  const std::vector<int> sizes = quick ? std::vector<int>{100, 316} : std::vector<int>{100, 316, 1000, 1414};
+  for(int n : sizes)
+  {
+    const std::string path = "/tmp/sp_bench_torus_" + std::to_string(n) + ".off";
+    std::ifstream test(path);
+    if(!test)
+    {
+      const sp_test::Soup s = sp_test::torus_soup(3., 1., n, n, 0.3, 3);
+      std::ofstream out(path);
+      out.precision(17);
+      out << "OFF\n" << s.points.size() << ' ' << s.faces.size() << " 0\n";
+      for(const auto& p : s.points) out << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+      for(const auto& f : s.faces) out << "3 " << f[0] << ' ' << f[1] << ' ' << f[2] << '\n';
+    }
+    cases.push_back({"torus_" + std::to_string(2 * n * n / 1000) + "k", path});
+  }
+  if(!quick && std::ifstream(large))
+  {
+    const std::string path = "/tmp/sp_bench_large.off";
+    if(!std::ifstream(path)) std::system(("zcat '" + large + "' > " + path).c_str());
+    cases.push_back({"fused_primitives_2M", path});
+  }
+
+#ifdef CGAL_LINKED_WITH_TBB
+  std::unique_ptr<tbb::global_control> limit;
+  if(threads > 0) limit.reset(new tbb::global_control(tbb::global_control::max_allowed_parallelism, std::size_t(threads)));
+#endif
+
+  std::printf("%-22s %-34s %11s %14s %11s   %s\n", "mesh", "stage", "median", "rate", "peak RSS", "ratio to peer");
+  std::vector<std::pair<std::string, double>> per_face;
+  for(const Case& c : cases)
+  {
+    Mesh mesh;
+    const int reps = quick ? 3 : 3;
+    const double t_cgal_read = median_time(reps, [&] { Mesh m; CGAL::Polygon_mesh_processing::IO::read_polygon_mesh(c.path, m); });
+    SP::IO::Input_summary in;
+    const double t_read = median_time(reps, [&] { Mesh m; in = SP::IO::read_polygon_mesh_in_order(c.path, m); mesh = std::move(m); });
+    const std::size_t nf = num_faces(mesh), nv = num_vertices(mesh);
+    row(c.name, "peer: PMP::IO::read_polygon_mesh", nf, "faces", t_cgal_read);
+    row(c.name, "read (ours: + order, repair map)", nf, "faces", t_read, t_cgal_read, "CGAL read");
+
+    auto pid = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:pid", 0).first;
+    auto eif = mesh.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
+    const double t_sharp = median_time(reps, [&] { PMP::sharp_edges_segmentation(mesh, 30., eif, pid); });
+    const double t_g1 = median_time(reps, [&] { SP::g1_partition(mesh, pid); });
+    row(c.name, "peer: PMP::sharp_edges_segmentation", nf, "faces", t_sharp);
+    row(c.name, "G1 partition (30 deg)", nf, "faces", t_g1, t_sharp, "sharp_edges_segmentation");
+
+    const double t_q1 = median_time(reps, [&] { SP::estimate_patch_vertex_curvatures<CGAL::Sequential_tag>(mesh, pid); });
+    const double t_qp = median_time(reps, [&] { SP::estimate_patch_vertex_curvatures<CGAL::Parallel_if_available_tag>(mesh, pid); });
+    const double t_4 = median_time(1, [&] {
+      SP::estimate_patch_vertex_curvatures<CGAL::Sequential_tag>(mesh, pid, SP::parameters::curvature_estimator(SP::Curvature_estimator::QUARTIC)); });
+    double t_j2 = 0., t_j4 = 0.;
+    if(nv <= 120000)
+    {
+      t_j2 = median_time(1, [&] {
+        SP::estimate_patch_vertex_curvatures<CGAL::Sequential_tag>(mesh, pid, SP::parameters::curvature_estimator(SP::Curvature_estimator::JET2)); });
+      t_j4 = median_time(1, [&] {
+        SP::estimate_patch_vertex_curvatures<CGAL::Sequential_tag>(mesh, pid, SP::parameters::curvature_estimator(SP::Curvature_estimator::JET4)); });
+      row(c.name, "peer: jet2 (Monge 2/2, 1 thread)", nv, "vert", t_j2);
+      row(c.name, "peer: jet4 (Monge 4/4, 1 thread)", nv, "vert", t_j4);
+    }
+    row(c.name, "curvatures quadric, 1 thread", nv, "vert", t_q1, t_j2, "jet2");
+    row(c.name, "curvatures quadric, all threads", nv, "vert", t_qp, t_q1, "quadric 1 thread");
+    row(c.name, "curvatures quartic, 1 thread", nv, "vert", t_4, t_j4, "jet4");
+
+    SP::Hybrid_partitioner* keep = nullptr;
+    std::unique_ptr<SP::Hybrid_partitioner> hp;
+    const double t_g1only = median_time(reps, [&] { hp.reset(new SP::Hybrid_partitioner(mesh, SP::parameters::g2_mode(SP::G2_mode::OFF))); });
+    const double t_hybrid = median_time(reps, [&] { hp.reset(new SP::Hybrid_partitioner(mesh)); });
+    keep = hp.get();
+    row(c.name, "pipeline G1+curvatures (G2 off)", nf, "faces", t_g1only, t_cgal_read, "CGAL read");
+    row(c.name, "pipeline G1+curv+hist+G2 (auto)", nf, "faces", t_hybrid, t_cgal_read, "CGAL read");
+    per_face.emplace_back(c.name, t_hybrid / double(nf) * 1e9);
+
+    // the interactive preview: the largest patch, with its automatic markers
+    std::size_t largest = 0;
+    for(std::size_t p = 0; p < keep->number_of_patches(); ++p)
+      if(keep->faces_of(p).size() > keep->faces_of(largest).size()) largest = p;
+    const std::size_t pf = keep->faces_of(largest).size();
+    SP::Curvature_histogram h;
+    const double t_hist = median_time(reps, [&] { h = keep->histogram(largest, SP::Curvature_type::MEAN); });
+    std::vector<double> markers = h.markers;
+    if(markers.empty()) markers = {0.5 * (h.minimum + h.maximum)};
+    const double t_prev = median_time(reps, [&] { keep->preview(largest, SP::Curvature_type::MEAN, markers); });
+    row(c.name, "histogram of the largest patch", pf, "faces", t_hist);
+    row(c.name, "preview of the largest patch", pf, "faces", t_prev);
+
+    std::vector<long> labels(nf);
+    for(std::size_t f = 0; f < nf; ++f) labels[f] = long(keep->face_patches()[f]);
+    const double t_write = median_time(reps, [&] { SP::IO::write_labels("/tmp/sp_bench.labels", labels); });
+    const double t_ply = median_time(reps, [&] { SP::IO::write_partitioned_mesh("/tmp/sp_bench.ply", in, labels); });
+    row(c.name, "write labels", nf, "faces", t_write);
+    row(c.name, "write PLY", nf, "faces", t_ply);
+    const double t_cli = t_read + t_hybrid + t_write + t_ply;
+    row(c.name, "read+pipeline+write (CLI work)", nf, "faces", t_cli, t_cgal_read, "CGAL read");
+  }
+  std::printf("\nlinear scaling: pipeline time per face\n");
+  for(const auto& p : per_face) std::printf("  %-22s %8.1f ns/face\n", p.first.c_str(), p.second);
+  return 0;
+}

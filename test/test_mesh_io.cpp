@@ -1,0 +1,107 @@
+// The reader keeps the input order, repairs what it must, and rejects bad files clearly.
+#define CATCH_CONFIG_MAIN
+#include <catch2/catch.hpp>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_partitioning/IO/polygon_mesh_io.h>
+
+#include <cstdio>
+#include <fstream>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+namespace SP = CGAL::Surface_partitioning;
+
+namespace {
+
+std::string write(const std::string& name, const std::string& text)
+{
+  std::ofstream(name) << text;
+  return name;
+}
+
+SP::IO::Input_summary read(const std::string& text, Mesh& m)
+{
+  const std::string path = write("sp_test_mesh_io.off", text);
+  SP::IO::Input_summary s = SP::IO::read_polygon_mesh_in_order(path, m);
+  std::remove(path.c_str());
+  return s;
+}
+
+void read_fails(const std::string& text, const std::string& message)
+{
+  const std::string path = write("sp_test_mesh_io_bad.off", text);
+  Mesh m;
+  CHECK_THROWS_WITH(SP::IO::read_polygon_mesh_in_order(path, m), Catch::Contains(message));
+  std::remove(path.c_str());
+}
+
+const std::string tetra_faces = "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
+const std::string tetra_points = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+
+} // namespace
+
+TEST_CASE("input order, comments and colours", "[io]")
+{
+  Mesh m;
+  const SP::IO::Input_summary s = read("OFF\n# a comment\n4 4 0\n" + tetra_points + "3 0 2 1 255 0 0\n3 0 1 3\n3 1 2 3\n3 0 3 2\n", m);
+  CHECK(num_faces(m) == 4);
+  CHECK(s.number_of_triangles == 4);
+  for(std::size_t i = 0; i < 4; ++i) CHECK(s.face_of_polygon[i] == long(i));
+  // mesh vertex i is input vertex i
+  CHECK(m.point(Mesh::Vertex_index(3)) == K::Point_3(0, 0, 1));
+  CHECK(s.number_of_reoriented_faces == 0);
+}
+
+TEST_CASE("repairs: an inconsistently oriented face, a repeated index", "[io]")
+{
+  Mesh m;
+  SP::IO::Input_summary s = read("OFF\n4 4 0\n" + tetra_points + "3 0 1 2\n3 0 1 3\n3 1 2 3\n3 0 3 2\n", m);
+  CHECK(num_faces(m) == 4);
+  CHECK(s.number_of_reoriented_faces >= 1);
+  s = read("OFF\n4 5 0\n" + tetra_points + tetra_faces + "3 1 1 2\n", m);
+  CHECK(s.number_of_dropped_faces == 1);
+  CHECK(s.face_of_polygon[4] == -1);
+  CHECK(num_faces(m) == 4);
+}
+
+TEST_CASE("bad files get a clear error", "[io][bad-input]")
+{
+  read_fails("", "missing the OFF header");
+  read_fails("OFF\n4 4 0\n" + tetra_points + "3 0 2 1\n3 0 1 3\n", "truncated");
+  read_fails("OFF\n4 4 0\n" + tetra_points + "3 0 2 -1\n", "negative");
+  read_fails("OFF\n4 1 0\n" + tetra_points + "3 0 2 9\n", "out of range");
+  read_fails("OFF\n999999999 999999999 0\n0 0 0\n", "more than the file can hold");
+  read_fails("OFF\n3 1 0\n0 0 0\nnan 1 0\n0 1 0\n3 0 1 2\n", "non-finite");
+  read_fails("OFF\n3 1 0\n0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n", "malformed");
+  read_fails("OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n", "no faces");
+  read_fails("OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 0 0\n", "3 distinct");
+  read_fails(std::string("\x7f\x45\x4c\x46\x02\x01\x01\x00garbage", 16), "OFF");
+  Mesh m;
+  CHECK_THROWS_WITH(SP::IO::read_polygon_mesh_in_order(".", m), Catch::Contains("directory"));
+  CHECK_THROWS_WITH(SP::IO::read_polygon_mesh_in_order("no_such_file.off", m), Catch::Contains("no such file"));
+}
+
+TEST_CASE("a non-manifold vertex is split", "[io]")
+{
+  // two tetrahedra sharing one vertex (0)
+  Mesh m;
+  const std::string pts = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n-1 0 0\n0 -1 0\n0 0 -1\n";
+  const SP::IO::Input_summary s = read("OFF\n7 8 0\n" + pts + tetra_faces +
+                                       "3 0 5 4\n3 0 4 6\n3 4 5 6\n3 0 6 5\n", m);
+  CHECK(num_faces(m) == 8);
+  CHECK(s.number_of_duplicated_vertices == 1);
+}
+
+TEST_CASE("atomic writes leave existing files alone on failure", "[io]")
+{
+  const std::string path = write("sp_test_atomic.txt", "keep");
+  CHECK_THROWS(SP::IO::write_atomically(path, [](std::ostream&) { throw SP::Invalid_input("boom"); }));
+  std::ifstream in(path);
+  std::string text;
+  in >> text;
+  CHECK(text == "keep");
+  CHECK(SP::IO::internal::pending_temporary_files().empty());
+  std::remove(path.c_str());
+}

@@ -14,7 +14,7 @@
 #include <CGAL/Surface_partitioning/hybrid_partition.h>
 #include <CGAL/Surface_partitioning/IO/polygon_mesh_io.h>
 
-#include "partition_scoring.h"
+#include "../test/include/partition_scoring.h"
 
 #include <cstdio>
 #include <cstdlib>

@@ -21,6 +21,7 @@ sp_add_test(test_curvature_histogram)
 sp_add_test(test_g2_partition)
 sp_add_test(test_surface_classification)
 sp_add_test(test_mesh_io)
+sp_add_test(test_hybrid_ground_truth)
 
 # The command-line tool and the examples, run as programs.
 add_test(NAME tool_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_tool.sh $<TARGET_FILE:surface_partitioning>

@@ -119,6 +119,47 @@ int main(int argc, char** argv)
   if(threads > 0) limit.reset(new tbb::global_control(tbb::global_control::max_allowed_parallelism, std::size_t(threads)));
 #endif
 
+  // Accuracy and speed of the four estimators side by side, on the same irregular meshes
+  // and the same neighbourhoods (quadric/jet2: adaptive 1-ring; quartic/jet4: adaptive 2-ring).
+  {
+    std::printf("%-26s %-8s %9s %12s %12s %12s\n", "surface (irregular)", "estim.", "vertices", "RMS error", "max error", "Mvert/s 1T");
+    struct Surface { std::string name; sp_test::Soup soup; std::function<sp_test::Exact_curvature(const sp_test::Point&)> exact; };
+    std::vector<Surface> surfaces;
+    surfaces.push_back({"unit sphere", sp_test::icosphere_soup(1., quick ? 6 : 7, 0.3),
+                        [](const sp_test::Point&) { return sp_test::Exact_curvature{1., 1.}; }});
+    const int n = quick ? 128 : 256;
+    surfaces.push_back({"torus R=3 r=1", sp_test::torus_soup(3., 1., 3 * n, n, 0.3, 5),
+                        [](const sp_test::Point& p) { return sp_test::torus_curvature(3., 1., p); }});
+    for(const Surface& sf : surfaces)
+    {
+      const Mesh m = sp_test::to_mesh(sf.soup);
+      auto one = get(CGAL::dynamic_face_property_t<int>(), m);
+      for(auto f : m.faces()) put(one, f, 0);
+      for(SP::Curvature_estimator e : {SP::Curvature_estimator::QUADRIC, SP::Curvature_estimator::JET2,
+                                       SP::Curvature_estimator::QUARTIC, SP::Curvature_estimator::JET4})
+      {
+        SP::Patch_curvatures c;
+        const double t = median_time(1, [&] {
+          c = SP::estimate_patch_vertex_curvatures<CGAL::Sequential_tag>(m, one, SP::parameters::curvature_estimator(e)); });
+        double se = 0., mx = 0.;
+        std::size_t k = 0;
+        for(auto v : m.vertices())
+        {
+          const SP::Curvature_record* r = c.find(v.idx(), 0);
+          if(!r || !r->valid) continue;
+          const sp_test::Exact_curvature x = sf.exact(m.point(v));
+          const double e1 = r->k1 - x.k1, e2 = r->k2 - x.k2;
+          se += e1 * e1 + e2 * e2;
+          mx = std::max({mx, std::abs(e1), std::abs(e2)});
+          k += 2;
+        }
+        std::printf("%-26s %-8s %9zu %12.3e %12.3e %12.3f\n", sf.name.c_str(), SP::curvature_estimator_name(e),
+                    std::size_t(num_vertices(m)), std::sqrt(se / double(k)), mx, double(num_vertices(m)) / t / 1e6);
+      }
+    }
+    std::printf("\n");
+  }
+
   std::printf("%-22s %-34s %11s %14s %11s   %s\n", "mesh", "stage", "median", "rate", "peak RSS", "ratio to peer");
   std::vector<std::pair<std::string, double>> per_face;
   for(const Case& c : cases)

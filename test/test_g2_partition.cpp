@@ -44,8 +44,6 @@ Mesh plane_and_cylinder()
   return to_mesh(extrusion_soup(p, 8., 32));
 }
 
-std::size_t count_patches(const Mesh& m, const SP::Hybrid_partitioner& hp) { CGAL_USE(m); return hp.number_of_patches(); }
-
 } // namespace
 
 TEST_CASE("a box with one rounded edge: plane / fillet / plane", "[g2]")
@@ -143,7 +141,7 @@ TEST_CASE("the interactive path equals the one-off function", "[g2][interactive]
 {
   Mesh m = capsule();
   const std::vector<double> markers{0.5};
-  SP::Hybrid_partitioner hp(m, SP::parameters::g2_mode(SP::G2_mode::SINGLE).user_markers(std::map<std::size_t, std::vector<double>>{}));
+  SP::Hybrid_partitioner hp(m, SP::parameters::g2_mode(SP::G2_mode::SINGLE).curvature_type(SP::Curvature_type::GAUSSIAN));
   SP::Hybrid_partitioner g1only(m, SP::parameters::g2_mode(SP::G2_mode::OFF));
   const SP::G2_preview p = g1only.preview(0, SP::Curvature_type::GAUSSIAN, markers);
   auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
@@ -171,7 +169,7 @@ TEST_CASE("the interactive path equals the one-off function", "[g2][interactive]
   // recursing on a sub-patch works on the sub-patch only
   const SP::Curvature_histogram h = g1only.histogram(1, SP::Curvature_type::MEAN);
   CHECK(h.number_of_values > 0);
-  CHECK(count_patches(m, hp) == 3);
+  CHECK(hp.number_of_patches() == 3); // the single pass with the paper's rules, on its own
 }
 
 TEST_CASE("G2 bad input", "[g2][bad-input]")

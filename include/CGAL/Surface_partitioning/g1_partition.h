@@ -159,14 +159,6 @@ inline std::size_t g1_partition_on_arrays(const Face_graph_arrays& a, const std:
   return n;
 }
 
-template <typename PolygonMesh, typename NamedParameters>
-struct Mesh_maps
-{
-  typedef typename GetVertexPointMap<PolygonMesh, NamedParameters>::const_type VPM;
-  typedef typename GetInitializedVertexIndexMap<PolygonMesh, NamedParameters>::const_type VIM;
-  typedef typename GetInitializedFaceIndexMap<PolygonMesh, NamedParameters>::const_type FIM;
-};
-
 // Builds the arrays from the mesh and the CGAL parameters of `np` (vertex_point_map,
 // vertex_index_map, face_index_map).
 template <typename PolygonMesh, typename NamedParameters>
@@ -175,7 +167,7 @@ void build_arrays_from_parameters(const PolygonMesh& pmesh, const NamedParameter
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  typename Mesh_maps<PolygonMesh, NamedParameters>::VPM vpm =
+  typename GetVertexPointMap<PolygonMesh, NamedParameters>::const_type vpm =
     choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, pmesh));
   build_face_graph_arrays(pmesh, vpm, CGAL::get_initialized_vertex_index_map(pmesh, np),
                           CGAL::get_initialized_face_index_map(pmesh, np), a, with_vertex_faces);

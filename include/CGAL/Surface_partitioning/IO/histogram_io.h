@@ -12,6 +12,7 @@
 #include <CGAL/Surface_partitioning/IO/polygon_mesh_io.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <ostream>
 #include <string>
@@ -57,7 +58,7 @@ inline void write_histogram_json(const std::string& path, const Curvature_histog
 /// writes the histogram as a stand-alone SVG picture
 inline void write_histogram_svg(std::ostream& out, const Curvature_histogram& h, const std::string& title)
 {
-  const double W = 720, H = 420, left = 70, right = 20, top = 40, bottom = 60;
+  const double W = 720, H = 420, left = 70, right = 40, top = 40, bottom = 60;
   const double pw = W - left - right, ph = H - top - bottom;
   double ymax = 1.;
   for(std::size_t c : h.counts) ymax = (std::max)(ymax, double(c));
@@ -109,7 +110,9 @@ inline void write_histogram_svg(std::ostream& out, const Curvature_histogram& h,
   out << buf;
   for(int i = 0; i <= 5; ++i)
   {
-    const double x = h.minimum + range * i / 5., y = ymax * i / 5.;
+    double x = h.minimum + range * i / 5.;
+    if(std::abs(x) < 1e-9 * range) x = 0.; // no "-5.8e-16" tick labels
+    const double y = ymax * i / 5.;
     std::snprintf(buf, sizeof buf, "<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"middle\">%.4g</text>"
                   "<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"end\">%.0f</text>\n",
                   X(x), top + ph + 18, x, left - 6, Y(y) + 4, y);

@@ -166,6 +166,9 @@ TEST_CASE("the interactive path equals the one-off function", "[g2][interactive]
   CHECK(g1only.redo());
   CHECK(g1only.number_of_patches() == n);
   CHECK_FALSE(g1only.redo());
+  // a stale preview (made before another apply) is rejected
+  CHECK_THROWS_AS(g1only.apply(p), SP::Invalid_input);
+  CHECK_THROWS_AS(g1only.patch_markers(99), SP::Invalid_input);
   // recursing on a sub-patch works on the sub-patch only
   const SP::Curvature_histogram h = g1only.histogram(1, SP::Curvature_type::MEAN);
   CHECK(h.number_of_values > 0);

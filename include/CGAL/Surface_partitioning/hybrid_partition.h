@@ -190,8 +190,8 @@ public:
   /// the G1 patch each current patch lies in
   std::size_t parent_g1_patch(std::size_t patch) const { return m_state.g1[first_face(patch)]; }
   /// the curvature type and markers that made each current patch (empty when none)
-  const std::vector<double>& patch_markers(std::size_t patch) const { return m_patch_markers[patch].second; }
-  Curvature_type patch_marker_type(std::size_t patch) const { return m_patch_markers[patch].first; }
+  const std::vector<double>& patch_markers(std::size_t patch) const { check_patch(patch); return m_patch_markers[patch].second; }
+  Curvature_type patch_marker_type(std::size_t patch) const { check_patch(patch); return m_patch_markers[patch].first; }
   /// the faces of a patch, in increasing order
   std::vector<std::size_t> faces_of(std::size_t patch) const
   {
@@ -238,7 +238,10 @@ public:
   void apply(const G2_preview& p)
   {
     check_patch(p.patch);
-    if(p.faces.size() != p.sub_patch.size()) throw Invalid_input("malformed preview");
+    if(p.faces.size() != p.sub_patch.size() || p.faces.size() != m_patch_faces[p.patch].size())
+      throw Invalid_input("the preview does not match the current patches (made before another apply?)");
+    for(std::size_t s : p.sub_patch)
+      if(s >= p.number_of_sub_patches) throw Invalid_input("malformed preview: sub-patch id out of range");
     for(std::size_t f : p.faces)
       if(f >= m_labels.size() || m_labels[f] != p.patch) throw Invalid_input("the preview does not match the current patches");
     m_undo.push_back(snapshot());

@@ -14,7 +14,7 @@ import json
 r = json.load(open("out/plate_holes_report.json"))
 print(f"  {r['input']['faces']} faces, {r['g1_patches']} G1 patches, {len(r['patches'])} patches")
 for p in r["patches"]:
-    print(f"  patch {p['id']:3d}: {p['faces']:6d} faces, area {p['area']:10.1f}, G1 patch {p['g1_patch']}")
+    print(f"  patch {p['id']:3d}: {p['faces']:6d} faces, area {p['area']:10.1f}, G1 patch {p['g1_patch']}, {p['surface']['type']}")
 PY
 echo
 echo "Wrote out/plate_holes_patches.ply (open in MeshLab or ParaView), out/plate_holes.labels,"

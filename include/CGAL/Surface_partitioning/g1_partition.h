@@ -57,7 +57,8 @@ inline bool is_g1_edge(const Vec3& nf, const Vec3& ng, double cos_threshold)
 }
 
 // Core of the G1 partition on arrays: writes patch ids 0..n-1 (ordered by their smallest face
-// index) and returns n. `is_feature_corner`, when not null, receives one flag per corner.
+// index) and returns n. `is_feature_corner`, when not null, receives one flag per corner
+// (1 for a G1 or border edge).
 inline std::size_t g1_partition_on_arrays(const Face_graph_arrays& a, const std::vector<Vec3>& normals,
                                           double angle_degrees, std::vector<Index>& patch,
                                           Partition_statistics& stats,
@@ -81,15 +82,17 @@ inline std::size_t g1_partition_on_arrays(const Face_graph_arrays& a, const std:
     if(degenerate_f) ++stats.number_of_degenerate_faces;
     for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
     {
+      // 1: a G1 or border edge; 2: an edge to or from a degenerate face (no growth, not a feature)
       const Index g = a.corner_neighbor[c];
-      bool feature = false;
-      if(g == NO_FACE) { feature = true; ++stats.number_of_border_edges; }
-      else if(!degenerate_f && !is_degenerate(normals[g]) && is_g1_edge(normals[f], normals[g], cos_threshold))
+      char flag = 0;
+      if(g == NO_FACE) { flag = 1; ++stats.number_of_border_edges; }
+      else if(degenerate_f || is_degenerate(normals[g])) flag = 2;
+      else if(is_g1_edge(normals[f], normals[g], cos_threshold))
       {
-        feature = true;
+        flag = 1;
         if(f < g) ++stats.number_of_g1_edges;
       }
-      feature_corner[c] = feature;
+      feature_corner[c] = flag;
     }
   }
   {
@@ -115,7 +118,7 @@ inline std::size_t g1_partition_on_arrays(const Face_graph_arrays& a, const std:
       for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
       {
         const Index g = a.corner_neighbor[c];
-        if(feature_corner[c] || patch[g] != NO_FACE || is_degenerate(normals[g])) continue;
+        if(feature_corner[c] != 0 || patch[g] != NO_FACE) continue;
         patch[g] = id;
         queue.push_back(g);
       }
@@ -196,7 +199,7 @@ void write_corner_flags_to_edges(const PolygonMesh& pmesh, const NamedParameters
   for(std::size_t fi = 0; fi < a.number_of_faces; ++fi)
     for(auto h : CGAL::halfedges_around_face(halfedge(by_index[fi], pmesh), pmesh))
     {
-      if(flags[c]) put(eif, edge(h, pmesh), true);
+      if(flags[c] == 1) put(eif, edge(h, pmesh), true);
       ++c;
     }
 }

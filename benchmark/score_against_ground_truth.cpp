@@ -91,18 +91,11 @@ int main(int argc, char** argv)
         SP::IO::Input_summary in;
         try { in = SP::IO::read_polygon_mesh_in_order(off, mesh); }
         catch(const std::exception& e) { std::cerr << e.what() << "\n"; continue; }
-        std::vector<double> area(in.polygons.size(), 0.);
-        for(auto f : mesh.faces())
-        {
-          K::Vector_3 n(0, 0, 0);
-          for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
-            n = n + CGAL::cross_product(mesh.point(mesh.source(h)) - CGAL::ORIGIN, mesh.point(mesh.target(h)) - CGAL::ORIGIN);
-          area[f.idx()] = 0.5 * std::sqrt(n.squared_length());
-        }
         CGAL::Real_timer t;
         t.start();
         SP::Hybrid_partitioner hp(mesh, SP::parameters::g2_mode(mode).use_planar_regions(planar));
         t.stop();
+        const std::vector<double>& area = hp.face_areas();
         std::vector<long> hybrid(hp.face_patches().begin(), hp.face_patches().end());
         std::vector<long> g1(hp.face_g1_patches().begin(), hp.face_g1_patches().end());
 

@@ -30,15 +30,7 @@ sp_bench::Scores score_file(const std::string& off, const std::string& labels, S
   REQUIRE(truth.size() == num_faces(m));
   SP::Hybrid_partitioner hp(m, SP::parameters::g2_mode(mode));
   std::vector<long> ours(hp.face_patches().begin(), hp.face_patches().end());
-  std::vector<double> area(num_faces(m));
-  for(auto f : m.faces())
-  {
-    K::Vector_3 n(0, 0, 0);
-    for(auto h : CGAL::halfedges_around_face(m.halfedge(f), m))
-      n = n + CGAL::cross_product(m.point(m.source(h)) - CGAL::ORIGIN, m.point(m.target(h)) - CGAL::ORIGIN);
-    area[f.idx()] = 0.5 * std::sqrt(n.squared_length());
-  }
-  return sp_bench::score(ours, truth, area);
+  return sp_bench::score(ours, truth, hp.face_areas());
 }
 
 } // namespace

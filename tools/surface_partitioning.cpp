@@ -215,17 +215,7 @@ int run_partition(const Options& o)
     ++faces[mesh_labels[f]];
     if(!partitioner.face_is_planar()[f]) planar[mesh_labels[f]] = 0;
   }
-  {
-    auto vpm = get(CGAL::vertex_point, mesh);
-    for(auto f : mesh.faces())
-    {
-      // Newell area, so that quads and polygons count right
-      K::Vector_3 n(0, 0, 0);
-      for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
-        n = n + CGAL::cross_product(get(vpm, mesh.source(h)) - CGAL::ORIGIN, get(vpm, mesh.target(h)) - CGAL::ORIGIN);
-      area[mesh_labels[f.idx()]] += 0.5 * std::sqrt(n.squared_length());
-    }
-  }
+  for(std::size_t f = 0; f < mesh_labels.size(); ++f) area[mesh_labels[f]] += partitioner.face_areas()[f];
 
   if(!o.report.empty())
   {

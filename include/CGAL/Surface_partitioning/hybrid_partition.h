@@ -183,6 +183,8 @@ public:
   std::size_t number_of_g1_patches() const { return m_state.number_of_g1_patches; }
   /// whether each face lies in a planar region
   const std::vector<char>& face_is_planar() const { return m_planar; }
+  /// the area of each face (from its Newell normal; 0 for degenerate faces)
+  const std::vector<double>& face_areas() const { return m_state.areas; }
   /// the counts of the G1 stage
   const Partition_statistics& statistics() const { return m_state.statistics; }
   /// the nodal curvature records, per (vertex, G1 patch)

@@ -43,6 +43,10 @@ PY
 check "curvature" 0 "$tool" curvature "$in" -o "$work/c.txt" --estimator quartic
 [ "$(head -c 1 "$work/c.txt")" = "#" ] || { echo "FAIL curvature header"; fail=1; }
 [ "$(($(wc -l < "$work/c.txt") - 1))" = "$(sed -n 2p "$in" | awk '{print $1}')" ] || { echo "FAIL curvature: one line per vertex"; fail=1; }
+# isolated vertices (0 and 5) get nan lines, in input order
+printf 'OFF\n6 4 0\n9 9 9\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n5 5 5\n3 1 3 2\n3 1 2 4\n3 2 3 4\n3 1 4 3\n' > "$work/iso.off"
+check "curvature with isolated vertices" 0 "$tool" curvature "$work/iso.off" -o "$work/iso.txt"
+[ "$(wc -l < "$work/iso.txt")" = "7" ] || { echo "FAIL isolated vertices: one line per vertex"; fail=1; }
 check "histogram svg" 0 "$tool" histogram "$in" --patch 0 -o "$work/h.svg"
 grep -q "<svg" "$work/h.svg" || { echo "FAIL svg"; fail=1; }
 check "histogram json" 0 "$tool" histogram "$in" --patch 0 --curvature k1 -o "$work/h.json"

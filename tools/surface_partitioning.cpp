@@ -299,8 +299,9 @@ int run_curvature(const Options& o)
     {
       const Mesh::Vertex_index vd(static_cast<Mesh::size_type>(v));
       std::map<std::size_t, int> count;
-      for(auto f : CGAL::faces_around_target(mesh.halfedge(vd), mesh))
-        if(f != Mesh::null_face()) ++count[g1[f]];
+      if(mesh.halfedge(vd) != Mesh::null_halfedge()) // isolated vertices have no faces
+        for(auto f : CGAL::faces_around_target(mesh.halfedge(vd), mesh))
+          if(f != Mesh::null_face()) ++count[g1[f]];
       const SP::Curvature_record* best = nullptr;
       int best_count = 0;
       for(const auto& c : count)

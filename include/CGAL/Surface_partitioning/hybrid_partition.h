@@ -130,14 +130,6 @@ Hybrid_settings hybrid_settings_from(const NamedParameters& np)
   return s;
 }
 
-inline double quantile(std::vector<double> v, double q)
-{
-  if(v.empty()) return 0.;
-  const std::size_t k = std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5));
-  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
-  return v[k];
-}
-
 } // namespace internal
 /// \endcond
 

@@ -10,6 +10,7 @@
 #define CGAL_SURFACE_PARTITIONING_SURFACE_CLASSIFICATION_H
 
 #include <CGAL/Surface_partitioning/internal/mesh_state.h>
+#include <CGAL/Surface_partitioning/curvature_histogram.h>
 
 #include <Eigen/Dense>
 
@@ -90,13 +91,9 @@ inline Patch_surface classify_patch(const Mesh_state& st, const std::vector<Inde
   Patch_surface s;
   // Nodes of the patch, interior ones (all faces in the patch) preferred: border nodes take
   // in-between curvature values.
-  std::vector<char> in_patch_face;
   std::vector<Index> nodes;
   std::vector<std::uint32_t> records;
   {
-    std::vector<Index> all;
-    for(Index f : faces)
-      for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c) all.push_back(a.corner_vertex[c]);
     std::vector<std::pair<Index, std::uint32_t>> nr;
     for(Index f : faces)
       for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c) nr.emplace_back(a.corner_vertex[c], st.corner_record[c]);
@@ -116,7 +113,7 @@ inline Patch_surface classify_patch(const Mesh_state& st, const std::vector<Inde
     if(records.size() < 6) records.insert(records.end(), border_records.begin(), border_records.end());
   }
   std::vector<double> k1, k2;
-  std::vector<Vec3> pts, nrm;
+  std::vector<Vec3> pts;
   for(std::uint32_t r : records)
   {
     const Curvature_record& rec = st.curvatures.m_records[r];
@@ -144,10 +141,7 @@ inline Patch_surface classify_patch(const Mesh_state& st, const std::vector<Inde
   if(k1.empty() || fpts.empty() || !(area > 0.)) return s;
   centroid = scale(centroid, 1. / area);
 
-  auto q = [](std::vector<double> v, double t) {
-    std::sort(v.begin(), v.end());
-    return v[std::min(v.size() - 1, std::size_t(t * double(v.size() - 1) + 0.5))];
-  };
+  auto q = [](const std::vector<double>& v, double t) { return quantile(v, t); };
   s.median_k1 = q(k1, 0.5);
   s.median_k2 = q(k2, 0.5);
   double diag = 0.;

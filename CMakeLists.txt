@@ -19,6 +19,7 @@ include(CGAL_Eigen3_support)
 if(NOT TARGET CGAL::Eigen3_support)
   message(FATAL_ERROR "CGAL::Eigen3_support is required (libeigen3-dev)")
 endif()
+find_package(ZLIB REQUIRED) # compressed .vtu
 find_package(TBB QUIET)
 if(TBB_FOUND)
   include(CGAL_TBB_support)
@@ -30,7 +31,7 @@ add_library(CGAL::Surface_partitioning ALIAS Surface_partitioning)
 target_include_directories(Surface_partitioning INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(Surface_partitioning INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+target_link_libraries(Surface_partitioning INTERFACE CGAL::CGAL CGAL::Eigen3_support ZLIB::ZLIB)
 if(TARGET CGAL::TBB_support)
   target_link_libraries(Surface_partitioning INTERFACE CGAL::TBB_support)
   message(STATUS "Surface_partitioning: TBB found, parallel stages enabled")

@@ -21,6 +21,7 @@ sp_add_test(test_curvature_histogram)
 sp_add_test(test_g2_partition)
 sp_add_test(test_surface_classification)
 sp_add_test(test_mesh_io)
+sp_add_test(test_fe_io)
 sp_add_test(test_hybrid_ground_truth)
 
 # The command-line tool and the examples, run as programs.
@@ -29,3 +30,12 @@ add_test(NAME tool_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_tool.sh $<T
 foreach(ex g1_partition_example hybrid_partition_example interactive_refinement_example)
   add_test(NAME example_${ex} COMMAND ${ex})
 endforeach()
+
+# Our FE outputs read by Gmsh, VTK and CalculiX themselves (skipped loudly, exit 77, without them).
+find_program(SP_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(SP_SYSTEM_PYTHON)
+  add_test(NAME fe_clients COMMAND ${SP_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_fe_clients.py
+           $<TARGET_FILE:surface_partitioning> ${CMAKE_SOURCE_DIR}/../shared/data/cad/plate_holes/plate_holes.brep
+           ${CMAKE_CURRENT_BINARY_DIR}/fe_clients)
+  set_tests_properties(fe_clients PROPERTIES SKIP_RETURN_CODE 77)
+endif()

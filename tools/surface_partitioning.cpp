@@ -20,6 +20,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
@@ -35,13 +36,14 @@ struct Usage_error : std::runtime_error { using std::runtime_error::runtime_erro
 
 const char* usage_text =
   "usage:\n"
-  "  surface_partitioning partition INPUT [-o OUTPUT.ply|.off] [--labels FILE] [--report FILE.json]\n"
+  "  surface_partitioning partition INPUT [-o OUTPUT.ply|.off|.msh|.vtu|.inp] [--labels FILE] [--report FILE.json]\n"
   "                       [--g1-angle DEG] [--planar] [--planar-angle DEG] [--g2 auto|single|off]\n"
   "                       [--curvature gaussian|mean|k1|k2|k12] [--bins N] [--markers P:x1,x2,...]\n"
   "                       [--estimator quadric|quartic|jet2|jet4] [--quiet]\n"
   "  surface_partitioning curvature INPUT -o FILE [--estimator quadric|quartic|jet2|jet4] [--g1-angle DEG]\n"
   "  surface_partitioning histogram INPUT --patch P [--curvature TYPE] [--bins N] [--g1-angle DEG] -o FILE.json|FILE.svg\n"
-  "INPUT is OFF, OBJ, PLY or STL. Patch ids P of --markers and --patch are G1 patch ids.\n";
+  "INPUT is OFF, OBJ, PLY, STL, or a finite element mesh: Gmsh .msh, VTK .vtk/.vtu, Abaqus/CalculiX .inp\n"
+  "(the boundary of volume elements is extracted). Patch ids P of --markers and --patch are G1 patch ids.\n";
 
 extern "C" void on_signal(int sig)
 {
@@ -203,7 +205,37 @@ int run_partition(const Options& o)
 
   timer.start();
   if(!o.labels.empty()) SP::IO::write_labels(o.labels, labels);
-  if(!o.output.empty()) SP::IO::write_partitioned_mesh(o.output, in, labels);
+  if(!o.output.empty())
+  {
+    SP::IO::Partition_fields fields;
+    const std::string out_ext = o.output.size() >= 4 ? o.output.substr(o.output.size() - 4) : "";
+    if(out_ext == ".vtu")
+    {
+      // G1 patches, and curvatures per point (dominant patch) and per face (its own patch)
+      const std::vector<std::size_t> g1(partitioner.face_g1_patches().begin(), partitioner.face_g1_patches().end());
+      fields.g1_labels = SP::IO::labels_in_input_order(in, g1);
+      const auto records = SP::dominant_patch_records(mesh, CGAL::make_property_map(g1), partitioner.curvatures());
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      std::vector<double> k1(in.points.size(), nan), k2(in.points.size(), nan), mean(in.points.size(), nan), gauss(in.points.size(), nan);
+      for(std::size_t v = 0; v < in.points.size() && v < records.size(); ++v)
+        if(records[v]) { k1[v] = records[v]->k1; k2[v] = records[v]->k2; mean[v] = records[v]->mean(); gauss[v] = records[v]->gaussian(); }
+      fields.point_reals = {{"k1", k1}, {"k2", k2}, {"mean_curvature", mean}, {"gaussian_curvature", gauss}};
+      std::vector<double> face_mean(in.polygons.size(), nan);
+      for(std::size_t i = 0; i < in.polygons.size(); ++i)
+      {
+        if(in.face_of_polygon[i] < 0) continue;
+        const std::size_t patch = g1[std::size_t(in.face_of_polygon[i])];
+        double sum = 0.;
+        std::size_t n = 0;
+        for(std::size_t v : in.polygons[i])
+          if(const SP::Curvature_record* r = partitioner.curvatures().find(v, patch))
+            if(r->valid) { sum += r->mean(); ++n; }
+        if(n) face_mean[i] = sum / double(n);
+      }
+      fields.face_reals = {{"mean_curvature", face_mean}};
+    }
+    SP::IO::write_partitioned_mesh(o.output, in, labels, fields);
+  }
   timer.stop("write");
 
   const std::size_t np = partitioner.number_of_patches();
@@ -224,7 +256,10 @@ int run_partition(const Options& o)
     for(auto e : mesh.edges()) border_edges += mesh.is_border(e);
     SP::IO::write_atomically(o.report, [&](std::ostream& out) {
       out.precision(10);
-      out << "{\n  \"input\": {\"file\": \"" << json_escape(o.input) << "\", \"vertices\": " << in.number_of_points
+      out << "{\n  \"input\": {\"file\": \"" << json_escape(o.input) << "\", \"format\": \"" << in.format
+          << "\", \"volume_elements\": " << in.number_of_volume_elements
+          << ", \"boundary_of_volume\": " << (in.from_volume ? "true" : "false")
+          << ", \"ignored_elements\": " << in.number_of_ignored_elements << ", \"vertices\": " << in.number_of_points
           << ", \"faces\": " << in.number_of_polygons << ", \"triangles\": " << in.number_of_triangles
           << ", \"quads\": " << in.number_of_quads << ", \"other_polygons\": " << in.number_of_other_polygons
           << ", \"border_edges\": " << border_edges << ", \"non_manifold_edges\": " << in.number_of_non_manifold_edges
@@ -290,6 +325,7 @@ int run_curvature(const Options& o)
   const SP::Patch_curvatures curv =
     SP::estimate_patch_vertex_curvatures(mesh, g1, SP::parameters::curvature_estimator(o.estimator));
   // A vertex on several G1 patches reports the patch with the most faces around it.
+  const std::vector<const SP::Curvature_record*> records = SP::dominant_patch_records(mesh, g1, curv);
   std::size_t invalid = 0;
   SP::IO::write_atomically(o.output, [&](std::ostream& out) {
     out.precision(10);
@@ -297,16 +333,8 @@ int run_curvature(const Options& o)
         << ", G1 angle " << o.g1_angle << " deg)\n";
     for(std::size_t v = 0; v < in.number_of_points; ++v)
     {
-      const Mesh::Vertex_index vd(static_cast<Mesh::size_type>(v));
-      std::map<std::size_t, int> count;
-      if(mesh.halfedge(vd) != Mesh::null_halfedge()) // isolated vertices have no faces
-        for(auto f : CGAL::faces_around_target(mesh.halfedge(vd), mesh))
-          if(f != Mesh::null_face()) ++count[g1[f]];
-      const SP::Curvature_record* best = nullptr;
-      int best_count = 0;
-      for(const auto& c : count)
-        if(c.second > best_count) { best_count = c.second; best = curv.find(v, c.first); }
-      if(best == nullptr || !best->valid) { ++invalid; out << "nan nan nan nan nan\n"; continue; }
+      const SP::Curvature_record* best = records[v];
+      if(best == nullptr) { ++invalid; out << "nan nan nan nan nan\n"; continue; }
       out << best->k1 << ' ' << best->k2 << ' ' << best->mean() << ' ' << best->gaussian() << ' ' << best->k12() << '\n';
     }
   });

@@ -384,6 +384,45 @@ Patch_curvatures estimate_patch_vertex_curvatures(const PolygonMesh& pmesh, Face
   return out;
 }
 
+/*!
+ * \ingroup PkgSurfacePartitioningRef
+ * \brief one record per vertex, for outputs that want a single value per vertex: the record
+ * of the patch with the most faces around the vertex (the lowest such patch id on ties), or
+ * `nullptr` if the vertex has no face or that record is not valid.
+ *
+ * \tparam PolygonMesh a model of `FaceListGraph` with an internal vertex index map
+ * \tparam FacePatchIdMap a model of `ReadablePropertyMap` with `face_descriptor` as key type
+ * \param curvatures records computed by `estimate_patch_vertex_curvatures()` with the same patches
+ */
+template <typename PolygonMesh, typename FacePatchIdMap>
+std::vector<const Curvature_record*> dominant_patch_records(const PolygonMesh& pmesh, FacePatchIdMap face_patch_id_map,
+                                                            const Patch_curvatures& curvatures)
+{
+  const auto vim = get(CGAL::vertex_index, pmesh);
+  std::vector<std::uint32_t> faces_around(curvatures.records().size(), 0);
+  for(auto f : faces(pmesh))
+  {
+    const std::size_t patch = std::size_t(get(face_patch_id_map, f));
+    for(auto v : vertices_around_face(halfedge(f, pmesh), pmesh))
+    {
+      const std::size_t vi = std::size_t(get(vim, v));
+      if(vi >= curvatures.number_of_vertices()) throw Invalid_input("dominant_patch_records(): the records are for another mesh");
+      const Curvature_record* r = curvatures.find(vi, patch);
+      if(r != nullptr) ++faces_around[std::size_t(r - curvatures.records().data())];
+    }
+  }
+  std::vector<const Curvature_record*> out(curvatures.number_of_vertices(), nullptr);
+  for(std::size_t v = 0; v < out.size(); ++v)
+  {
+    std::uint32_t best = 0;
+    std::size_t best_record = 0;
+    for(std::size_t i = curvatures.first_record(v); i < curvatures.first_record(v + 1); ++i)
+      if(faces_around[i] > best) { best = faces_around[i]; best_record = i; }
+    if(best > 0 && curvatures.records()[best_record].valid) out[v] = &curvatures.records()[best_record];
+  }
+  return out;
+}
+
 } // namespace Surface_partitioning
 } // namespace CGAL
 

@@ -11,6 +11,10 @@
 #define CGAL_SURFACE_PARTITIONING_IO_POLYGON_MESH_IO_H
 
 #include <CGAL/Surface_partitioning/errors.h>
+#include <CGAL/Surface_partitioning/IO/abaqus_inp.h>
+#include <CGAL/Surface_partitioning/IO/fe_model.h>
+#include <CGAL/Surface_partitioning/IO/gmsh_msh.h>
+#include <CGAL/Surface_partitioning/IO/vtk.h>
 
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -26,6 +30,7 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <memory>
 #include <string>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -56,6 +61,18 @@ struct Input_summary
   std::vector<std::vector<std::size_t>> polygons;
   /// the input points
   std::vector<std::array<double, 3>> points;
+
+  /// \name Finite element input (`.msh`, `.vtk`, `.vtu`, `.inp`)
+  /// @{
+  std::string format;                         ///< the input's extension without the dot, lower case
+  std::shared_ptr<const FE_model> fe_model;   ///< the model read, or null for surface formats
+  bool from_volume = false;                   ///< the polygons bound volume elements
+  std::size_t number_of_volume_elements = 0;  ///< volume elements of the model
+  std::size_t number_of_ignored_elements = 0; ///< points, lines, and surface elements next to volumes
+  std::vector<long long> point_ids;           ///< the model's node id of each point (index + 1 for surface formats)
+  std::vector<long long> polygon_element_ids; ///< the model's element id of each polygon (index + 1 for surface formats)
+  std::vector<std::int8_t> polygon_local_faces; ///< face of that element from 0 (Abaqus order), -1 for surface elements
+  /// @}
 };
 
 /// \cond SKIP_IN_MANUAL
@@ -243,13 +260,30 @@ Input_summary read_polygon_mesh_in_order(const std::string& path, Mesh& mesh)
   if(S_ISDIR(st.st_mode)) throw Invalid_input(path + ": is a directory, not a mesh file");
   std::string ext = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  if(ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".stl")
-    throw Invalid_input(path + ": unknown format '" + ext + "' (expected .off, .obj, .ply or .stl)");
+  const bool fe_format = ext == ".msh" || ext == ".vtk" || ext == ".vtu" || ext == ".inp";
+  if(ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".stl" && !fe_format)
+    throw Invalid_input(path + ": unknown format '" + ext + "' (expected .off, .obj, .ply, .stl, .msh, .vtk, .vtu or .inp)");
+  s.format = ext.substr(1);
 
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> polygons;
   if(ext == ".off")
     internal::read_off_soup(path, points, polygons);
+  else if(fe_format)
+  {
+    std::shared_ptr<FE_model> model = std::make_shared<FE_model>(
+      ext == ".msh" ? read_gmsh_msh(path) : ext == ".vtk" ? read_vtk_legacy(path) : ext == ".vtu" ? read_vtu(path) : read_abaqus_inp(path));
+    FE_surface surface = extract_boundary_surface(*model, path);
+    s.from_volume = surface.from_volume;
+    s.number_of_volume_elements = model->number_of_volume_elements();
+    s.number_of_ignored_elements = model->number_of_ignored_elements + surface.number_of_ignored_surface_elements;
+    for(std::size_t n : surface.point_node) s.point_ids.push_back(model->node_ids[n]);
+    for(std::size_t e : surface.face_element) s.polygon_element_ids.push_back(model->element_ids[e]);
+    s.polygon_local_faces = std::move(surface.face_local_face);
+    for(const auto& x : surface.points) points.emplace_back(x[0], x[1], x[2]);
+    polygons = std::move(surface.polygons);
+    s.fe_model = std::move(model);
+  }
   else
   {
     bool ok = false;
@@ -261,6 +295,12 @@ Input_summary read_polygon_mesh_in_order(const std::string& path, Mesh& mesh)
 
   s.number_of_points = points.size();
   s.number_of_polygons = polygons.size();
+  if(!fe_format)
+  {
+    for(std::size_t i = 0; i < points.size(); ++i) s.point_ids.push_back((long long)i + 1);
+    for(std::size_t i = 0; i < polygons.size(); ++i) s.polygon_element_ids.push_back((long long)i + 1);
+    s.polygon_local_faces.assign(polygons.size(), std::int8_t(-1));
+  }
   for(std::size_t i = 0; i < points.size(); ++i)
   {
     const double x = CGAL::to_double(points[i].x()), y = CGAL::to_double(points[i].y()), z = CGAL::to_double(points[i].z());
@@ -386,12 +426,35 @@ inline std::array<unsigned char, 3> patch_color(std::size_t id)
 
 /*!
  * \ingroup PkgSurfacePartitioningIO
- * \brief writes the input mesh (input order) with one label per input face: binary PLY
- * with a per-face `int patch` and `uchar red, green, blue`, or OFF with face colours.
- * Dropped faces are omitted. The format follows the extension of `path`.
+ * \brief optional arrays written next to the patch ids (`.vtu` output): each per input face
+ * or per input point, in input order.
  */
-inline void write_partitioned_mesh(const std::string& path, const Input_summary& in, const std::vector<long>& labels)
+struct Partition_fields
 {
+  std::vector<long> g1_labels;                                          ///< G1 patch of each input face
+  std::vector<std::pair<std::string, std::vector<double>>> face_reals;  ///< e.g. mean curvature per face
+  std::vector<std::pair<std::string, std::vector<double>>> point_reals; ///< e.g. k1, k2 per point
+};
+
+/*!
+ * \ingroup PkgSurfacePartitioningIO
+ * \brief writes the input surface (input order) with one label per input face. The format
+ * follows the extension of `path`:
+ * - `.ply`: binary, with a per-face `int patch` and `uchar red, green, blue`;
+ * - `.off`: face colours;
+ * - `.msh`: Gmsh 4.1, one physical surface group `patch_<id>` per patch, the model's node and
+ *   element ids where the input had them (`write_gmsh_msh()`);
+ * - `.vtu`: cell arrays `patch`, `g1_patch` and `fields`, for ParaView (`write_vtu()`);
+ * - `.inp`: per patch a `*SURFACE` (faces of volume elements) or `*ELSET` (surface elements)
+ *   and an `*NSET` named `PATCH_<id>`; unless the input was an `.inp` deck, the mesh itself
+ *   is written first (`write_abaqus_patches()`).
+ *
+ * Dropped faces are omitted. The file is written atomically.
+ */
+inline void write_partitioned_mesh(const std::string& path, const Input_summary& in, const std::vector<long>& labels,
+                                   const Partition_fields& fields = Partition_fields())
+{
+  if(labels.size() != in.polygons.size()) throw Invalid_input(path + ": one label per input face is needed");
   std::string ext = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   std::size_t kept = 0;
@@ -433,8 +496,77 @@ inline void write_partitioned_mesh(const std::string& path, const Input_summary&
         out << ' ' << int(c[0]) << ' ' << int(c[1]) << ' ' << int(c[2]) << '\n';
       }
     });
+  else if(ext == ".msh" || ext == ".vtu" || ext == ".inp")
+  {
+    // the kept faces, their labels and ids, in input order
+    std::vector<std::vector<std::size_t>> faces;
+    std::vector<long> patch, g1;
+    std::vector<long long> element_ids;
+    std::vector<std::int8_t> local_faces;
+    std::vector<std::size_t> kept_index;
+    for(std::size_t i = 0; i < in.polygons.size(); ++i)
+    {
+      if(in.face_of_polygon[i] < 0) continue;
+      kept_index.push_back(i);
+      faces.push_back(in.polygons[i]);
+      patch.push_back(labels[i]);
+      element_ids.push_back(in.polygon_element_ids[i]);
+      local_faces.push_back(in.polygon_local_faces[i]);
+      if(!fields.g1_labels.empty()) g1.push_back(fields.g1_labels[i]);
+    }
+    if(ext == ".msh")
+    {
+      // New elements for faces of volume elements; the model's tags for surface elements.
+      std::vector<long long> tags = element_ids;
+      if(in.from_volume)
+        for(std::size_t f = 0; f < tags.size(); ++f) tags[f] = (long long)f + 1;
+      write_atomically(path, [&](std::ostream& out) { write_gmsh_msh(out, in.points, in.point_ids, faces, tags, patch); });
+    }
+    else if(ext == ".vtu")
+    {
+      Vtu_fields vf;
+      vf.cell_integers.emplace_back("patch", patch);
+      if(!g1.empty()) vf.cell_integers.emplace_back("g1_patch", g1);
+      for(const auto& a : fields.face_reals)
+      {
+        std::vector<double> v;
+        for(std::size_t i : kept_index) v.push_back(a.second[i]);
+        vf.cell_reals.emplace_back(a.first, std::move(v));
+      }
+      vf.point_reals = fields.point_reals;
+      write_atomically(path, [&](std::ostream& out) { write_vtu(out, in.points, faces, vf); });
+    }
+    else
+    {
+      const FE_model* mesh_to_write = in.format == "inp" ? nullptr : in.fe_model.get();
+      FE_model surface_model; // surface formats: the surface as S3/S4 shells
+      if(!in.fe_model)
+      {
+        surface_model.nodes = in.points;
+        surface_model.node_ids = in.point_ids;
+        for(std::size_t f = 0; f < faces.size(); ++f)
+        {
+          if(faces[f].size() > 4) throw Invalid_input(path + ": an .inp mesh cannot hold polygons with more than 4 corners");
+          surface_model.add_element(faces[f].size() == 3 ? Element_shape::TRIANGLE : Element_shape::QUADRILATERAL, element_ids[f], faces[f]);
+        }
+        mesh_to_write = &surface_model;
+      }
+      try
+      {
+        write_atomically(path, [&](std::ostream& out) {
+          write_abaqus_patches(out, mesh_to_write, in.point_ids, faces, element_ids, local_faces, patch);
+        });
+      }
+      catch(const Invalid_input& e)
+      {
+        const std::string what = e.what();
+        if(what.compare(0, path.size(), path) == 0) throw;
+        throw Invalid_input(path + ": " + what);
+      }
+    }
+  }
   else
-    throw Invalid_input(path + ": unknown output format '" + ext + "' (expected .ply or .off)");
+    throw Invalid_input(path + ": unknown output format '" + ext + "' (expected .ply, .off, .msh, .vtu or .inp)");
 }
 
 /*!

@@ -1,0 +1,194 @@
+// Copyright (c) 2026 The Surface_partitioning authors.
+// This file is part of Surface_partitioning, a CGAL-style package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// A bounds-checked cursor over a whole file held in memory, shared by the FE readers
+// (Gmsh, VTK, Abaqus). Every read names the file in its error, never runs past the end,
+// and never allocates from a count before the bytes behind it have been seen.
+
+#ifndef CGAL_SURFACE_PARTITIONING_IO_INTERNAL_FILE_SCANNER_H
+#define CGAL_SURFACE_PARTITIONING_IO_INTERNAL_FILE_SCANNER_H
+
+#include <CGAL/Surface_partitioning/errors.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+namespace CGAL {
+namespace Surface_partitioning {
+namespace IO {
+namespace internal {
+
+inline std::string read_whole_file(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if(!in) throw Invalid_input(path + ": cannot be opened");
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+class File_scanner
+{
+public:
+  File_scanner(const std::string& path, const std::string& text) : m_path(path), m_begin(text.data()), m_p(text.data()), m_end(text.data() + text.size()) {}
+  File_scanner(const std::string& path, const char* begin, const char* end) : m_path(path), m_begin(begin), m_p(begin), m_end(end) {}
+
+  [[noreturn]] void fail(const std::string& what) const { throw Invalid_input(m_path + ": " + what); }
+
+  bool at_end() const { return m_p >= m_end; }
+  std::size_t remaining() const { return std::size_t(m_end - m_p); }
+  std::size_t position() const { return std::size_t(m_p - m_begin); }
+  const char* cursor() const { return m_p; }
+  void seek(std::size_t offset)
+  {
+    if(offset > std::size_t(m_end - m_begin)) fail("an offset points past the end of the file");
+    m_p = m_begin + offset;
+  }
+
+  void skip_spaces() { while(m_p < m_end && is_space(*m_p)) ++m_p; }
+  void skip_blanks_in_line() { while(m_p < m_end && (*m_p == ' ' || *m_p == '\t' || *m_p == '\r')) ++m_p; }
+  void skip_line() { while(m_p < m_end && *m_p != '\n') ++m_p; if(m_p < m_end) ++m_p; }
+
+  /// the rest of the current line (without '\r\n'), and moves past it
+  std::string line()
+  {
+    const char* b = m_p;
+    while(m_p < m_end && *m_p != '\n') ++m_p;
+    const char* e = m_p;
+    if(m_p < m_end) ++m_p;
+    while(e > b && (e[-1] == '\r' || e[-1] == ' ' || e[-1] == '\t')) --e;
+    return std::string(b, e);
+  }
+
+  /// the next whitespace-separated token ("" at the end of the file)
+  std::string token()
+  {
+    skip_spaces();
+    const char* b = m_p;
+    while(m_p < m_end && !is_space(*m_p)) ++m_p;
+    return std::string(b, m_p);
+  }
+
+  /// moves past the next occurrence of `s`; false (cursor at the end) if there is none
+  bool skip_past(const std::string& s)
+  {
+    const char* f = std::search(m_p, m_end, s.begin(), s.end());
+    if(f == m_end) { m_p = m_end; return false; }
+    m_p = f + s.size();
+    return true;
+  }
+
+  long long integer(const char* what)
+  {
+    skip_spaces();
+    if(m_p >= m_end) fail(std::string("truncated: expected ") + what);
+    long long v = 0;
+    const char* b = (*m_p == '+') ? m_p + 1 : m_p;
+    const auto r = std::from_chars(b, m_end, v);
+    if(r.ec == std::errc::result_out_of_range) fail(std::string(what) + " is out of range");
+    if(r.ec != std::errc() || (r.ptr < m_end && !is_space(*r.ptr) && *r.ptr != ',')) fail(std::string("malformed ") + what);
+    m_p = r.ptr;
+    return v;
+  }
+
+  std::size_t count(const char* what, std::size_t maximum = std::size_t(1) << 40)
+  {
+    const long long v = integer(what);
+    if(v < 0) fail(std::string(what) + " is negative");
+    if(std::size_t(v) > maximum) fail(std::string(what) + " is too large (" + std::to_string(v) + ")");
+    return std::size_t(v);
+  }
+
+  double real(const char* what)
+  {
+    skip_spaces();
+    if(m_p >= m_end) fail(std::string("truncated: expected ") + what);
+    double v = 0.;
+    const char* b = (*m_p == '+') ? m_p + 1 : m_p;
+    const auto r = std::from_chars(b, m_end, v);
+    if(r.ec == std::errc::invalid_argument)
+    {
+      // "nan", "inf" and Fortran exponents ("1.0D+01") that from_chars does not take
+      std::string t(b, std::find_if(b, m_end, [](char c) { return is_space(c) || c == ','; }));
+      std::replace(t.begin(), t.end(), 'D', 'E');
+      std::replace(t.begin(), t.end(), 'd', 'e');
+      char* e = nullptr;
+      v = std::strtod(t.c_str(), &e);
+      if(e == t.c_str() || *e != '\0') fail(std::string("malformed ") + what);
+      m_p = b + t.size();
+      return v;
+    }
+    if(r.ec == std::errc::result_out_of_range) fail(std::string(what) + " is out of range");
+    if(r.ptr < m_end && !is_space(*r.ptr) && *r.ptr != ',') fail(std::string("malformed ") + what);
+    m_p = r.ptr;
+    return v;
+  }
+
+  /// `n` raw bytes; fails if the file holds fewer
+  const char* bytes(std::size_t n, const char* what)
+  {
+    if(n > remaining()) fail(std::string("truncated: ") + what + " needs more bytes than the file holds");
+    const char* b = m_p;
+    m_p += n;
+    return b;
+  }
+
+  template <typename T>
+  T binary(bool swap_bytes, const char* what)
+  {
+    T v;
+    std::memcpy(&v, bytes(sizeof(T), what), sizeof(T));
+    if(swap_bytes) v = byte_swapped(v);
+    return v;
+  }
+
+  template <typename T>
+  static T byte_swapped(T v)
+  {
+    unsigned char b[sizeof(T)];
+    std::memcpy(b, &v, sizeof(T));
+    std::reverse(b, b + sizeof(T));
+    std::memcpy(&v, b, sizeof(T));
+    return v;
+  }
+
+  static bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
+
+private:
+  std::string m_path;
+  const char* m_begin;
+  const char* m_p;
+  const char* m_end;
+};
+
+inline bool host_is_little_endian()
+{
+  const std::uint16_t one = 1;
+  unsigned char b;
+  std::memcpy(&b, &one, 1);
+  return b == 1;
+}
+
+inline std::string lower_case(std::string s)
+{
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return s;
+}
+
+inline std::string upper_case(std::string s)
+{
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::toupper(c)); });
+  return s;
+}
+
+} // namespace internal
+} // namespace IO
+} // namespace Surface_partitioning
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_PARTITIONING_IO_INTERNAL_FILE_SCANNER_H

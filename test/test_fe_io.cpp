@@ -225,7 +225,7 @@ TEST_CASE("FE bad-input catalogue: each case gets a clear error", "[fe][bad-inpu
                               "<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0</DataArray></Points>"
                               "<Cells><DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">3</DataArray></Cells></Piece>", "missing DataArray connectivity");
   read_fails("sp_fe_bad.vtu", "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece NumberOfPoints=\"3\" NumberOfCells=\"1\">"
-                              "<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"binary\">!!!!</DataArray></Points><Cells></Cells></Piece>", "base64");
+                              "<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"binary\">!!!!!!!!!!!!</DataArray></Points><Cells></Cells></Piece>", "base64");
   read_fails("sp_fe_bad.inp", "1, 0, 0, 0\n", "not an Abaqus/CalculiX deck");
   read_fails("sp_fe_bad.inp", "*INCLUDE, INPUT=other.inp\n", "*INCLUDE is not supported");
   read_fails("sp_fe_bad.inp", "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 0, 1, 0\n*ELEMENT, TYPE=S3\n1, 1, 2, 3, 4\n", "too many nodes");

@@ -11,6 +11,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(SP_BUILD_TESTS "Build the Catch2 tests" ON)
 option(SP_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(SP_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 
 # ---- dependencies -----------------------------------------------------------
 find_package(CGAL 5.5 REQUIRED)
@@ -53,4 +54,7 @@ endif()
 if(SP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)
+endif()
+if(SP_BUILD_FUZZERS)
+  add_subdirectory(test/fuzz)
 endif()

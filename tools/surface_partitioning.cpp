@@ -16,6 +16,14 @@
 #include <CGAL/Surface_partitioning/IO/polygon_mesh_io.h>
 #include <CGAL/Surface_partitioning/IO/histogram_io.h>
 
+#include "interactive_session.h"
+#include "partition_report.h"
+
+#include <httplib.h>
+
+#include <mutex>
+#include <sys/stat.h>
+
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -27,8 +35,8 @@
 #include <vector>
 
 namespace SP = CGAL::Surface_partitioning;
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+namespace tool = Surface_partitioning_tool;
+using tool::Mesh;
 
 namespace {
 
@@ -41,6 +49,7 @@ const char* usage_text =
   "                       [--curvature gaussian|mean|k1|k2|k12] [--bins N] [--markers P:x1,x2,...]\n"
   "                       [--estimator quadric|quartic|jet2|jet4] [--quiet]\n"
   "  surface_partitioning curvature INPUT -o FILE [--estimator quadric|quartic|jet2|jet4] [--g1-angle DEG]\n"
+  "  surface_partitioning serve INPUT [--port N (8080; 0: any)] [--host H (127.0.0.1)] [--web-dir DIR] [partition options]\n"
   "  surface_partitioning histogram INPUT --patch P [--curvature TYPE] [--bins N] [--g1-angle DEG] -o FILE.json|FILE.svg\n"
   "INPUT is OFF, OBJ, PLY, STL, or a finite element mesh: Gmsh .msh, VTK .vtk/.vtu, Abaqus/CalculiX .inp\n"
   "(the boundary of volume elements is extracted). Patch ids P of --markers and --patch are G1 patch ids.\n";
@@ -79,6 +88,8 @@ struct Options
   std::size_t bins = 50;
   long patch = -1;
   std::map<std::size_t, std::vector<double>> markers;
+  int port = 8080;
+  std::string host = "127.0.0.1", web_dir = SP_WEB_DIR;
 };
 
 Options parse(int argc, char** argv)
@@ -87,8 +98,9 @@ Options parse(int argc, char** argv)
   Options o;
   o.command = argv[1];
   if(o.command == "-h" || o.command == "--help") { std::cout << usage_text; std::exit(0); }
-  if(o.command != "partition" && o.command != "curvature" && o.command != "histogram")
+  if(o.command != "partition" && o.command != "curvature" && o.command != "histogram" && o.command != "serve")
     throw Usage_error("unknown command '" + o.command + "'");
+  const bool partition_like = o.command == "partition" || o.command == "serve";
   for(int i = 2; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -100,9 +112,9 @@ Options parse(int argc, char** argv)
     else if(a == "--labels" && o.command == "partition") o.labels = value();
     else if(a == "--report" && o.command == "partition") o.report = value();
     else if(a == "--g1-angle") o.g1_angle = parse_number(a, value());
-    else if(a == "--planar" && o.command == "partition") o.planar = true;
-    else if(a == "--planar-angle" && o.command == "partition") o.planar_angle = parse_number(a, value());
-    else if(a == "--g2" && o.command == "partition")
+    else if(a == "--planar" && partition_like) o.planar = true;
+    else if(a == "--planar-angle" && partition_like) o.planar_angle = parse_number(a, value());
+    else if(a == "--g2" && partition_like)
     {
       o.g2 = value();
       if(o.g2 != "auto" && o.g2 != "single" && o.g2 != "off") throw Usage_error("--g2 must be auto, single or off");
@@ -120,7 +132,7 @@ Options parse(int argc, char** argv)
     }
     else if(a == "--bins" && o.command != "curvature") o.bins = parse_count(a, value());
     else if(a == "--patch" && o.command == "histogram") o.patch = long(parse_count(a, value()));
-    else if(a == "--markers" && o.command == "partition")
+    else if(a == "--markers" && partition_like)
     {
       const std::string v = value();
       const std::size_t colon = v.find(':');
@@ -132,6 +144,14 @@ Options parse(int argc, char** argv)
       o.markers[p] = xs;
     }
     else if(a == "--quiet") o.quiet = true;
+    else if(a == "--port" && o.command == "serve")
+    {
+      const std::size_t port = parse_count(a, value());
+      if(port > 65535) throw Usage_error("--port must be in [0, 65535] (0: any free port)");
+      o.port = int(port);
+    }
+    else if(a == "--host" && o.command == "serve") o.host = value();
+    else if(a == "--web-dir" && o.command == "serve") o.web_dir = value();
     else if(!a.empty() && a[0] == '-') throw Usage_error("unknown option '" + a + "' for " + o.command);
     else if(o.input.empty()) o.input = a;
     else throw Usage_error("unexpected argument '" + a + "'");
@@ -159,30 +179,11 @@ struct Stage_timer
   }
 };
 
-std::string json_escape(const std::string& s)
-{
-  std::string o;
-  for(char c : s)
-  {
-    if(c == '"' || c == '\\') { o += '\\'; o += c; }
-    else if(static_cast<unsigned char>(c) < 0x20) { char b[8]; std::snprintf(b, sizeof b, "\\u%04x", c); o += b; }
-    else o += c;
-  }
-  return o;
-}
-
 template <typename Params>
 SP::Hybrid_partitioner make_partitioner(const Mesh& mesh, const Params& np) { return SP::Hybrid_partitioner(mesh, np); }
 
-int run_partition(const Options& o)
+SP::Hybrid_partitioner partition(const Options& o, const Mesh& mesh)
 {
-  Stage_timer timer{o.quiet, {}, {}};
-  timer.start();
-  Mesh mesh;
-  const SP::IO::Input_summary in = SP::IO::read_polygon_mesh_in_order(o.input, mesh);
-  timer.stop("read");
-
-  timer.start();
   const SP::G2_mode mode = o.g2 == "off" ? SP::G2_mode::OFF : o.g2 == "single" ? SP::G2_mode::SINGLE : SP::G2_mode::AUTOMATIC;
   auto base = SP::parameters::dihedral_angle_threshold(o.g1_angle)
                 .use_planar_regions(o.planar)
@@ -194,11 +195,63 @@ int run_partition(const Options& o)
   // An explicit --curvature restricts the automatic mode to that type.
   SP::Hybrid_partitioner partitioner = o.curvature_given ? make_partitioner(mesh, base.curvature_type(o.type))
                                                          : make_partitioner(mesh, base);
-  timer.stop("partition");
   for(const auto& m : o.markers)
     if(m.first >= partitioner.number_of_g1_patches())
       throw SP::Invalid_input(o.input + ": --markers names G1 patch " + std::to_string(m.first) + " but there are " +
                               std::to_string(partitioner.number_of_g1_patches()));
+  return partitioner;
+}
+
+// The interactive tool: the page in --web-dir and the JSON API of Interactive_session.
+int run_serve(const Options& o)
+{
+  Mesh mesh;
+  SP::IO::Input_summary in = SP::IO::read_polygon_mesh_in_order(o.input, mesh);
+  SP::Hybrid_partitioner partitioner = partition(o, mesh);
+  tool::Interactive_session session(tool::Report_context{o.input, o.g2, o.curvature_given, o.type, {}}, std::move(mesh),
+                                    std::move(in), std::move(partitioner));
+  struct stat st;
+  if(::stat((o.web_dir + "/index.html").c_str(), &st) != 0)
+    throw SP::Invalid_input(o.web_dir + ": no index.html (give the page's folder with --web-dir)");
+  if(::stat((o.web_dir + "/node_modules/three/build/three.module.js").c_str(), &st) != 0)
+    std::cerr << "surface_partitioning: warning: " << o.web_dir << "/node_modules/three is missing (run scripts/setup_web.sh)\n";
+
+  httplib::Server server;
+  std::mutex session_mutex; // one request at a time: the partitioner is not shared
+  auto forward = [&](const httplib::Request& request, httplib::Response& response) {
+    tool::Interactive_session::Query query;
+    for(const auto& p : request.params) query.emplace(p.first, p.second);
+    tool::Http_response r;
+    {
+      std::lock_guard<std::mutex> lock(session_mutex);
+      r = session.handle(request.method, request.path, query, request.body);
+    }
+    response.status = r.status;
+    response.set_content(r.body, r.content_type.c_str());
+    response.set_header("Cache-Control", "no-store");
+  };
+  server.Get("/api/.*", forward);
+  server.Post("/api/.*", forward);
+  server.set_payload_max_length(1 << 20);
+  if(!server.set_mount_point("/", o.web_dir)) throw SP::Invalid_input(o.web_dir + ": cannot be served");
+  const int port = o.port == 0 ? server.bind_to_any_port(o.host) : (server.bind_to_port(o.host, o.port) ? o.port : -1);
+  if(port < 0) throw SP::Invalid_input("cannot listen on " + o.host + ":" + std::to_string(o.port) + " (in use, or a bad host?)");
+  std::cout << "surface_partitioning: serving " << o.input << " on http://" << o.host << ':' << port << "/" << std::endl;
+  if(!server.listen_after_bind()) throw SP::Invalid_input("the server stopped unexpectedly");
+  return 0;
+}
+
+int run_partition(const Options& o)
+{
+  Stage_timer timer{o.quiet, {}, {}};
+  timer.start();
+  Mesh mesh;
+  const SP::IO::Input_summary in = SP::IO::read_polygon_mesh_in_order(o.input, mesh);
+  timer.stop("read");
+
+  timer.start();
+  SP::Hybrid_partitioner partitioner = partition(o, mesh);
+  timer.stop("partition");
 
   const std::vector<std::size_t> mesh_labels(partitioner.face_patches().begin(), partitioner.face_patches().end());
   const std::vector<long> labels = SP::IO::labels_in_input_order(in, mesh_labels);
@@ -239,72 +292,10 @@ int run_partition(const Options& o)
   timer.stop("write");
 
   const std::size_t np = partitioner.number_of_patches();
-  std::vector<std::size_t> faces(np, 0);
-  std::vector<double> area(np, 0.);
-  std::vector<char> planar(np, 1);
-  for(std::size_t f = 0; f < mesh_labels.size(); ++f)
-  {
-    ++faces[mesh_labels[f]];
-    if(!partitioner.face_is_planar()[f]) planar[mesh_labels[f]] = 0;
-  }
-  for(std::size_t f = 0; f < mesh_labels.size(); ++f) area[mesh_labels[f]] += partitioner.face_areas()[f];
-
   if(!o.report.empty())
   {
-    const SP::Partition_statistics& st = partitioner.statistics();
-    std::size_t border_edges = 0;
-    for(auto e : mesh.edges()) border_edges += mesh.is_border(e);
-    SP::IO::write_atomically(o.report, [&](std::ostream& out) {
-      out.precision(10);
-      out << "{\n  \"input\": {\"file\": \"" << json_escape(o.input) << "\", \"format\": \"" << in.format
-          << "\", \"volume_elements\": " << in.number_of_volume_elements
-          << ", \"boundary_of_volume\": " << (in.from_volume ? "true" : "false")
-          << ", \"ignored_elements\": " << in.number_of_ignored_elements << ", \"vertices\": " << in.number_of_points
-          << ", \"faces\": " << in.number_of_polygons << ", \"triangles\": " << in.number_of_triangles
-          << ", \"quads\": " << in.number_of_quads << ", \"other_polygons\": " << in.number_of_other_polygons
-          << ", \"border_edges\": " << border_edges << ", \"non_manifold_edges\": " << in.number_of_non_manifold_edges
-          << ", \"degenerate_faces\": " << st.number_of_degenerate_faces + in.number_of_dropped_faces
-          << ", \"dropped_faces\": " << in.number_of_dropped_faces
-          << ", \"reoriented_faces\": " << in.number_of_reoriented_faces
-          << ", \"duplicated_vertices\": " << in.number_of_duplicated_vertices
-          << ", \"isolated_vertices\": " << st.number_of_isolated_vertices << "},\n";
-      const SP::Hybrid_settings& s = partitioner.settings();
-      out << "  \"parameters\": {\"g1_angle_deg\": " << s.dihedral_angle_threshold << ", \"planar\": "
-          << (s.use_planar_regions ? "true" : "false") << ", \"planar_angle_deg\": " << s.planar_angle_threshold
-          << ", \"g2\": \"" << o.g2 << "\", \"curvature\": \"" << (o.curvature_given ? SP::curvature_type_name(o.type) : "auto")
-          << "\", \"estimator\": \"" << SP::curvature_estimator_name(s.estimator) << "\", \"bins\": " << s.number_of_bins
-          << ", \"peak_concavity_ratio\": " << s.markers.peak_concavity_ratio
-          << ", \"peak_population_ratio\": " << s.markers.peak_population_ratio
-          << ", \"plateau_tolerance\": " << s.markers.plateau_tolerance
-          << ", \"minimum_cluster_size\": " << s.rules.minimum_cluster_size
-          << ", \"minimum_cluster_ratio\": " << s.rules.minimum_cluster_ratio << "},\n";
-      out << "  \"g1_patches\": " << partitioner.number_of_g1_patches() << ",\n  \"patches\": [\n";
-      for(std::size_t p = 0; p < np; ++p)
-      {
-        out << "    {\"id\": " << p << ", \"faces\": " << faces[p] << ", \"area\": " << area[p]
-            << ", \"g1_patch\": " << partitioner.parent_g1_patch(p) << ", \"planar\": " << (planar[p] ? "true" : "false")
-            << ", \"curvature\": \"" << SP::curvature_type_name(partitioner.patch_marker_type(p)) << "\", \"markers\": [";
-        const auto& mk = partitioner.patch_markers(p);
-        for(std::size_t i = 0; i < mk.size(); ++i) out << (i ? ", " : "") << mk[i];
-        const SP::Patch_surface s = partitioner.surface(p);
-        auto vec = [&out](const std::array<double, 3>& v) { out << '[' << v[0] << ", " << v[1] << ", " << v[2] << ']'; };
-        auto num = [&out](double x) { if(std::isfinite(x)) out << x; else out << "null"; };
-        out << "], \"surface\": {\"type\": \"" << SP::surface_type_name(s.type) << "\", \"median_k1\": " << s.median_k1
-            << ", \"median_k2\": " << s.median_k2;
-        if(s.type == SP::Surface_type::PLANE) { out << ", \"normal\": "; vec(s.normal); out << ", \"point\": "; vec(s.point); }
-        if(s.type == SP::Surface_type::SPHERE) { out << ", \"center\": "; vec(s.point); }
-        if(s.type == SP::Surface_type::CYLINDER || s.type == SP::Surface_type::TORUS) { out << ", \"axis\": "; vec(s.axis); out << ", \"axis_point\": "; vec(s.point); }
-        if(s.type == SP::Surface_type::CONE) { out << ", \"axis\": "; vec(s.axis); out << ", \"apex\": "; vec(s.point); out << ", \"half_angle_deg\": "; num(s.half_angle); }
-        if(s.type == SP::Surface_type::SPHERE || s.type == SP::Surface_type::CYLINDER || s.type == SP::Surface_type::TORUS) { out << ", \"radius\": "; num(s.radius); }
-        if(s.type == SP::Surface_type::TORUS) { out << ", \"major_radius\": "; num(s.major_radius); }
-        if(s.type != SP::Surface_type::FREEFORM && s.type != SP::Surface_type::TORUS) { out << ", \"rms_residual\": "; num(s.rms_residual); }
-        out << "}}" << (p + 1 < np ? "," : "") << "\n";
-      }
-      out << "  ],\n  \"timings_s\": {";
-      for(std::size_t i = 0; i < timer.stages.size(); ++i)
-        out << (i ? ", " : "") << '"' << timer.stages[i].first << "\": " << timer.stages[i].second;
-      out << "}\n}\n";
-    });
+    tool::Report_context context{o.input, o.g2, o.curvature_given, o.type, timer.stages};
+    SP::IO::write_atomically(o.report, [&](std::ostream& out) { tool::write_partition_report(out, context, in, mesh, partitioner); });
   }
   if(!o.quiet)
   {
@@ -376,6 +367,7 @@ int main(int argc, char** argv)
   try
   {
     if(o.command == "partition") return run_partition(o);
+    if(o.command == "serve") return run_serve(o);
     if(o.command == "curvature") return run_curvature(o);
     return run_histogram(o);
   }

@@ -1,0 +1,15 @@
+# libFuzzer targets (clang only): cmake -DCMAKE_CXX_COMPILER=clang++ -DSP_BUILD_FUZZERS=ON
+# One target per reader of ours, and one for the whole partition pipeline on fuzzed OFF meshes.
+foreach(format msh vtk vtu inp off)
+  add_executable(fuzz_read_${format} fuzz_reader.cpp)
+  target_compile_definitions(fuzz_read_${format} PRIVATE SP_FUZZ_EXTENSION="${format}")
+  list(APPEND sp_fuzzers fuzz_read_${format})
+endforeach()
+add_executable(fuzz_partition fuzz_reader.cpp)
+target_compile_definitions(fuzz_partition PRIVATE SP_FUZZ_EXTENSION="off" SP_FUZZ_PARTITION)
+list(APPEND sp_fuzzers fuzz_partition)
+foreach(t ${sp_fuzzers})
+  target_link_libraries(${t} PRIVATE CGAL::Surface_partitioning)
+  target_compile_options(${t} PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+  target_link_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined)
+endforeach()

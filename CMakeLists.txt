@@ -21,6 +21,10 @@ if(NOT TARGET CGAL::Eigen3_support)
   message(FATAL_ERROR "CGAL::Eigen3_support is required (libeigen3-dev)")
 endif()
 find_package(ZLIB REQUIRED) # compressed .vtu
+# the interactive tool (`surface_partitioning serve`) and its API test
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(TBB QUIET)
 if(TBB_FOUND)
   include(CGAL_TBB_support)

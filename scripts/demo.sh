@@ -1,8 +1,14 @@
 #!/usr/bin/env bash
 # Quick start, step 1: installs what is missing, builds, and partitions the bundled part.
+#   ./scripts/demo.sh --serve [--port N]   also opens the interactive tool on the bundled part
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh -DSP_BUILD_TESTS=OFF
+if [ "${1:-}" = "--serve" ]; then
+  shift
+  SP_WITH_BROWSER=0 ./scripts/setup_web.sh
+  exec ./build/bin/surface_partitioning serve examples/data/plate_holes.off "$@"
+fi
 mkdir -p out
 ./build/bin/surface_partitioning partition examples/data/plate_holes.off \
   -o out/plate_holes_patches.ply --labels out/plate_holes.labels --report out/plate_holes_report.json

@@ -3,5 +3,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh -DSP_BUILD_TESTS=ON
+# The real clients of our FE outputs (Gmsh, VTK, CalculiX) and the browser; tests skip loudly without them.
+./scripts/setup_clients.sh
+./scripts/setup_web.sh
 jobs=$(nproc 2>/dev/null || echo 2)
 ctest --test-dir build --output-on-failure -j"$jobs"

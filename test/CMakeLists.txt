@@ -22,6 +22,8 @@ sp_add_test(test_g2_partition)
 sp_add_test(test_surface_classification)
 sp_add_test(test_mesh_io)
 sp_add_test(test_fe_io)
+sp_add_test(test_server_api)
+target_link_libraries(test_server_api PRIVATE nlohmann_json::nlohmann_json)
 sp_add_test(test_hybrid_ground_truth)
 
 # The command-line tool and the examples, run as programs.
@@ -38,4 +40,12 @@ if(SP_SYSTEM_PYTHON)
            $<TARGET_FILE:surface_partitioning> ${CMAKE_SOURCE_DIR}/../shared/data/cad/plate_holes/plate_holes.brep
            ${CMAKE_CURRENT_BINARY_DIR}/fe_clients)
   set_tests_properties(fe_clients PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+
+# The interactive tool in headless Chromium (skipped loudly, exit 77, without Chromium or playwright-core).
+find_program(SP_NODE NAMES node nodejs)
+if(SP_NODE)
+  add_test(NAME browser_e2e COMMAND ${SP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/test_browser.mjs $<TARGET_FILE:surface_partitioning>
+           ${CMAKE_SOURCE_DIR}/examples/data/plate_holes.off ${CMAKE_CURRENT_BINARY_DIR}/browser)
+  set_tests_properties(browser_e2e PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()

@@ -80,4 +80,69 @@ check "failed run" 1 "$tool" partition "$work/trunc.off" --labels "$work/keep.tx
 [ "$(cat "$work/keep.txt")" = "keep me" ] || { echo "FAIL existing output was overwritten"; fail=1; }
 [ "$(md5sum < "$in")" = "$sum_before" ] || { echo "FAIL input modified"; fail=1; }
 ls "$work" | grep -q '\.tmp' && { echo "FAIL temporary file left behind"; fail=1; }
+# The bad-input catalogue (issue 7). Graceful results, documented in the manual ("Bad input"):
+P='0 0 0\n1 0 0\n0 1 0\n0 0 1\n'
+graceful() { # name, file, report key, minimum count
+  check "$1" 0 "$tool" partition "$2" --report "$work/g.json" --labels "$work/g.labels" --quiet
+  python3 - "$work/g.json" "$3" "$4" <<'PY' || { echo "FAIL $1: the report does not count it"; fail=1; }
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["input"][sys.argv[2]] >= int(sys.argv[3]), r["input"]
+PY
+}
+printf "OFF\n4 5 0\n$P""3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n3 0 3 2\n" > "$work/dup.off"
+graceful "duplicated face: its edges become non-manifold, split into borders" "$work/dup.off" non_manifold_edges 3
+printf "OFF\n5 5 0\n$P""0.5 0 0\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n3 0 4 1\n" > "$work/zero.off"
+graceful "zero-area face: counted as degenerate, joins a neighbour" "$work/zero.off" degenerate_faces 1
+printf "OFF\n6 2 0\n0 0 0\n1 0 0\n2 0 0\n3 0 0\n0 1 0\n1 1 0\n4 0 1 2 3\n3 0 1 5\n" > "$work/collinear.off"
+graceful "collinear quad: counted as degenerate" "$work/collinear.off" degenerate_faces 1
+printf "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n" > "$work/nm.off"
+graceful "non-manifold edge: split" "$work/nm.off" non_manifold_edges 1
+printf "OFF\n4 4 0\n$P""3 0 1 2\n3 0 1 3\n3 1 2 3\n3 0 3 2\n" > "$work/orient.off"
+graceful "inconsistent orientation: faces reoriented" "$work/orient.off" reoriented_faces 1
+printf "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n" > "$work/single.off"
+graceful "a single face: one patch" "$work/single.off" faces 1
+[ "$(sort -u "$work/g.labels")" = "0" ] || { echo "FAIL single face: not one patch 0"; fail=1; }
+printf "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n" > "$work/nofaces.off"
+check "0 faces" 1 "$tool" partition "$work/nofaces.off"
+for e in off msh vtk vtu inp stl ply obj; do
+  : > "$work/empty.$e"
+  check "empty .$e" 1 "$tool" partition "$work/empty.$e"
+  python3 -c "import random, sys; random.seed(7); sys.stdout.buffer.write(bytes(random.getrandbits(8) for _ in range(4000)))" > "$work/garbage.$e"
+  check "binary garbage .$e" 1 "$tool" partition "$work/garbage.$e"
+  grep -q "garbage.$e" "$work/err" || { echo "FAIL garbage .$e: the message does not name the file"; fail=1; }
+done
+printf 'OFF\n99999999 99999999 0\n0 0 0\n' > "$work/huge.off"
+check "huge counts in a tiny file" 1 "$tool" partition "$work/huge.off"
+printf '$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4000000000\n1 0 0 0\n' > "$work/huge.msh"
+check "huge node count in a tiny .msh" 1 "$tool" partition "$work/huge.msh"
+mkdir -p "$work/dir.msh"
+check "a directory named .msh" 1 "$tool" partition "$work/dir.msh"
+
+# SIGINT at any moment leaves either the complete output or none, and no temporary file
+python3 - "$work/big.off" <<'PY'
+import sys
+n = 400  # a 2 x 400 x 400 triangle grid, wavy so that G2 has work
+with open(sys.argv[1], "w") as f:
+    f.write(f"OFF\n{(n + 1) ** 2} {2 * n * n} 0\n")
+    import math
+    for j in range(n + 1):
+        for i in range(n + 1):
+            f.write(f"{i / n} {j / n} {0.05 * math.sin(6 * i / n) * math.cos(5 * j / n)}\n")
+    for j in range(n):
+        for i in range(n):
+            a = j * (n + 1) + i
+            f.write(f"3 {a} {a + 1} {a + n + 2}\n3 {a} {a + n + 2} {a + n + 1}\n")
+PY
+for delay in 0.3 0.8 1.5 2.5; do
+  rm -f "$work/int.ply"
+  "$tool" partition "$work/big.off" -o "$work/int.ply" --quiet & pid=$!
+  sleep $delay; kill -INT $pid 2>/dev/null; wait $pid; status=$?
+  if [ -f "$work/int.ply" ]; then
+    [ "$(head -c 3 "$work/int.ply")" = "ply" ] || { echo "FAIL SIGINT after $delay s: partial output"; fail=1; }
+  fi
+  ls "$work" | grep -q '\.tmp' && { echo "FAIL SIGINT after $delay s: temporary file left"; fail=1; }
+  echo "ok   SIGINT after $delay s: exit $status, output $( [ -f "$work/int.ply" ] && echo complete || echo absent ), no temporary file"
+done
+
 exit $fail

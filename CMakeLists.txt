@@ -62,3 +62,17 @@ endif()
 if(SP_BUILD_FUZZERS)
   add_subdirectory(test/fuzz)
 endif()
+
+# ---- the manual: cmake --build build --target doc (Doxygen; any warning fails the build) ----
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(SP_DOC_OUTPUT ${CMAKE_BINARY_DIR}/doc)
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/doc/Doxyfile.in ${CMAKE_BINARY_DIR}/Doxyfile @ONLY)
+  add_custom_target(doc
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${SP_DOC_OUTPUT}
+    COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_BINARY_DIR}/Doxyfile
+    COMMAND ${CMAKE_COMMAND} -E echo "manual: ${SP_DOC_OUTPUT}/html/index.html"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+    COMMENT "Doxygen: the user and reference manual"
+    VERBATIM)
+endif()

@@ -1,6 +1,7 @@
 sp_add_program(hybrid_partition_example hybrid_partition_example.cpp)
 sp_add_program(g1_partition_example g1_partition_example.cpp)
 sp_add_program(interactive_refinement_example interactive_refinement_example.cpp)
-foreach(ex g1_partition_example hybrid_partition_example interactive_refinement_example)
+sp_add_program(fe_boundary_example fe_boundary_example.cpp)
+foreach(ex g1_partition_example hybrid_partition_example interactive_refinement_example fe_boundary_example)
   target_compile_definitions(${ex} PRIVATE SP_EXAMPLE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 endforeach()

@@ -8,3 +8,7 @@ cd "$(dirname "$0")/.."
 ./scripts/setup_web.sh
 jobs=$(nproc 2>/dev/null || echo 2)
 ctest --test-dir build --output-on-failure -j"$jobs"
+# The same suite under ASan + UBSan (clang); SP_SANITIZERS=0 skips it.
+if [ "${SP_SANITIZERS:-1}" != 0 ]; then
+  ./scripts/test_sanitizers.sh
+fi

@@ -29,8 +29,8 @@ sp_add_test(test_hybrid_ground_truth)
 # The command-line tool and the examples, run as programs.
 add_test(NAME tool_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_tool.sh $<TARGET_FILE:surface_partitioning>
          ${CMAKE_SOURCE_DIR}/examples/data)
-foreach(ex g1_partition_example hybrid_partition_example interactive_refinement_example)
-  add_test(NAME example_${ex} COMMAND ${ex})
+foreach(ex g1_partition_example hybrid_partition_example interactive_refinement_example fe_boundary_example)
+  add_test(NAME example_${ex} COMMAND ${ex} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
 
 # Our FE outputs read by Gmsh, VTK and CalculiX themselves (skipped loudly, exit 77, without them).

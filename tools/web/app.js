@@ -379,6 +379,8 @@ window.spDebug = {
 };
 
 // ---- start ----------------------------------------------------------------------------------------
+// ?view=only shows the 3D view alone (the manual's pictures)
+if (new URLSearchParams(location.search).get('view') === 'only') $('panel').style.display = 'none';
 (async () => {
   try {
     const m = await api('mesh');

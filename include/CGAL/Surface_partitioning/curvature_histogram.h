@@ -33,18 +33,19 @@ namespace Surface_partitioning {
  */
 struct Curvature_histogram
 {
-  Curvature_type type = Curvature_type::MEAN;
-  double minimum = 0.;
-  double maximum = 0.;
-  double bin_width = 0.;
-  std::vector<double> centers;
-  std::vector<std::size_t> counts;
-  std::vector<double> second_derivatives;
-  std::vector<std::size_t> peaks;
-  std::vector<double> markers;
+  Curvature_type type = Curvature_type::MEAN;  ///< the curvature type of the values
+  double minimum = 0.;                         ///< left end of the first bin
+  double maximum = 0.;                         ///< right end of the last bin
+  double bin_width = 0.;                       ///< (maximum - minimum) / number of bins
+  std::vector<double> centers;                 ///< bin centres
+  std::vector<std::size_t> counts;             ///< values per bin
+  std::vector<double> second_derivatives;      ///< y_i'' of the natural spline, Eq. (1)
+  std::vector<std::size_t> peaks;              ///< peak bins (Algorithm 2.1)
+  std::vector<double> markers;                 ///< automatic markers, increasing (valleys between peaks)
   std::size_t number_of_values = 0;   ///< valid values counted
   std::size_t number_of_excluded = 0; ///< NaN or infinite values left out (invalid records)
 
+  /// the number of bins
   std::size_t number_of_bins() const { return counts.size(); }
 
   /// the bin of a value, clamped to the range

@@ -68,7 +68,7 @@ inline bool parse_curvature_type(const std::string& s, Curvature_type& t)
  */
 struct Curvature_record
 {
-  typedef std::array<double, 3> Vector;
+  typedef std::array<double, 3> Vector; ///< a 3D vector
 
   double k1 = std::numeric_limits<double>::quiet_NaN(); ///< maximum principal curvature
   double k2 = std::numeric_limits<double>::quiet_NaN(); ///< minimum principal curvature
@@ -82,8 +82,11 @@ struct Curvature_record
   std::uint8_t number_of_rings = 0;                     ///< rings of the neighbourhood
   bool valid = false;                                   ///< false when no estimate exists
 
+  /// mean curvature H = (k1 + k2) / 2
   double mean() const { return 0.5 * (k1 + k2); }
+  /// Gaussian curvature K = k1 k2
   double gaussian() const { return k1 * k2; }
+  /// principal twist (k1 - k2) / 2 (our reading of the paper's k12, see the manual)
   double k12() const { return 0.5 * (k1 - k2); }
 
   /// the nodal value of a curvature type

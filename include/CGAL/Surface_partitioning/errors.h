@@ -20,6 +20,7 @@ namespace Surface_partitioning {
 class Invalid_input : public std::invalid_argument
 {
 public:
+  /// `what` says what is wrong, naming the file or parameter
   explicit Invalid_input(const std::string& what) : std::invalid_argument(what) {}
 };
 

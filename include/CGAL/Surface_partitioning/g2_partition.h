@@ -36,7 +36,7 @@ struct G2_growing_rules
   /// clusters below max(minimum_cluster_size, minimum_cluster_ratio * domain faces) merge
   /// into the neighbour with the longest shared border
   std::size_t minimum_cluster_size = 1;
-  double minimum_cluster_ratio = 0.05;
+  double minimum_cluster_ratio = 0.05; ///< see `minimum_cluster_size`
 
   /// the paper's single pass, Algorithm 2.2 as written, with its 5% rule
   static G2_growing_rules paper() { return G2_growing_rules(); }

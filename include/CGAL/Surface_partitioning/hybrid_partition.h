@@ -64,15 +64,15 @@ struct G2_preview
  */
 struct Hybrid_settings
 {
-  double dihedral_angle_threshold = 30.;
-  bool use_planar_regions = false;
-  double planar_angle_threshold = 5.;
+  double dihedral_angle_threshold = 30.;        ///< G1 threshold, degrees
+  bool use_planar_regions = false;              ///< run the planar sub-region step
+  double planar_angle_threshold = 5.;           ///< beta, degrees
   double planar_curvature_threshold = -1.;      ///< negative: beta / the patch diagonal
-  std::size_t minimum_planar_region_size = 10;
-  Curvature_estimator estimator = Curvature_estimator::QUADRIC;
-  G2_mode mode = G2_mode::AUTOMATIC;
-  Curvature_type type = Curvature_type::MEAN;
-  std::size_t number_of_bins = 50;
+  std::size_t minimum_planar_region_size = 10;  ///< smaller planar regions are dropped
+  Curvature_estimator estimator = Curvature_estimator::QUADRIC; ///< nodal curvature estimator
+  G2_mode mode = G2_mode::AUTOMATIC;            ///< G2 mode
+  Curvature_type type = Curvature_type::MEAN;   ///< single pass: the curvature type
+  std::size_t number_of_bins = 50;              ///< histogram bins
   Marker_settings markers;                      ///< single pass: the paper's 5%; automatic: 1%
   G2_growing_rules rules;                       ///< single pass: paper(); automatic: automatic()
   /// the automatic mode tries these types in turn on every patch (the first that splits wins)
@@ -147,7 +147,7 @@ Hybrid_settings hybrid_settings_from(const NamedParameters& np)
 class Hybrid_partitioner
 {
 public:
-  typedef internal::Index Index;
+  typedef internal::Index Index; ///< face and patch indices (32 bits)
 
   /*!
    * runs Algorithm 1 on `pmesh`. The named parameters are those of `hybrid_partition()`.
@@ -185,6 +185,7 @@ public:
   std::size_t parent_g1_patch(std::size_t patch) const { return m_state.g1[first_face(patch)]; }
   /// the curvature type and markers that made each current patch (empty when none)
   const std::vector<double>& patch_markers(std::size_t patch) const { check_patch(patch); return m_patch_markers[patch].second; }
+  /// the curvature type of those markers
   Curvature_type patch_marker_type(std::size_t patch) const { check_patch(patch); return m_patch_markers[patch].first; }
   /// the faces of a patch, in increasing order
   std::vector<std::size_t> faces_of(std::size_t patch) const

@@ -40,11 +40,13 @@ CGAL_SURFACE_PARTITIONING_NAMED_PARAMETERS(CGAL_SURFACE_PARTITIONING_ADD_TAG)
 template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
 struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
 {
+  /// \cond SKIP_IN_MANUAL
   typedef CGAL::Named_function_parameters<T, Tag, Base> CGAL_parameters;
   typedef Named_function_parameters<T, Tag, Base> self;
 
   Named_function_parameters(const T& v) : CGAL_parameters(v) {}
   Named_function_parameters(const T& v, const Base& b) : CGAL_parameters(v, b) {}
+  /// \endcond
 
 #define CGAL_SURFACE_PARTITIONING_ADD_MEMBER(X, Y, Z)                                        \
   template <typename K>                                                                      \

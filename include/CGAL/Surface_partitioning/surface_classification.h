@@ -52,15 +52,16 @@ inline const char* surface_type_name(Surface_type t)
  */
 struct Patch_surface
 {
-  typedef std::array<double, 3> Vector;
-  Surface_type type = Surface_type::FREEFORM;
+  typedef std::array<double, 3> Vector;  ///< a 3D vector
+  Surface_type type = Surface_type::FREEFORM; ///< the surface type
   Vector point{{0., 0., 0.}};  ///< plane: centroid; sphere: centre; cylinder, torus: a point of the axis; cone: apex
   Vector normal{{0., 0., 0.}}; ///< plane: unit normal (outward)
   Vector axis{{0., 0., 0.}};   ///< cylinder, cone, torus: unit axis direction
   double radius = std::numeric_limits<double>::quiet_NaN();       ///< sphere, cylinder; torus: minor radius
   double major_radius = std::numeric_limits<double>::quiet_NaN(); ///< torus
   double half_angle = std::numeric_limits<double>::quiet_NaN();   ///< cone, in degrees
-  double median_k1 = 0., median_k2 = 0.; ///< robust curvature summary of the patch's interior nodes
+  double median_k1 = 0.; ///< median k1 of the patch's interior nodes
+  double median_k2 = 0.; ///< median k2 of the patch's interior nodes
   double rms_residual = 0.;              ///< RMS distance of the patch's nodes to the fitted primitive
 };
 

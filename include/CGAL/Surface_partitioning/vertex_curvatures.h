@@ -86,9 +86,13 @@ public:
       if(m_patch[i] == patch) return &m_records[i];
     return nullptr;
   }
+  /// the number of vertices
   std::size_t number_of_vertices() const { return m_start.empty() ? 0 : m_start.size() - 1; }
+  /// the index of the first record of vertex `v` (records of `v` end at `first_record(v + 1)`)
   std::size_t first_record(std::size_t v) const { return m_start[v]; }
+  /// all records, by vertex, then by patch
   const std::vector<Curvature_record>& records() const { return m_records; }
+  /// the patch of each record
   const std::vector<std::uint32_t>& record_patch() const { return m_patch; }
   /// the number of records with `valid == false`
   std::size_t number_of_invalid_records() const
@@ -392,6 +396,8 @@ Patch_curvatures estimate_patch_vertex_curvatures(const PolygonMesh& pmesh, Face
  *
  * \tparam PolygonMesh a model of `FaceListGraph` with an internal vertex index map
  * \tparam FacePatchIdMap a model of `ReadablePropertyMap` with `face_descriptor` as key type
+ * \param pmesh the mesh the records were computed on
+ * \param face_patch_id_map the patch id of each face, as given to `estimate_patch_vertex_curvatures()`
  * \param curvatures records computed by `estimate_patch_vertex_curvatures()` with the same patches
  */
 template <typename PolygonMesh, typename FacePatchIdMap>

@@ -94,11 +94,14 @@ struct FE_model
   std::vector<std::size_t> element_nodes;        ///< node indices (into `nodes`)
   std::size_t number_of_ignored_elements = 0;    ///< points, lines and unsupported types that were skipped
 
+  /// the number of elements kept
   std::size_t number_of_elements() const { return element_shapes.size(); }
+  /// the number of volume elements
   std::size_t number_of_volume_elements() const
   {
     return std::size_t(std::count_if(element_shapes.begin(), element_shapes.end(), [](Element_shape s) { return is_volume(s); }));
   }
+  /// appends an element with its id and corner node indices
   void add_element(Element_shape s, long long id, const std::vector<std::size_t>& corners)
   {
     element_shapes.push_back(s);

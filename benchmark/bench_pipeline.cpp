@@ -22,11 +22,13 @@
 #include <tbb/global_control.h>
 #endif
 
+#include <malloc.h>
 #include <sys/resource.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -46,6 +48,26 @@ double peak_rss_mb()
   rusage u;
   getrusage(RUSAGE_SELF, &u);
   return double(u.ru_maxrss) / 1024.;
+}
+
+// Linux: the current and the peak resident size since the last reset_peak() (VmRSS, VmHWM).
+double status_mb(const char* key)
+{
+  std::ifstream in("/proc/self/status");
+  for(std::string line; std::getline(in, line);)
+    if(line.compare(0, std::strlen(key), key) == 0) return std::atof(line.c_str() + std::strlen(key) + 1) / 1024.;
+  return 0.;
+}
+void reset_peak() { std::ofstream("/proc/self/clear_refs") << "5"; }
+
+// Memory a stage needs beyond what is resident before it: its peak minus the resident size before.
+double stage_memory_mb(const std::function<void()>& f)
+{
+  malloc_trim(0); // freed memory goes back to the system, so that the stage's growth is seen
+  const double before = status_mb("VmRSS:");
+  reset_peak();
+  f();
+  return std::max(0., status_mb("VmHWM:") - before);
 }
 
 double median_time(int reps, const std::function<void()>& f)
@@ -176,9 +198,11 @@ int main(int argc, char** argv)
     auto pid = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:pid", 0).first;
     auto eif = mesh.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
     const double t_sharp = median_time(reps, [&] { PMP::sharp_edges_segmentation(mesh, 30., eif, pid); });
+    const double t_g1_seq = median_time(reps, [&] { SP::g1_partition<CGAL::Sequential_tag>(mesh, pid); });
     const double t_g1 = median_time(reps, [&] { SP::g1_partition(mesh, pid); });
     row(c.name, "peer: PMP::sharp_edges_segmentation", nf, "faces", t_sharp);
-    row(c.name, "G1 partition (30 deg)", nf, "faces", t_g1, t_sharp, "sharp_edges_segmentation");
+    row(c.name, "G1 partition (30 deg), 1 thread", nf, "faces", t_g1_seq, t_sharp, "sharp_edges_segmentation");
+    row(c.name, "G1 partition (30 deg), all threads", nf, "faces", t_g1, t_sharp, "sharp_edges_segmentation");
 
     const double t_q1 = median_time(reps, [&] { SP::estimate_patch_vertex_curvatures<CGAL::Sequential_tag>(mesh, pid); });
     const double t_qp = median_time(reps, [&] { SP::estimate_patch_vertex_curvatures<CGAL::Parallel_if_available_tag>(mesh, pid); });
@@ -203,9 +227,27 @@ int main(int argc, char** argv)
     const double t_g1only = median_time(reps, [&] { hp.reset(new SP::Hybrid_partitioner(mesh, SP::parameters::g2_mode(SP::G2_mode::OFF))); });
     const double t_hybrid = median_time(reps, [&] { hp.reset(new SP::Hybrid_partitioner(mesh)); });
     keep = hp.get();
+    const double t_planar = median_time(1, [&] {
+      SP::Hybrid_partitioner p(mesh, SP::parameters::use_planar_regions(true)); });
     row(c.name, "pipeline G1+curvatures (G2 off)", nf, "faces", t_g1only, t_cgal_read, "CGAL read");
+    row(c.name, "  histograms+markers+G2 (auto-off)", nf, "faces", std::max(1e-9, t_hybrid - t_g1only));
     row(c.name, "pipeline G1+curv+hist+G2 (auto)", nf, "faces", t_hybrid, t_cgal_read, "CGAL read");
+    row(c.name, "pipeline with planar regions", nf, "faces", t_planar, t_hybrid, "pipeline without");
     per_face.emplace_back(c.name, t_hybrid / double(nf) * 1e9);
+
+    // memory: the Surface_mesh itself, and what the pipeline needs beyond it
+    hp.reset();
+    const double pipeline_mb = stage_memory_mb([&] { hp.reset(new SP::Hybrid_partitioner(mesh)); });
+    double mesh_mb = 0.;
+    {
+      malloc_trim(0);
+      const double before = status_mb("VmRSS:");
+      Mesh copy = mesh; // a Surface_mesh of this size, resident
+      mesh_mb = status_mb("VmRSS:") - before;
+    }
+    keep = hp.get();
+    std::printf("%-22s %-34s %8.0f MB Surface_mesh (peak of reading it), %8.0f MB pipeline peak beyond the mesh: %.2fx the mesh\n",
+                c.name.c_str(), "memory", mesh_mb, pipeline_mb, pipeline_mb / std::max(1., mesh_mb));
 
     // the interactive preview: the largest patch, with its automatic markers
     std::size_t largest = 0;

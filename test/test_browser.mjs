@@ -123,6 +123,11 @@ try {
   await page.screenshot({ path: shot });
   check(fs.statSync(shot).size > 10000, 'screenshot ' + shot);
 
+  // regression: responses are never compressed (httplib's brotli took 65 s on a 30 MB mesh)
+  const plain = await fetch(url + 'api/mesh', { headers: { 'Accept-Encoding': 'gzip, deflate, br' } });
+  await plain.arrayBuffer();
+  check(plain.headers.get('content-encoding') === null, 'the mesh is sent uncompressed although the client accepts br');
+
   // malformed requests get a 4xx and the server stays up
   const bad = await fetch(url + 'api/preview', { method: 'POST', body: '{"patch": -3' });
   check(bad.status === 400 && (await api('patches')).patches.length === n1, 'malformed JSON: 400, the server keeps running');

@@ -107,6 +107,28 @@ TEST_CASE("chamfered box: 26 planar patches (45 and 35.3 degree edges)", "[g1]")
   CHECK(partition(m, 40.) == 7); // 35.3-degree corner triangles join all chamfers into one ring: 6 + 1
 }
 
+TEST_CASE("parallel and sequential runs give the same patches, counts and edges", "[g1][parallel]")
+{
+  // a bundled CAD part: many patches, degenerate-free, large enough for several TBB blocks
+  Mesh m;
+  SP::IO::read_polygon_mesh_in_order(std::string(SP_EXAMPLE_DATA_DIR) + "/plate_holes.off", m);
+  auto seq = m.add_property_map<Mesh::Face_index, std::size_t>("f:seq", 0).first;
+  auto par = m.add_property_map<Mesh::Face_index, std::size_t>("f:par", 0).first;
+  auto seq_edges = m.add_property_map<Mesh::Edge_index, bool>("e:seq", false).first;
+  auto par_edges = m.add_property_map<Mesh::Edge_index, bool>("e:par", false).first;
+  SP::Partition_statistics s1, s2;
+  const std::size_t n1 = SP::g1_partition<CGAL::Sequential_tag>(m, seq, SP::parameters::edge_is_feature_map(seq_edges).partition_statistics(std::ref(s1)));
+  const std::size_t n2 = SP::g1_partition<CGAL::Parallel_if_available_tag>(m, par, SP::parameters::edge_is_feature_map(par_edges).partition_statistics(std::ref(s2)));
+  CHECK(n1 == n2);
+  CHECK(n1 == 9);
+  CHECK(s1.number_of_g1_edges == s2.number_of_g1_edges);
+  CHECK(s1.number_of_border_edges == s2.number_of_border_edges);
+  bool same = true;
+  for(auto f : m.faces()) same = same && seq[f] == par[f];
+  for(auto e : m.edges()) same = same && seq_edges[e] == par_edges[e];
+  CHECK(same);
+}
+
 TEST_CASE("threshold: an edge at 29 degrees does not split, one at 31 does", "[g1]")
 {
   CHECK(partition(hinge(29.), 30.) == 1);

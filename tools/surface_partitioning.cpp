@@ -233,6 +233,14 @@ int run_serve(const Options& o)
   server.Get("/api/.*", forward);
   server.Post("/api/.*", forward);
   server.set_payload_max_length(1 << 20);
+  // No response compression: httplib 0.11 brotli-compresses at its highest quality whenever
+  // the client accepts it (measured 65 s for the 30 MB mesh of a 500k-face part, against
+  // 1.8 s uncompressed); on loopback it only costs. httplib decides from the request's
+  // Accept-Encoding and offers no switch, so that header is dropped before routing.
+  server.set_pre_routing_handler([](const httplib::Request& request, httplib::Response&) {
+    const_cast<httplib::Request&>(request).headers.erase("Accept-Encoding");
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
   if(!server.set_mount_point("/", o.web_dir)) throw SP::Invalid_input(o.web_dir + ": cannot be served");
   const int port = o.port == 0 ? server.bind_to_any_port(o.host) : (server.bind_to_port(o.host, o.port) ? o.port : -1);
   if(port < 0) throw SP::Invalid_input("cannot listen on " + o.host + ":" + std::to_string(o.port) + " (in use, or a bad host?)");

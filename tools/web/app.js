@@ -105,37 +105,45 @@ function buildMesh(m) {
   controls.update();
 }
 
-function paintFace(f, rgb) {
-  for (let t = faceTriangleStart[f]; t < faceTriangleStart[f + 1]; ++t)
-    for (let k = 0; k < 3; ++k) colors.set(rgb, 9 * t + 3 * k);
+function paintFace(f, r, g, b) {
+  for (let i = 9 * faceTriangleStart[f], e = 9 * faceTriangleStart[f + 1]; i < e; i += 3) {
+    colors[i] = r; colors[i + 1] = g; colors[i + 2] = b;
+  }
 }
 
+// The colour of a face: its patch's, lighter when the patch is selected, or its previewed
+// sub-patch's. Sub-patch 0 keeps the patch id; the others get the ids apply() would give.
+function paintFaces(faces, patch) {
+  const preview = patch === state.selectedPatch ? state.previewSubPatch : null;
+  const base = patchColor(patch), light = base.map((c) => 0.55 * c + 0.45);
+  const sub = preview ? Array.from({ length: state.previewCount || 1 }, (_, s) => (s === 0 ? base : patchColor(state.patches.length + s - 1))) : null;
+  for (let i = 0; i < faces.length; ++i) {
+    const c = sub ? sub[preview[i]] || base : (patch === state.selectedPatch ? light : base);
+    paintFace(faces[i], c[0], c[1], c[2]);
+  }
+}
+
+function paintPatch(patch) {
+  if (patch >= 0 && patch < state.patches.length) paintFaces(facesOf(patch), patch);
+}
+
+// everything (after loading, apply, undo, redo); a preview or a selection repaints one patch
 function paint() {
-  const nf = state.labels.length;
-  const palette = state.patches.map((p) => patchColor(p.id));
-  for (let f = 0; f < nf; ++f) {
-    let rgb = palette[state.labels[f]];
-    if (state.labels[f] === state.selectedPatch) rgb = rgb.map((c) => 0.55 * c + 0.45);
-    paintFace(f, rgb);
-  }
-  if (state.previewSubPatch && state.selectedPatch >= 0) {
-    const faces = facesOf(state.selectedPatch);
-    for (let i = 0; i < faces.length; ++i) {
-      const s = state.previewSubPatch[i];
-      paintFace(faces[i], s === 0 ? patchColor(state.selectedPatch) : patchColor(state.patches.length + s - 1));
-    }
-  }
+  for (const p of state.patches) paintFaces(facesOf(p.id), p.id);
+  flush();
+}
+
+function flush() {
   surface.geometry.attributes.color.needsUpdate = true;
   render();
 }
 
 function facesOf(patch) {
-  if (!state.facesOfPatch.has(patch)) {
-    const faces = [];
-    for (let f = 0; f < state.labels.length; ++f) if (state.labels[f] === patch) faces.push(f);
-    state.facesOfPatch.set(patch, faces);
+  if (state.facesOfPatch.size === 0) { // one pass builds every patch's face list
+    for (const p of state.patches) state.facesOfPatch.set(p.id, []);
+    for (let f = 0; f < state.labels.length; ++f) state.facesOfPatch.get(state.labels[f]).push(f);
   }
-  return state.facesOfPatch.get(patch);
+  return state.facesOfPatch.get(patch) || [];
 }
 
 // picking: a click (not a drag) selects the patch under the cursor
@@ -252,14 +260,17 @@ function removeMarker(i) {
 
 // ---- requests ---------------------------------------------------------------------------------
 async function selectPatch(p) {
+  const previous = state.selectedPatch;
   state.selectedPatch = p;
   state.previewSubPatch = null;
+  paintPatch(previous);
+  paintPatch(p);
+  flush();
   state.previewCount = null;
   $('selected-patch').textContent = p;
   $('preview-count').textContent = '-';
   document.querySelectorAll('#patch-list tbody tr').forEach((tr) => tr.classList.toggle('selected', Number(tr.dataset.id) === p));
   await loadHistogram(true);
-  paint();
 }
 
 async function loadHistogram(useAutomaticMarkers) {
@@ -287,7 +298,8 @@ async function requestPreview() {
       state.previewSubPatch = p.sub_patch;
       state.previewCount = p.number_of_sub_patches;
       $('preview-count').textContent = p.number_of_sub_patches;
-      paint();
+      paintPatch(state.selectedPatch);
+      flush();
       state.lastPreviewRoundTripMs = performance.now() - t0;
       $('preview-ms').textContent = `(server ${p.elapsed_ms.toFixed(1)} ms, round trip ${state.lastPreviewRoundTripMs.toFixed(0)} ms)`;
     }
@@ -376,6 +388,8 @@ window.spDebug = {
     return r.left + toX(v) * r.width / canvas.width;
   },
   histogramScreenY() { const r = canvas.getBoundingClientRect(); return r.top + r.height / 2; },
+  requestPreview,
+  previewPaintMs() { const t = performance.now(); paintPatch(state.selectedPatch); flush(); return performance.now() - t; },
 };
 
 // ---- start ----------------------------------------------------------------------------------------
@@ -383,13 +397,19 @@ window.spDebug = {
 if (new URLSearchParams(location.search).get('view') === 'only') $('panel').style.display = 'none';
 (async () => {
   try {
+    const t = [performance.now()];
     const m = await api('mesh');
+    t.push(performance.now());
     $('file').textContent = `${m.file}: ${m.face_offsets.length - 1} faces, ${m.number_of_g1_patches} G1 patches`;
     buildMesh(m);
+    t.push(performance.now());
     updatePatches(m);
     resize();
+    t.push(performance.now());
     paint();
     drawHistogram();
+    t.push(performance.now());
+    window.spLoadTimings = { fetch_and_parse_ms: t[1] - t[0], build_ms: t[2] - t[1], patches_and_first_frame_ms: t[3] - t[2], paint_ms: t[4] - t[3] };
     window.spReady = true;
   } catch (err) { setStatus(err.message, true); }
 })();

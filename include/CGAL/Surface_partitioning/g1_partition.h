@@ -59,10 +59,11 @@ inline bool is_g1_edge(const Vec3& nf, const Vec3& ng, double cos_threshold)
 // Core of the G1 partition on arrays: writes patch ids 0..n-1 (ordered by their smallest face
 // index) and returns n. `is_feature_corner`, when not null, receives one flag per corner
 // (1 for a G1 or border edge).
-inline std::size_t g1_partition_on_arrays(const Face_graph_arrays& a, const std::vector<Vec3>& normals,
-                                          double angle_degrees, std::vector<Index>& patch,
-                                          Partition_statistics& stats,
-                                          std::vector<char>* is_feature_corner = nullptr)
+template <typename ConcurrencyTag = CGAL::Sequential_tag>
+std::size_t g1_partition_on_arrays(const Face_graph_arrays& a, const std::vector<Vec3>& normals,
+                                   double angle_degrees, std::vector<Index>& patch,
+                                   Partition_statistics& stats,
+                                   std::vector<char>* is_feature_corner = nullptr)
 {
   // cos() of the threshold, nudged so that an angle equal to the threshold does not split
   // after rounding; 180 degrees never splits.
@@ -76,23 +77,31 @@ inline std::size_t g1_partition_on_arrays(const Face_graph_arrays& a, const std:
   std::vector<char>& feature_corner = is_feature_corner ? *is_feature_corner : local_flags;
   feature_corner.assign(a.corner_vertex.size(), 0);
 
+  // Per face (in parallel blocks when asked): 1 a G1 or border edge; 2 an edge to or from a
+  // degenerate face (no growth, not a feature). The counts follow in one sequential pass.
+  for_each_index<ConcurrencyTag>(nf, [&](std::size_t begin, std::size_t end) {
+    for(std::size_t f = begin; f < end; ++f)
+    {
+      const bool degenerate_f = is_degenerate(normals[f]);
+      for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+      {
+        const Index g = a.corner_neighbor[c];
+        char flag = 0;
+        if(g == NO_FACE) flag = 1;
+        else if(degenerate_f || is_degenerate(normals[g])) flag = 2;
+        else if(is_g1_edge(normals[f], normals[g], cos_threshold)) flag = 1;
+        feature_corner[c] = flag;
+      }
+    }
+  });
   for(Index f = 0; f < nf; ++f)
   {
-    const bool degenerate_f = is_degenerate(normals[f]);
-    if(degenerate_f) ++stats.number_of_degenerate_faces;
+    if(is_degenerate(normals[f])) ++stats.number_of_degenerate_faces;
     for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
     {
-      // 1: a G1 or border edge; 2: an edge to or from a degenerate face (no growth, not a feature)
       const Index g = a.corner_neighbor[c];
-      char flag = 0;
-      if(g == NO_FACE) { flag = 1; ++stats.number_of_border_edges; }
-      else if(degenerate_f || is_degenerate(normals[g])) flag = 2;
-      else if(is_g1_edge(normals[f], normals[g], cos_threshold))
-      {
-        flag = 1;
-        if(f < g) ++stats.number_of_g1_edges;
-      }
-      feature_corner[c] = flag;
+      if(g == NO_FACE) ++stats.number_of_border_edges;
+      else if(feature_corner[c] == 1 && f < g) ++stats.number_of_g1_edges;
     }
   }
   {
@@ -228,6 +237,9 @@ void check_face_id_map()
  * `FaceListGraph`; readers that split them (`CGAL::Polygon_mesh_processing::orient_polygon_soup()`)
  * turn them into border edges, which always bound a patch.
  *
+ * \tparam ConcurrencyTag `CGAL::Parallel_if_available_tag` (default), `CGAL::Parallel_tag` or
+ *         `CGAL::Sequential_tag`: normals and edge tests run in parallel blocks; the growth is
+ *         sequential, so every tag gives the same patches
  * \tparam PolygonMesh a model of `FaceListGraph`
  * \tparam FacePatchIdMap a model of `WritablePropertyMap` with `boost::graph_traits<PolygonMesh>::%face_descriptor`
  *         as key type and an integral value type
@@ -274,7 +286,7 @@ void check_face_id_map()
  * \returns the number of patches
  * \throws Invalid_input if `pmesh` has no face, a coordinate is not finite, or the threshold is outside [0, 180]
  */
-template <typename PolygonMesh, typename FacePatchIdMap,
+template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename PolygonMesh, typename FacePatchIdMap,
           typename NamedParameters = parameters::Default_named_parameters>
 std::size_t g1_partition(const PolygonMesh& pmesh, FacePatchIdMap face_patch_id_map,
                          const NamedParameters& np = parameters::default_values())
@@ -289,7 +301,7 @@ std::size_t g1_partition(const PolygonMesh& pmesh, FacePatchIdMap face_patch_id_
   internal::Face_graph_arrays a;
   internal::build_arrays_from_parameters(pmesh, np, a, false);
   std::vector<internal::Vec3> normals;
-  internal::compute_newell_normals(a, normals);
+  internal::compute_newell_normals<ConcurrencyTag>(a, normals);
 
   const bool want_edges = !parameters::is_default_parameter<NamedParameters, internal_np::edge_is_feature_t>::value;
   std::vector<char> feature_corners;
@@ -297,7 +309,7 @@ std::size_t g1_partition(const PolygonMesh& pmesh, FacePatchIdMap face_patch_id_
   Partition_statistics local_stats;
   Partition_statistics& stats =
     choose_parameter(parameters::get_parameter_reference(np, internal_np::partition_statistics), local_stats);
-  const std::size_t n = internal::g1_partition_on_arrays(a, normals, angle, patch, stats,
+  const std::size_t n = internal::g1_partition_on_arrays<ConcurrencyTag>(a, normals, angle, patch, stats,
                                                          want_edges ? &feature_corners : nullptr);
   internal::write_face_values(pmesh, np, face_patch_id_map, patch);
   if constexpr(!parameters::is_default_parameter<NamedParameters, internal_np::edge_is_feature_t>::value)

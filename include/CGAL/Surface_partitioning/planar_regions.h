@@ -210,7 +210,7 @@ std::size_t detect_planar_regions(const PolygonMesh& pmesh, FacePatchIdMap face_
   internal::build_arrays_from_parameters(pmesh, np, a);
   std::vector<internal::Vec3> normals;
   std::vector<double> areas;
-  internal::compute_newell_normals(a, normals, &areas);
+  internal::compute_newell_normals<CGAL::Parallel_if_available_tag>(a, normals, &areas);
   std::vector<internal::Index> patch;
   internal::read_face_patches(pmesh, face_patch_id_map, np, a.number_of_faces, patch);
   std::size_t number_of_patches = 0;

@@ -235,23 +235,6 @@ inline void estimate_record(const Face_graph_arrays& a, const std::vector<Index>
   rec = Curvature_record();
 }
 
-template <typename ConcurrencyTag, typename Function>
-void for_each_index(std::size_t n, const Function& f)
-{
-#ifdef CGAL_LINKED_WITH_TBB
-  if(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value)
-  {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 512),
-                      [&](const tbb::blocked_range<std::size_t>& r) { f(r.begin(), r.end()); });
-    return;
-  }
-#else
-  static_assert(!std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value,
-                "Surface_partitioning: CGAL::Parallel_tag needs TBB (CGAL_LINKED_WITH_TBB)");
-#endif
-  f(std::size_t(0), n);
-}
-
 // Estimates the records of every (vertex, patch) pair; every record is computed on its own,
 // so parallel and sequential runs give bit-identical results.
 template <typename ConcurrencyTag>
@@ -378,7 +361,7 @@ Patch_curvatures estimate_patch_vertex_curvatures(const PolygonMesh& pmesh, Face
   internal::build_arrays_from_parameters(pmesh, np, a);
   std::vector<internal::Vec3> normals;
   std::vector<double> areas;
-  internal::compute_newell_normals(a, normals, &areas);
+  internal::compute_newell_normals<ConcurrencyTag>(a, normals, &areas);
   std::vector<internal::Index> patch;
   internal::read_face_patches(pmesh, face_patch_id_map, np, a.number_of_faces, patch);
 

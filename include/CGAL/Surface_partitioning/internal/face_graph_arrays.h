@@ -20,12 +20,19 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/number_utils.h>
+#include <CGAL/tags.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
 
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -81,6 +88,25 @@ struct Face_graph_arrays
 };
 
 inline void build_vertex_faces(Face_graph_arrays& a);
+
+// f(begin, end) over [0, n), in parallel blocks when ConcurrencyTag is Parallel_tag and TBB
+// is there. Used for per-face and per-vertex work only, so results do not depend on it.
+template <typename ConcurrencyTag, typename Function>
+void for_each_index(std::size_t n, const Function& f)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value)
+  {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 512),
+                      [&](const tbb::blocked_range<std::size_t>& r) { f(r.begin(), r.end()); });
+    return;
+  }
+#else
+  static_assert(!std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value,
+                "Surface_partitioning: CGAL::Parallel_tag needs TBB (CGAL_LINKED_WITH_TBB)");
+#endif
+  f(std::size_t(0), n);
+}
 
 // Builds the arrays; throws Invalid_input on an empty mesh or a non-finite coordinate.
 template <typename PolygonMesh, typename VertexPointMap, typename VertexIndexMap, typename FaceIndexMap>
@@ -153,30 +179,33 @@ inline void build_vertex_faces(Face_graph_arrays& a)
 // Newell normals (exact for planar polygons, a least-squares plane normal for warped ones).
 // A face is degenerate when its normal is negligible against its squared perimeter: zero
 // area, collinear corners or a repeated point. Degenerate faces get a zero normal.
-inline void compute_newell_normals(const Face_graph_arrays& a, std::vector<Vec3>& unit_normals,
-                                   std::vector<double>* areas = nullptr)
+template <typename ConcurrencyTag = CGAL::Sequential_tag>
+void compute_newell_normals(const Face_graph_arrays& a, std::vector<Vec3>& unit_normals,
+                            std::vector<double>* areas = nullptr)
 {
   unit_normals.resize(a.number_of_faces);
   if(areas) areas->resize(a.number_of_faces);
-  for(Index f = 0; f < a.number_of_faces; ++f)
-  {
-    Vec3 n{0., 0., 0.};
-    double perimeter2 = 0.;
-    const std::size_t b = a.face_start[f], e = a.face_start[f + 1];
-    for(std::size_t c = b; c < e; ++c)
+  for_each_index<ConcurrencyTag>(a.number_of_faces, [&](std::size_t begin, std::size_t end) {
+    for(std::size_t f = begin; f < end; ++f)
     {
-      const Vec3 p = a.point(a.corner_vertex[c]);
-      const Vec3 q = a.point(a.corner_vertex[c + 1 < e ? c + 1 : b]);
-      n[0] += (p[1] - q[1]) * (p[2] + q[2]);
-      n[1] += (p[2] - q[2]) * (p[0] + q[0]);
-      n[2] += (p[0] - q[0]) * (p[1] + q[1]);
-      perimeter2 += dot(sub(q, p), sub(q, p));
+      Vec3 n{0., 0., 0.};
+      double perimeter2 = 0.;
+      const std::size_t b = a.face_start[f], e = a.face_start[f + 1];
+      for(std::size_t c = b; c < e; ++c)
+      {
+        const Vec3 p = a.point(a.corner_vertex[c]);
+        const Vec3 q = a.point(a.corner_vertex[c + 1 < e ? c + 1 : b]);
+        n[0] += (p[1] - q[1]) * (p[2] + q[2]);
+        n[1] += (p[2] - q[2]) * (p[0] + q[0]);
+        n[2] += (p[0] - q[0]) * (p[1] + q[1]);
+        perimeter2 += dot(sub(q, p), sub(q, p));
+      }
+      const double len = norm(n);
+      const bool degenerate = !(len > 1e-12 * perimeter2);
+      unit_normals[f] = degenerate ? Vec3{0., 0., 0.} : scale(n, 1. / len);
+      if(areas) (*areas)[f] = degenerate ? 0. : 0.5 * len;
     }
-    const double len = norm(n);
-    const bool degenerate = !(len > 1e-12 * perimeter2);
-    unit_normals[f] = degenerate ? Vec3{0., 0., 0.} : scale(n, 1. / len);
-    if(areas) (*areas)[f] = degenerate ? 0. : 0.5 * len;
-  }
+  });
 }
 
 inline bool is_degenerate(const Vec3& unit_normal)

@@ -246,7 +246,7 @@ int main(int argc, char** argv)
       mesh_mb = status_mb("VmRSS:") - before;
     }
     keep = hp.get();
-    std::printf("%-22s %-34s %8.0f MB Surface_mesh (peak of reading it), %8.0f MB pipeline peak beyond the mesh: %.2fx the mesh\n",
+    std::printf("%-22s %-34s %8.0f MB Surface_mesh, %8.0f MB pipeline peak beyond the mesh: %.2fx the mesh\n",
                 c.name.c_str(), "memory", mesh_mb, pipeline_mb, pipeline_mb / std::max(1., mesh_mb));
 
     // the interactive preview: the largest patch, with its automatic markers

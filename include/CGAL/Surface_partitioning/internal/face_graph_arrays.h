@@ -63,6 +63,7 @@ struct Face_graph_arrays
 {
   std::size_t number_of_vertices = 0;
   std::size_t number_of_faces = 0;
+  std::size_t number_of_isolated_vertices = 0; // vertices of no face
   std::vector<double> points;
   std::vector<std::size_t> face_start;
   std::vector<Index> corner_vertex;
@@ -123,9 +124,11 @@ void build_face_graph_arrays(const PolygonMesh& pmesh, VertexPointMap vpm, Verte
     throw Invalid_input("the mesh is too large for 32-bit indices");
 
   a.points.assign(3 * a.number_of_vertices, 0.);
+  a.number_of_isolated_vertices = 0;
   for(auto v : vertices(pmesh))
   {
     const std::size_t i = static_cast<std::size_t>(get(vim, v));
+    a.number_of_isolated_vertices += (halfedge(v, pmesh) == boost::graph_traits<PolygonMesh>::null_halfedge());
     const auto& p = get(vpm, v);
     for(int c = 0; c < 3; ++c)
     {

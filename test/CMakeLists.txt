@@ -49,3 +49,8 @@ if(SP_NODE)
            ${CMAKE_SOURCE_DIR}/examples/data/plate_holes.off ${CMAKE_CURRENT_BINARY_DIR}/browser)
   set_tests_properties(browser_e2e PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+
+# The manual builds without a Doxygen warning (an undocumented public entity fails it).
+if(DOXYGEN_FOUND)
+  add_test(NAME manual_builds COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target doc)
+endif()

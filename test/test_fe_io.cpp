@@ -270,4 +270,20 @@ TEST_CASE("writers: .msh, .vtu and .inp round-trip through our readers", "[fe]")
   std::remove("sp_fe_rt_out.inp");
   CHECK_THROWS_WITH(IO::write_partitioned_mesh("sp_fe_rt_out.xyz", s, labels), Catch::Contains("unknown output format"));
   CHECK_THROWS_WITH(IO::write_partitioned_mesh("sp_fe_rt_out.msh", s, std::vector<long>(3, 0)), Catch::Contains("one label per input face"));
+  IO::Partition_fields bad;
+  bad.point_reals = {{"k1", std::vector<double>(2, 0.)}};
+  CHECK_THROWS_WITH(IO::write_partitioned_mesh("sp_fe_rt_out.vtu", s, labels, bad), Catch::Contains("one value per input point"));
+  // the vtu fields reach the file
+  IO::Partition_fields fields;
+  fields.g1_labels.assign(s.number_of_polygons, 0);
+  fields.face_reals = {{"mean_curvature", std::vector<double>(s.number_of_polygons, 0.5)}};
+  fields.point_reals = {{"k1", std::vector<double>(s.points.size(), 1.0)}};
+  IO::write_partitioned_mesh("sp_fe_rt_fields.vtu", s, labels, fields);
+  {
+    std::ifstream in("sp_fe_rt_fields.vtu");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for(const char* name : {"Name=\"patch\"", "Name=\"g1_patch\"", "Name=\"mean_curvature\"", "Name=\"k1\""})
+      CHECK(text.find(name) != std::string::npos);
+  }
+  std::remove("sp_fe_rt_fields.vtu");
 }

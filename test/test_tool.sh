@@ -72,6 +72,10 @@ check "bad angle" 2 "$tool" partition "$in" --g1-angle 200
 check "bad g2" 2 "$tool" partition "$in" --g2 maybe
 check "bad markers" 2 "$tool" partition "$in" --markers x
 check "unsorted markers" 1 "$tool" partition "$in" --markers 0:0.2,0.1
+check "serve: bad port" 2 "$tool" serve "$in" --port 70000
+check "serve: no page" 1 "$tool" serve "$in" --web-dir "$work" --port 0
+grep -q "index.html" "$work/err" || { echo "FAIL serve: the message does not name the page"; fail=1; }
+check "serve: missing input" 1 "$tool" serve "$work/none.off" --port 0
 
 # an existing output survives a failed run, and the input is never modified
 echo "keep me" > "$work/keep.txt"

@@ -205,16 +205,16 @@ SP::Hybrid_partitioner partition(const Options& o, const Mesh& mesh)
 // The interactive tool: the page in --web-dir and the JSON API of Interactive_session.
 int run_serve(const Options& o)
 {
-  Mesh mesh;
-  SP::IO::Input_summary in = SP::IO::read_polygon_mesh_in_order(o.input, mesh);
-  SP::Hybrid_partitioner partitioner = partition(o, mesh);
-  tool::Interactive_session session(tool::Report_context{o.input, o.g2, o.curvature_given, o.type, {}}, std::move(mesh),
-                                    std::move(in), std::move(partitioner));
   struct stat st;
   if(::stat((o.web_dir + "/index.html").c_str(), &st) != 0)
     throw SP::Invalid_input(o.web_dir + ": no index.html (give the page's folder with --web-dir)");
   if(::stat((o.web_dir + "/node_modules/three/build/three.module.js").c_str(), &st) != 0)
     std::cerr << "surface_partitioning: warning: " << o.web_dir << "/node_modules/three is missing (run scripts/setup_web.sh)\n";
+  Mesh mesh;
+  SP::IO::Input_summary in = SP::IO::read_polygon_mesh_in_order(o.input, mesh);
+  SP::Hybrid_partitioner partitioner = partition(o, mesh);
+  tool::Interactive_session session(tool::Report_context{o.input, o.g2, o.curvature_given, o.type, {}}, std::move(mesh),
+                                    std::move(in), std::move(partitioner));
 
   httplib::Server server;
   std::mutex session_mutex; // one request at a time: the partitioner is not shared

@@ -455,6 +455,12 @@ inline void write_partitioned_mesh(const std::string& path, const Input_summary&
                                    const Partition_fields& fields = Partition_fields())
 {
   if(labels.size() != in.polygons.size()) throw Invalid_input(path + ": one label per input face is needed");
+  if(!fields.g1_labels.empty() && fields.g1_labels.size() != in.polygons.size())
+    throw Invalid_input(path + ": one G1 label per input face is needed");
+  for(const auto& a : fields.face_reals)
+    if(a.second.size() != in.polygons.size()) throw Invalid_input(path + ": field " + a.first + " needs one value per input face");
+  for(const auto& a : fields.point_reals)
+    if(a.second.size() != in.points.size()) throw Invalid_input(path + ": field " + a.first + " needs one value per input point");
   std::string ext = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   std::size_t kept = 0;

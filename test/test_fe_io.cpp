@@ -215,6 +215,8 @@ TEST_CASE("FE bad-input catalogue: each case gets a clear error", "[fe][bad-inpu
   read_fails("sp_fe_bad.msh", std::string(huge_binary, sizeof huge_binary - 1), "too large");
   read_fails("sp_fe_bad.vtk", "# vtk DataFile Version 3.0\nx\nASCII\nDATASET STRUCTURED_POINTS\n", "not supported");
   read_fails("sp_fe_bad.vtk", "not vtk\n", "not a legacy VTK file");
+  read_fails("sp_fe_bad.vtk", "# vtk DataFile Version 3.0\nx\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 3 float\n0 0 0 1 nan 0 0 1 0\n"
+                              "CELLS 1 4\n3 0 1 2\nCELL_TYPES 1\n5\n", "node 2 has a non-finite coordinate");
   read_fails("sp_fe_bad.vtk", "# vtk DataFile Version 3.0\nx\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
                               "CELLS 1 4\n3 0 1 -2\nCELL_TYPES 1\n5\n", "out of range");
   read_fails("sp_fe_bad.vtk", "# vtk DataFile Version 3.0\nx\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n"

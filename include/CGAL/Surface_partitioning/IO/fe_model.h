@@ -176,6 +176,15 @@ private:
   std::unordered_map<long long, std::size_t> m_hash;
 };
 
+// Readers call this once all nodes are read: a non-finite coordinate is an error naming the node.
+inline void check_finite_nodes(const std::string& path, const FE_model& m)
+{
+  for(std::size_t n = 0; n < m.nodes.size(); ++n)
+    for(double x : m.nodes[n])
+      if(!std::isfinite(x))
+        throw Invalid_input(path + ": node " + std::to_string(m.node_ids[n]) + " has a non-finite coordinate");
+}
+
 inline std::array<double, 3> newell_normal(const std::vector<std::array<double, 3>>& pts, const std::vector<std::size_t>& poly)
 {
   std::array<double, 3> n{0., 0., 0.};

@@ -273,9 +273,7 @@ inline FE_model read_gmsh_msh(const std::string& path)
   }
   else
     in.fail("Gmsh format version " + version + " is not supported (4.1 and 2.2 are)");
-  for(const auto& x : m.nodes)
-    if(!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
-      in.fail("a node has a non-finite coordinate");
+  internal::check_finite_nodes(path, m);
   internal::resolve_elements(path, pe, m);
   return m;
 }

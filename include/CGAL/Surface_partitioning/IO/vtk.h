@@ -429,8 +429,7 @@ inline FE_model read_vtk_legacy(const std::string& path)
     }
     else in.fail("unexpected keyword '" + keyword.substr(0, 40) + "'");
   }
-  for(const auto& x : m.nodes)
-    if(!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2])) in.fail("a point has a non-finite coordinate");
+  internal::check_finite_nodes(path, m);
   return m;
 }
 
@@ -539,8 +538,7 @@ inline FE_model read_vtu(const std::string& path)
     piece = piece_end;
   }
   if(m.nodes.empty() && m.element_shapes.empty()) in.fail("no <Piece> with points");
-  for(const auto& p : m.nodes)
-    if(!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) in.fail("a point has a non-finite coordinate");
+  internal::check_finite_nodes(path, m);
   return m;
 }
 
@@ -567,26 +565,17 @@ inline void write_vtu(std::ostream& out, const std::vector<std::array<double, 3>
   auto real = [&out](double x) { if(std::isfinite(x)) out << x; else out << "nan"; };
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
       << "  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"" << points.size() << "\" NumberOfCells=\"" << faces.size() << "\">\n";
+  auto data_array = [&out](const char* type, const std::string& name, const auto& values, auto write_value) {
+    out << "        <DataArray type=\"" << type << "\" Name=\"" << name << "\" format=\"ascii\">\n";
+    for(const auto& x : values) { write_value(x); out << '\n'; }
+    out << "        </DataArray>\n";
+  };
+  auto integer = [&out](long x) { out << x; };
   out << "      <PointData>\n";
-  for(const auto& a : fields.point_reals)
-  {
-    out << "        <DataArray type=\"Float64\" Name=\"" << a.first << "\" format=\"ascii\">\n";
-    for(double x : a.second) { real(x); out << '\n'; }
-    out << "        </DataArray>\n";
-  }
+  for(const auto& a : fields.point_reals) data_array("Float64", a.first, a.second, real);
   out << "      </PointData>\n      <CellData>\n";
-  for(const auto& a : fields.cell_integers)
-  {
-    out << "        <DataArray type=\"Int32\" Name=\"" << a.first << "\" format=\"ascii\">\n";
-    for(long x : a.second) out << x << '\n';
-    out << "        </DataArray>\n";
-  }
-  for(const auto& a : fields.cell_reals)
-  {
-    out << "        <DataArray type=\"Float64\" Name=\"" << a.first << "\" format=\"ascii\">\n";
-    for(double x : a.second) { real(x); out << '\n'; }
-    out << "        </DataArray>\n";
-  }
+  for(const auto& a : fields.cell_integers) data_array("Int32", a.first, a.second, integer);
+  for(const auto& a : fields.cell_reals) data_array("Float64", a.first, a.second, real);
   out << "      </CellData>\n      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   for(const auto& p : points) out << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
   out << "        </DataArray>\n      </Points>\n      <Cells>\n        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";

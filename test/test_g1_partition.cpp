@@ -15,6 +15,9 @@
 
 #include <fstream>
 #include <limits>
+#include <random>
+#include <algorithm>
+#include <cmath>
 
 namespace SP = CGAL::Surface_partitioning;
 using namespace sp_test;
@@ -127,6 +130,52 @@ TEST_CASE("parallel and sequential runs give the same patches, counts and edges"
   for(auto f : m.faces()) same = same && seq[f] == par[f];
   for(auto e : m.edges()) same = same && seq_edges[e] == par_edges[e];
   CHECK(same);
+}
+
+TEST_CASE("the union-find gives the patches and ids of the paper's breadth-first growth", "[g1]")
+{
+  // a coarse jittered sphere with its faces shuffled: hundreds of patches at 10 degrees,
+  // whose smallest faces are spread over the index range
+  Soup soup = icosphere_soup(1., 3, 0.4, 11u);
+  std::mt19937 rng(5u);
+  std::shuffle(soup.faces.begin(), soup.faces.end(), rng);
+  Mesh m = to_mesh(soup);
+  for(double angle : {2., 10., 25.})
+  {
+    auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:pid", 0).first;
+    const std::size_t n = SP::g1_partition(m, pid, SP::parameters::dihedral_angle_threshold(angle));
+
+    // reference: FIFO breadth-first growth seeded in face order, on the same normals
+    SP::internal::Face_graph_arrays a;
+    SP::internal::build_arrays_from_parameters(m, SP::parameters::default_values(), a, false);
+    std::vector<SP::internal::Vec3> normals;
+    SP::internal::compute_newell_normals(a, normals);
+    const double cos_threshold = std::cos(angle * CGAL_PI / 180.) - 1e-12;
+    std::vector<std::size_t> reference(a.number_of_faces, std::size_t(-1));
+    std::size_t patches = 0;
+    for(std::size_t seed = 0; seed < a.number_of_faces; ++seed)
+    {
+      if(reference[seed] != std::size_t(-1)) continue;
+      std::vector<std::size_t> queue{seed};
+      reference[seed] = patches;
+      for(std::size_t head = 0; head < queue.size(); ++head)
+        for(std::size_t c = a.face_start[queue[head]]; c < a.face_start[queue[head] + 1]; ++c)
+        {
+          const auto g = a.corner_neighbor[c];
+          if(g == SP::internal::NO_FACE || reference[g] != std::size_t(-1)) continue;
+          if(SP::internal::dot(normals[queue[head]], normals[g]) < cos_threshold) continue;
+          reference[g] = patches;
+          queue.push_back(g);
+        }
+      ++patches;
+    }
+    CHECK(n == patches);
+    CHECK(n > (angle < 5. ? 500u : 1u));
+    bool same = true;
+    for(auto f : m.faces()) same = same && pid[f] == reference[f.idx()];
+    CHECK(same);
+    m.remove_property_map(pid);
+  }
 }
 
 TEST_CASE("threshold: an edge at 29 degrees does not split, one at 31 does", "[g1]")

@@ -91,7 +91,7 @@ TEST_CASE("sphere: accuracy, convergence, sign and order", "[curvature]")
     CHECK(r.k1 == Approx(0.5).epsilon(0.02)); // 2% at 642 vertices
     CHECK(r.mean() > 0.);
     CHECK(r.gaussian() == Approx(0.25).epsilon(0.04));
-    const double nl = std::sqrt(r.normal[0] * r.normal[0] + r.normal[1] * r.normal[1] + r.normal[2] * r.normal[2]);
+    const double nl = std::sqrt(r.normal()[0] * r.normal()[0] + r.normal()[1] * r.normal()[1] + r.normal()[2] * r.normal()[2]);
     CHECK(nl == Approx(1.));
   }
 }
@@ -190,16 +190,20 @@ TEST_CASE("torus: both signs of the Gaussian curvature", "[curvature]")
   CHECK(negative > 0);
 }
 
+TEST_CASE("a record stays at 48 bytes", "[curvature][memory]")
+{
+  // the records are the pipeline's largest array (one per vertex and patch; issue 5: memory)
+  CHECK(sizeof(SP::Curvature_record) <= 48);
+}
+
 TEST_CASE("directional values: Euler's formula and the geodesic torsion", "[curvature]")
 {
   SP::Curvature_record r;
   r.valid = true;
   r.k1 = 0.5;
   r.k2 = 0.;
-  r.normal = {1., 0., 0.};
-  r.tangent_u = {0., 1., 0.};
-  r.tangent_v = {0., 0., 1.}; // normal x tangent_u
-  r.tensor = {0.5, 0., 0.};
+  r.set_frame({1., 0., 0.}, {0., 1., 0.});
+  CHECK(r.min_direction() == std::array<double, 3>{0., 0., 1.}); // normal x max_direction
   const double t = 0.3;
   const std::array<double, 3> dir{0.2, std::cos(t), std::sin(t)}; // the normal part is projected away
   CHECK(r.normal_curvature(dir) == Approx(0.5 * std::cos(t) * std::cos(t)));
@@ -230,7 +234,7 @@ TEST_CASE("patch borders: a rim vertex has one record per patch", "[curvature]")
     {
       const SP::Curvature_record& r = c.records()[i];
       REQUIRE(r.valid);
-      const bool cap = std::abs(r.normal[2]) > 0.9;
+      const bool cap = std::abs(r.normal()[2]) > 0.9;
       if(cap) { CHECK(std::abs(r.k1) < 1e-9); CHECK(std::abs(r.k2) < 1e-9); }
       else { CHECK(r.k1 == Approx(1. / R).epsilon(0.05)); CHECK(std::abs(r.k2) < 0.05); } // one-sided rim fit: 5%
     }
@@ -291,7 +295,8 @@ TEST_CASE("parallel and sequential runs are bit-identical", "[curvature]")
     bool identical = true;
     for(std::size_t i = 0; i < a.records().size(); ++i)
       identical = identical && a.records()[i].k1 == b.records()[i].k1 && a.records()[i].k2 == b.records()[i].k2 &&
-                  a.records()[i].tensor == b.records()[i].tensor;
+                  a.records()[i].normal() == b.records()[i].normal() &&
+                  a.records()[i].max_direction() == b.records()[i].max_direction();
     CHECK(identical);
   }
 }

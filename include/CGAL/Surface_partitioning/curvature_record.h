@@ -60,7 +60,11 @@ inline bool parse_curvature_type(const std::string& s, Curvature_type& t)
 /*!
  * \ingroup PkgSurfacePartitioningRef
  * \brief the curvature of one vertex within one patch: principal curvatures and directions,
- * the normal, and the symmetric 2x2 curvature tensor in an orthonormal tangent basis.
+ * and the normal.
+ *
+ * Curvatures are stored in double precision; the normal and the principal directions in
+ * single precision (unit vectors, about 1e-7), which keeps a record at 48 bytes: the
+ * records are the largest array of the pipeline (one per vertex and patch).
  *
  * An invalid record (`valid == false`: too few distinct points in the patch, or a fit that
  * stays singular) holds NaN curvatures and must be skipped; the package never mixes it
@@ -72,15 +76,38 @@ struct Curvature_record
 
   double k1 = std::numeric_limits<double>::quiet_NaN(); ///< maximum principal curvature
   double k2 = std::numeric_limits<double>::quiet_NaN(); ///< minimum principal curvature
-  Vector normal{{0., 0., 0.}};                          ///< unit normal, outward
-  Vector max_direction{{0., 0., 0.}};                   ///< unit direction of k1
-  Vector min_direction{{0., 0., 0.}};                   ///< unit direction of k2
-  Vector tangent_u{{0., 0., 0.}};                       ///< first vector of the tangent basis of `tensor`
-  Vector tangent_v{{0., 0., 0.}};                       ///< second vector, `normal` x `tangent_u`
-  std::array<double, 3> tensor{{0., 0., 0.}};           ///< (S_uu, S_uv, S_vv), convex-positive
-  std::uint32_t number_of_points = 0;                   ///< points of the fit, the vertex included
-  std::uint8_t number_of_rings = 0;                     ///< rings of the neighbourhood
-  bool valid = false;                                   ///< false when no estimate exists
+
+private:
+  std::array<float, 3> m_normal{{0.f, 0.f, 0.f}};
+  std::array<float, 3> m_max_direction{{0.f, 0.f, 0.f}};
+
+public:
+  std::uint32_t number_of_points = 0; ///< points of the fit, the vertex included
+  std::uint8_t number_of_rings = 0;   ///< rings of the neighbourhood
+  bool valid = false;                 ///< false when no estimate exists
+
+  /// unit normal, outward
+  Vector normal() const { return {double(m_normal[0]), double(m_normal[1]), double(m_normal[2])}; }
+  /// unit direction of `k1`, tangent
+  Vector max_direction() const
+  {
+    return {double(m_max_direction[0]), double(m_max_direction[1]), double(m_max_direction[2])};
+  }
+  /// unit direction of `k2`: `normal()` x `max_direction()`
+  Vector min_direction() const
+  {
+    const Vector n = normal(), d = max_direction();
+    return {n[1] * d[2] - n[2] * d[1], n[2] * d[0] - n[0] * d[2], n[0] * d[1] - n[1] * d[0]};
+  }
+  /// sets the normal and the direction of `k1` (unit and orthogonal to each other)
+  void set_frame(const Vector& normal, const Vector& max_direction)
+  {
+    for(int i = 0; i < 3; ++i)
+    {
+      m_normal[i] = float(normal[i]);
+      m_max_direction[i] = float(max_direction[i]);
+    }
+  }
 
   /// mean curvature H = (k1 + k2) / 2
   double mean() const { return 0.5 * (k1 + k2); }
@@ -103,20 +130,21 @@ struct Curvature_record
     return std::numeric_limits<double>::quiet_NaN();
   }
 
-  /// the normal curvature t^T S t along `direction` projected on the tangent plane (Euler's formula)
+  /// the normal curvature k1 cos^2(theta) + k2 sin^2(theta) along `direction` projected on the
+  /// tangent plane, theta measured from `max_direction()` (Euler's formula)
   double normal_curvature(const Vector& direction) const
   {
-    double a, b;
-    if(!tangent_components(direction, a, b)) return value(Curvature_type::MEAN);
-    return tensor[0] * a * a + 2. * tensor[1] * a * b + tensor[2] * b * b;
+    double c, s;
+    if(!principal_components(direction, c, s)) return value(Curvature_type::MEAN);
+    return k1 * c * c + k2 * s * s;
   }
 
   /// the geodesic torsion (n x t)^T S t along `direction`: (k2 - k1) sin(theta) cos(theta)
   double geodesic_torsion(const Vector& direction) const
   {
-    double a, b;
-    if(!tangent_components(direction, a, b)) return 0.;
-    return tensor[1] * (a * a - b * b) + (tensor[2] - tensor[0]) * a * b;
+    double c, s;
+    if(!principal_components(direction, c, s)) return 0.;
+    return (k2 - k1) * c * s;
   }
 
   /// the directional value used by G2 region growing (method.md): the nodal value for K, H,
@@ -127,14 +155,16 @@ struct Curvature_record
   }
 
 private:
-  bool tangent_components(const Vector& d, double& a, double& b) const
+  // cos and sin of the angle from max_direction() to `d` projected on the tangent plane
+  bool principal_components(const Vector& d, double& c, double& s) const
   {
-    a = d[0] * tangent_u[0] + d[1] * tangent_u[1] + d[2] * tangent_u[2];
-    b = d[0] * tangent_v[0] + d[1] * tangent_v[1] + d[2] * tangent_v[2];
-    const double l = std::sqrt(a * a + b * b);
+    const Vector u = max_direction(), v = min_direction();
+    c = d[0] * u[0] + d[1] * u[1] + d[2] * u[2];
+    s = d[0] * v[0] + d[1] * v[1] + d[2] * v[2];
+    const double l = std::sqrt(c * c + s * s);
     if(!(l > 0.)) return false;
-    a /= l;
-    b /= l;
+    c /= l;
+    s /= l;
     return true;
   }
 };

@@ -40,14 +40,9 @@ inline Fit_status fit_jet(const std::vector<Vec3>& pts, const Vec3& mean_normal,
   // Jet fitting measures curvature against the normal with the opposite sign
   // (cgal_reference.md section 5): our k1 = -jet k2 along d2, our k2 = -jet k1 along d1.
   auto v3 = [](const K::Vector_3& v) { return Vec3{v.x(), v.y(), v.z()}; };
-  rec.normal = v3(form.normal_direction());
   rec.k1 = -jk2;
   rec.k2 = -jk1;
-  rec.max_direction = v3(form.minimal_principal_direction());
-  rec.min_direction = v3(form.maximal_principal_direction());
-  rec.tangent_u = rec.max_direction;
-  rec.tangent_v = cross(rec.normal, rec.tangent_u);
-  rec.tensor = {rec.k1, 0., rec.k2};
+  rec.set_frame(v3(form.normal_direction()), v3(form.minimal_principal_direction()));
   return Fit_status::OK;
 }
 

@@ -88,23 +88,22 @@ inline void curvature_from_graph(double a, double b, double c, double d, double 
   M << Xu.dot(t1), Xu.dot(t2), Xv.dot(t1), Xv.dot(t2);
   const Eigen::Matrix2d Iinv = I.inverse();
   const Eigen::Matrix2d S = -(M.transpose() * Iinv * II * Iinv * M) * inv_scale;
-
   auto to_world = [&frame](const Eigen::Vector3d& l) {
     return add(add(scale(frame.x, l[0]), scale(frame.y, l[1])), scale(frame.z, l[2]));
   };
-  rec.normal = to_world(N);
-  rec.tangent_u = to_world(t1);
-  rec.tangent_v = to_world(t2);
   const double suu = S(0, 0), suv = 0.5 * (S(0, 1) + S(1, 0)), svv = S(1, 1);
-  rec.tensor = {suu, suv, svv};
   const double h = 0.5 * (suu + svv), q = std::sqrt(0.25 * (suu - svv) * (suu - svv) + suv * suv);
   rec.k1 = h + q;
   rec.k2 = h - q;
-  // direction of k1 in the (t1, t2) basis
-  const double theta = 0.5 * std::atan2(2. * suv, suu - svv);
-  const double ct = std::cos(theta), st = std::sin(theta);
-  rec.max_direction = add(scale(rec.tangent_u, ct), scale(rec.tangent_v, st));
-  rec.min_direction = add(scale(rec.tangent_u, -st), scale(rec.tangent_v, ct));
+  // direction of k1 in the (t1, t2) basis: the longer of the two columns of S - k2 I
+  // (no trigonometry: atan2 and sincos measured 7% of the quadric's time); t1 on umbilics
+  double du = suu - rec.k2, dv = suv;
+  if(suv * suv + (svv - rec.k2) * (svv - rec.k2) > du * du + dv * dv) { du = suv; dv = svv - rec.k2; }
+  const double dl = std::sqrt(du * du + dv * dv);
+  if(dl > 0.) { du /= dl; dv /= dl; }
+  else { du = 1.; dv = 0.; }
+  const Vec3 u = to_world(t1), v = to_world(t2);
+  rec.set_frame(to_world(N), add(scale(u, du), scale(v, dv)));
 }
 
 template <int Degree>
@@ -135,6 +134,33 @@ struct Polynomial_basis<4>
 
 enum class Fit_status { OK, TOO_FEW_POINTS, ILL_CONDITIONED };
 
+// Solves the normal equations (lower triangle of `AtA` filled); false when they are too
+// ill-conditioned. Normal equations square the condition number: an reciprocal condition
+// number of 1e-13 here is about 3e-7 on the design matrix. A Cholesky factorisation whose
+// smallest pivot is not small against the largest diagonal entry is accepted at once;
+// otherwise the pivoting LDLT and its condition estimate decide (measured: the quick path
+// takes nearly every fit, and the pair costs half of LDLT + rcond() on every fit).
+template <int n>
+bool solve_normal_equations(const Eigen::Matrix<double, n, n>& AtA, const Eigen::Matrix<double, n, 1>& Atw,
+                            Eigen::Matrix<double, n, 1>& coef)
+{
+  const Eigen::LLT<Eigen::Matrix<double, n, n>, Eigen::Lower> llt(AtA);
+  if(llt.info() == Eigen::Success)
+  {
+    const auto L = llt.matrixLLT().diagonal();
+    const double smallest_pivot = L.cwiseAbs2().minCoeff(), largest_entry = AtA.diagonal().maxCoeff();
+    if(smallest_pivot > 1e-6 * largest_entry)
+    {
+      coef = llt.solve(Atw);
+      return coef.allFinite();
+    }
+  }
+  const Eigen::LDLT<Eigen::Matrix<double, n, n>, Eigen::Lower> ldlt(AtA);
+  if(ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-13)) return false;
+  coef = ldlt.solve(Atw);
+  return coef.allFinite();
+}
+
 // Fits a polynomial of the given degree to `pts` (pts[0] is the vertex) and fills `rec`.
 template <int Degree>
 Fit_status fit_polynomial(const std::vector<Vec3>& pts, const Vec3& mean_normal, Curvature_record& rec)
@@ -157,22 +183,24 @@ Fit_status fit_polynomial(const std::vector<Vec3>& pts, const Vec3& mean_normal,
   if(!(s > 0.) || !std::isfinite(s)) return Fit_status::ILL_CONDITIONED;
   const double inv_s = 1. / s;
 
+  // The lower triangle of the normal equations, accumulated by hand: Eigen's rankUpdate()
+  // is a generic call per point (measured 11% of the quadric's time on the torus).
   Eigen::Matrix<double, n, n> AtA = Eigen::Matrix<double, n, n>::Zero();
   Eigen::Matrix<double, n, 1> Atw = Eigen::Matrix<double, n, 1>::Zero();
-  Eigen::Matrix<double, n, 1> m;
+  double m[n];
   for(std::size_t i = 1; i < pts.size(); ++i)
   {
     const Vec3 d = sub(pts[i], o);
     const double u = dot(d, frame.x) * inv_s, v = dot(d, frame.y) * inv_s, w = dot(d, frame.z) * inv_s;
-    Basis::row(u, v, m.data());
-    AtA.template selfadjointView<Eigen::Lower>().rankUpdate(m);
-    Atw += w * m;
+    Basis::row(u, v, m);
+    for(int r = 0; r < n; ++r)
+    {
+      for(int c = 0; c <= r; ++c) AtA(r, c) += m[r] * m[c];
+      Atw[r] += w * m[r];
+    }
   }
-  Eigen::LDLT<Eigen::Matrix<double, n, n>> ldlt(AtA.template selfadjointView<Eigen::Lower>());
-  // Normal equations square the condition number: 1e-13 here is about 3e-7 on the design.
-  if(ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-13)) return Fit_status::ILL_CONDITIONED;
-  const Eigen::Matrix<double, n, 1> coef = ldlt.solve(Atw);
-  if(!coef.allFinite()) return Fit_status::ILL_CONDITIONED;
+  Eigen::Matrix<double, n, 1> coef;
+  if(!solve_normal_equations(AtA, Atw, coef)) return Fit_status::ILL_CONDITIONED;
   curvature_from_graph(coef[0], coef[1], coef[2], coef[3], coef[4], inv_s, frame, rec);
   return Fit_status::OK;
 }

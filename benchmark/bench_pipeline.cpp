@@ -183,7 +183,8 @@ int main(int argc, char** argv)
   }
 
   std::printf("%-22s %-34s %11s %14s %11s   %s\n", "mesh", "stage", "median", "rate", "peak RSS", "ratio to peer");
-  std::vector<std::pair<std::string, double>> per_face;
+  struct Scaling { std::string mesh; double g2_off_ns, full_ns; std::size_t patches; };
+  std::vector<Scaling> per_face;
   for(const Case& c : cases)
   {
     Mesh mesh;
@@ -233,7 +234,7 @@ int main(int argc, char** argv)
     row(c.name, "  histograms+markers+G2 (auto-off)", nf, "faces", std::max(1e-9, t_hybrid - t_g1only));
     row(c.name, "pipeline G1+curv+hist+G2 (auto)", nf, "faces", t_hybrid, t_cgal_read, "CGAL read");
     row(c.name, "pipeline with planar regions", nf, "faces", t_planar, t_hybrid, "pipeline without");
-    per_face.emplace_back(c.name, t_hybrid / double(nf) * 1e9);
+    per_face.push_back({c.name, t_g1only / double(nf) * 1e9, t_hybrid / double(nf) * 1e9, keep->number_of_patches()});
 
     // memory: the Surface_mesh itself, and what the pipeline needs beyond it
     hp.reset();
@@ -271,7 +272,11 @@ int main(int argc, char** argv)
     const double t_cli = t_read + t_hybrid + t_write + t_ply;
     row(c.name, "read+pipeline+write (CLI work)", nf, "faces", t_cli, t_cgal_read, "CGAL read");
   }
+  // The automatic G2 stage does more work when it finds more patches (its recursion), so
+  // the output size is printed next to the time per face.
   std::printf("\nlinear scaling: pipeline time per face\n");
-  for(const auto& p : per_face) std::printf("  %-22s %8.1f ns/face\n", p.first.c_str(), p.second);
+  std::printf("  %-22s %16s %16s %10s\n", "mesh", "G1+curvatures", "whole (auto G2)", "patches");
+  for(const auto& p : per_face)
+    std::printf("  %-22s %11.1f ns/f %11.1f ns/f %10zu\n", p.mesh.c_str(), p.g2_off_ns, p.full_ns, p.patches);
   return 0;
 }

@@ -307,7 +307,10 @@ private:
   }
   void rebuild_patch_faces()
   {
+    std::vector<Index> sizes(m_number_of_patches, 0);
+    for(Index label : m_labels) ++sizes[label];
     m_patch_faces.assign(m_number_of_patches, {});
+    for(std::size_t p = 0; p < m_number_of_patches; ++p) m_patch_faces[p].reserve(sizes[p]); // exact: no growth slack
     for(Index f = 0; f < m_labels.size(); ++f) m_patch_faces[m_labels[f]].push_back(f);
   }
   void apply_without_history(const G2_preview& p)
@@ -405,6 +408,8 @@ private:
         }
       ++next;
     }
+    std::vector<Index>().swap(planar_region); // released before the G2 stage, which peaks the memory
+    std::vector<Index>().swap(queue);
     m_number_of_patches = next;
     m_patch_markers.assign(m_number_of_patches, {m_settings.type, {}});
     rebuild_patch_faces();
@@ -476,15 +481,23 @@ private:
       const double beta = m_settings.planar_angle_threshold * CGAL_PI / 180.;
       for(Curvature_type t : m_settings.automatic_types)
       {
-        const std::vector<double> all = internal::domain_values(m_state, faces, t, m_seen);
-        std::vector<double> values, magnitudes;
-        for(double v : all)
-          if(std::isfinite(v)) { values.push_back(v); magnitudes.push_back(std::abs(v)); }
+        std::vector<double> values = internal::domain_values(m_state, faces, t, m_seen);
+        values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }),
+                     values.end());
         if(values.size() < 3) break;
-        const double spread = internal::quantile(values, 0.98) - internal::quantile(values, 0.02);
+        double largest = 0.;
+        for(double v : values) largest = (std::max)(largest, std::abs(v));
+        // the 2% and 98% quantiles of `values`, found in place (it is ours)
+        const std::size_t last = values.size() - 1;
+        const std::size_t low = std::min(last, std::size_t(0.02 * double(last) + 0.5));
+        const std::size_t high = std::min(last, std::size_t(0.98 * double(last) + 0.5));
+        std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(high), values.end());
+        const double upper = values[high];
+        std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(low), values.begin() + std::ptrdiff_t(high));
+        const double spread = upper - values[low];
+        values = std::vector<double>(); // no longer needed during the preview below
         const double floor_curvature = diagonal > 0. ? beta / diagonal : 0.;
         const double floor_value = t == Curvature_type::GAUSSIAN ? floor_curvature * floor_curvature : floor_curvature;
-        const double largest = *std::max_element(magnitudes.begin(), magnitudes.end());
         if(spread < (std::max)(floor_value, m_settings.spread_guard_factor * largest)) continue;
         Curvature_histogram h = domain_histogram(faces, t, true);
         if(first) { m_domain_histograms.push_back(h); first = false; }

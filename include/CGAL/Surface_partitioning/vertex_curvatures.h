@@ -102,7 +102,7 @@ public:
   }
 
   /// \cond SKIP_IN_MANUAL
-  std::vector<std::size_t> m_start;
+  std::vector<std::uint32_t> m_start; // records never exceed the corners, which fit in 32 bits
   std::vector<std::uint32_t> m_patch;
   std::vector<Curvature_record> m_records;
   /// \endcond
@@ -256,7 +256,7 @@ void estimate_curvatures_on_arrays(const Face_graph_arrays& a, const std::vector
         out.m_patch.push_back(p);
     }
     std::sort(out.m_patch.begin() + first, out.m_patch.end());
-    out.m_start[v + 1] = out.m_patch.size();
+    out.m_start[v + 1] = static_cast<std::uint32_t>(out.m_patch.size());
   }
   out.m_records.assign(out.m_patch.size(), Curvature_record());
 
@@ -265,8 +265,8 @@ void estimate_curvatures_on_arrays(const Face_graph_arrays& a, const std::vector
   for(Index v = 0; v < nv; ++v)
     for(std::size_t i = out.m_start[v]; i < out.m_start[v + 1]; ++i) record_vertex[i] = v;
 
-  for_each_index<ConcurrencyTag>(out.m_records.size(), [&](std::size_t b, std::size_t e) {
-    Neighborhood_scratch scratch;
+  for_each_index_with_scratch<ConcurrencyTag, Neighborhood_scratch>(out.m_records.size(), [&](std::size_t b, std::size_t e,
+                                                                                             Neighborhood_scratch& scratch) {
     for(std::size_t i = b; i < e; ++i)
       estimate_record(a, face_patch, face_normals, face_areas, record_vertex[i], out.m_patch[i], settings,
                       scratch, out.m_records[i]);

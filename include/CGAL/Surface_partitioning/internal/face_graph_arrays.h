@@ -25,6 +25,7 @@
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/enumerable_thread_specific.h>
 #endif
 
 #include <array>
@@ -65,10 +66,10 @@ struct Face_graph_arrays
   std::size_t number_of_faces = 0;
   std::size_t number_of_isolated_vertices = 0; // vertices of no face
   std::vector<double> points;
-  std::vector<std::size_t> face_start;
+  std::vector<Index> face_start; // 32-bit offsets: corners are checked to fit
   std::vector<Index> corner_vertex;
   std::vector<Index> corner_neighbor;
-  std::vector<std::size_t> vertex_start;
+  std::vector<Index> vertex_start;
   std::vector<Index> vertex_faces;
 
   Vec3 point(Index v) const { return {points[3 * v], points[3 * v + 1], points[3 * v + 2]}; }
@@ -109,6 +110,25 @@ void for_each_index(std::size_t n, const Function& f)
   f(std::size_t(0), n);
 }
 
+// Like for_each_index(), with one `Scratch` per thread, reused by all of the thread's blocks
+// (a scratch per block re-allocated its vertex-sized stamps thousands of times on large
+// meshes). Scratch contents must not influence results.
+template <typename ConcurrencyTag, typename Scratch, typename Function>
+void for_each_index_with_scratch(std::size_t n, const Function& f)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value)
+  {
+    tbb::enumerable_thread_specific<Scratch> scratch;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 512),
+                      [&](const tbb::blocked_range<std::size_t>& r) { f(r.begin(), r.end(), scratch.local()); });
+    return;
+  }
+#endif
+  Scratch scratch;
+  for_each_index<ConcurrencyTag>(n, [&](std::size_t b, std::size_t e) { f(b, e, scratch); });
+}
+
 // Builds the arrays; throws Invalid_input on an empty mesh or a non-finite coordinate.
 template <typename PolygonMesh, typename VertexPointMap, typename VertexIndexMap, typename FaceIndexMap>
 void build_face_graph_arrays(const PolygonMesh& pmesh, VertexPointMap vpm, VertexIndexMap vim,
@@ -144,11 +164,18 @@ void build_face_graph_arrays(const PolygonMesh& pmesh, VertexPointMap vpm, Verte
   for(auto f : faces(pmesh))
     by_index[static_cast<std::size_t>(get(fim, f))] = f;
 
+  // Exact sizes first (a second walk around the faces costs less than over-reserving).
   a.face_start.assign(a.number_of_faces + 1, 0);
+  std::size_t corners = 0;
+  for(std::size_t fi = 0; fi < a.number_of_faces; ++fi)
+  {
+    corners += static_cast<std::size_t>(CGAL::halfedges_around_face(halfedge(by_index[fi], pmesh), pmesh).size());
+    if(corners >= std::size_t(NO_FACE)) throw Invalid_input("the mesh is too large for 32-bit indices");
+  }
   a.corner_vertex.clear();
   a.corner_neighbor.clear();
-  a.corner_vertex.reserve(4 * a.number_of_faces);
-  a.corner_neighbor.reserve(4 * a.number_of_faces);
+  a.corner_vertex.reserve(corners);
+  a.corner_neighbor.reserve(corners);
   for(std::size_t fi = 0; fi < a.number_of_faces; ++fi)
   {
     // halfedge h of face f goes from source(h) to target(h); corner j holds source(h_j) so
@@ -160,7 +187,7 @@ void build_face_graph_arrays(const PolygonMesh& pmesh, VertexPointMap vpm, Verte
       a.corner_neighbor.push_back(is_border(o, pmesh) ? NO_FACE
                                                        : static_cast<Index>(get(fim, face(o, pmesh))));
     }
-    a.face_start[fi + 1] = a.corner_vertex.size();
+    a.face_start[fi + 1] = static_cast<Index>(a.corner_vertex.size());
   }
 
   if(with_vertex_faces) build_vertex_faces(a);
@@ -173,7 +200,7 @@ inline void build_vertex_faces(Face_graph_arrays& a)
   for(Index v : a.corner_vertex) ++a.vertex_start[v + 1];
   for(std::size_t v = 0; v < a.number_of_vertices; ++v) a.vertex_start[v + 1] += a.vertex_start[v];
   a.vertex_faces.resize(a.corner_vertex.size());
-  std::vector<std::size_t> fill(a.vertex_start.begin(), a.vertex_start.end() - 1);
+  std::vector<Index> fill(a.vertex_start.begin(), a.vertex_start.end() - 1);
   for(Index f = 0; f < a.number_of_faces; ++f)
     for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
       a.vertex_faces[fill[a.corner_vertex[c]]++] = f;

@@ -159,28 +159,33 @@ void build_face_graph_arrays(const PolygonMesh& pmesh, VertexPointMap vpm, Verte
     }
   }
 
-  // Faces in face index order, so that everything downstream is deterministic.
-  std::vector<typename boost::graph_traits<PolygonMesh>::face_descriptor> by_index(a.number_of_faces);
-  for(auto f : faces(pmesh))
-    by_index[static_cast<std::size_t>(get(fim, f))] = f;
-
-  // Exact sizes first (a second walk around the faces costs less than over-reserving).
-  a.face_start.assign(a.number_of_faces + 1, 0);
-  std::size_t corners = 0;
-  for(std::size_t fi = 0; fi < a.number_of_faces; ++fi)
+  // Faces in face index order, so that everything downstream is deterministic; the usual
+  // identity index map (faces(pmesh) in index order) needs no table.
+  std::vector<typename boost::graph_traits<PolygonMesh>::face_descriptor> by_index;
   {
-    corners += static_cast<std::size_t>(CGAL::halfedges_around_face(halfedge(by_index[fi], pmesh), pmesh).size());
-    if(corners >= std::size_t(NO_FACE)) throw Invalid_input("the mesh is too large for 32-bit indices");
+    std::size_t i = 0;
+    bool identity = true;
+    for(auto f : faces(pmesh)) identity = identity && static_cast<std::size_t>(get(fim, f)) == i++;
+    if(!identity)
+    {
+      by_index.resize(a.number_of_faces);
+      for(auto f : faces(pmesh)) by_index[static_cast<std::size_t>(get(fim, f))] = f;
+    }
   }
+
+  // The corners are at most the halfedges, an exact bound for closed meshes; the reserved
+  // pages that an open mesh leaves untouched cost no memory.
+  const std::size_t corner_bound = static_cast<std::size_t>(num_halfedges(pmesh));
+  if(corner_bound >= std::size_t(NO_FACE)) throw Invalid_input("the mesh is too large for 32-bit indices");
+  a.face_start.assign(a.number_of_faces + 1, 0);
   a.corner_vertex.clear();
   a.corner_neighbor.clear();
-  a.corner_vertex.reserve(corners);
-  a.corner_neighbor.reserve(corners);
-  for(std::size_t fi = 0; fi < a.number_of_faces; ++fi)
-  {
+  a.corner_vertex.reserve(corner_bound);
+  a.corner_neighbor.reserve(corner_bound);
+  auto add_face = [&](std::size_t fi, typename boost::graph_traits<PolygonMesh>::face_descriptor f) {
     // halfedge h of face f goes from source(h) to target(h); corner j holds source(h_j) so
     // that the edge (corner j, corner j+1) is h_j.
-    for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(by_index[fi], pmesh), pmesh))
+    for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, pmesh), pmesh))
     {
       a.corner_vertex.push_back(static_cast<Index>(get(vim, source(h, pmesh))));
       const halfedge_descriptor o = opposite(h, pmesh);
@@ -188,7 +193,14 @@ void build_face_graph_arrays(const PolygonMesh& pmesh, VertexPointMap vpm, Verte
                                                        : static_cast<Index>(get(fim, face(o, pmesh))));
     }
     a.face_start[fi + 1] = static_cast<Index>(a.corner_vertex.size());
+  };
+  if(by_index.empty())
+  {
+    std::size_t fi = 0;
+    for(auto f : faces(pmesh)) add_face(fi++, f);
   }
+  else
+    for(std::size_t fi = 0; fi < a.number_of_faces; ++fi) add_face(fi, by_index[fi]);
 
   if(with_vertex_faces) build_vertex_faces(a);
 }

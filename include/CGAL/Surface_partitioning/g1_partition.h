@@ -78,8 +78,7 @@ inline Index find_smallest_root(std::vector<Index>& parent, Index x)
 // breadth-first growth took 0.133 s, the union-find 0.036 s (3.5x less on the shuffled
 // 2M-face part); the patches are the same, and
 // so are their ids, since both number components by their smallest face.
-template <typename ConcurrencyTag = CGAL::Sequential_tag>
-std::size_t g1_partition_on_arrays(const Face_graph_arrays& a, const std::vector<Vec3>& normals,
+inline std::size_t g1_partition_on_arrays(const Face_graph_arrays& a, const std::vector<Vec3>& normals,
                                    double angle_degrees, std::vector<Index>& patch,
                                    Partition_statistics& stats,
                                    std::vector<char>* is_feature_corner = nullptr)
@@ -320,7 +319,7 @@ std::size_t g1_partition(const PolygonMesh& pmesh, FacePatchIdMap face_patch_id_
   Partition_statistics local_stats;
   Partition_statistics& stats =
     choose_parameter(parameters::get_parameter_reference(np, internal_np::partition_statistics), local_stats);
-  const std::size_t n = internal::g1_partition_on_arrays<ConcurrencyTag>(a, normals, angle, patch, stats,
+  const std::size_t n = internal::g1_partition_on_arrays(a, normals, angle, patch, stats,
                                                          want_edges ? &feature_corners : nullptr);
   internal::write_face_values(pmesh, np, face_patch_id_map, patch);
   if constexpr(!parameters::is_default_parameter<NamedParameters, internal_np::edge_is_feature_t>::value)

@@ -365,7 +365,7 @@ private:
     compute_newell_normals<CGAL::Parallel_if_available_tag>(st.arrays, st.normals, &st.areas);
     // Algorithm 1, step 1: G1.
     st.number_of_g1_patches =
-      g1_partition_on_arrays<CGAL::Parallel_if_available_tag>(st.arrays, st.normals, m_settings.dihedral_angle_threshold, st.g1, st.statistics);
+      g1_partition_on_arrays(st.arrays, st.normals, m_settings.dihedral_angle_threshold, st.g1, st.statistics);
     // Step 2.2.1: nodal curvatures inside each G1 patch.
     estimate_curvatures_on_arrays<CGAL::Parallel_if_available_tag>(
       st.arrays, st.g1, st.normals, st.areas, estimator_settings(m_settings.estimator, 0), st.curvatures);

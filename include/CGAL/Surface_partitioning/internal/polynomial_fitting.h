@@ -11,8 +11,8 @@
 // There is no constant term: FE nodes lie on the true surface, so the graph passes through
 // the vertex (method.md "measure": measured 5-30% lower RMS error without it; see the tests).
 // Coordinates are scaled by their RMS radius (preconditioning), and the normal equations are
-// solved with a fixed-size Eigen LDLT, which measured about 3x faster than a QR of the
-// design matrix at equal accuracy on the analytic meshes.
+// solved with a fixed-size Eigen Cholesky (LDLT when a pivot is small), which measured about
+// 3x faster than a QR of the design matrix at equal accuracy on the analytic meshes.
 
 #ifndef CGAL_SURFACE_PARTITIONING_INTERNAL_POLYNOMIAL_FITTING_H
 #define CGAL_SURFACE_PARTITIONING_INTERNAL_POLYNOMIAL_FITTING_H

@@ -4,7 +4,7 @@
 // split tangent fillets). Area-weighted Rand index (RI), matched accuracy (MA, best
 // one-to-one matching), and patch counts.
 //
-//   build/bin/score_against_ground_truth [DATA_DIR] [--g2 auto|single] [--planar] [--filter SUBSTRING]
+//   build/bin/score_against_ground_truth [DATA_DIR] [--g2 auto|single] [--planar] [--filter SUBSTRING] [--dump DIR]
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -52,7 +52,7 @@ static std::vector<long> read_labels(const std::string& path)
 
 int main(int argc, char** argv)
 {
-  std::string dir = "../shared/data/cad", filter;
+  std::string dir = "../shared/data/cad", filter, dump;
   SP::G2_mode mode = SP::G2_mode::AUTOMATIC;
   bool planar = false, with_fine = false;
   for(int i = 1; i < argc; ++i)
@@ -62,6 +62,7 @@ int main(int argc, char** argv)
     else if(a == "--planar") planar = true;
     else if(a == "--fine") with_fine = true;
     else if(a == "--filter" && i + 1 < argc) filter = argv[++i];
+    else if(a == "--dump" && i + 1 < argc) dump = argv[++i];
     else dir = a;
   }
   std::vector<std::string> parts;
@@ -105,6 +106,12 @@ int main(int argc, char** argv)
         std::vector<long> sharp(in.polygons.size());
         for(auto f : mesh.faces()) sharp[f.idx()] = long(pid[f]);
 
+        if(!dump.empty())
+        {
+          // one line per face: our patch, the truth, the face area (for offline analysis)
+          std::ofstream out(dump + "/" + part + "_" + density + "_" + elem + ".txt");
+          for(std::size_t f = 0; f < hybrid.size(); ++f) out << hybrid[f] << ' ' << truth[f] << ' ' << area[f] << '\n';
+        }
         const sp_bench::Scores sg = sp_bench::score(g1, g1truth, area);
         const sp_bench::Scores sh = sp_bench::score(hybrid, truth, area);
         const sp_bench::Scores sc = sp_bench::score(sharp, truth, area);

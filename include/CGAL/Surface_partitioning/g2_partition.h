@@ -85,15 +85,6 @@ inline bool corner_in_region(const Mesh_state& st, std::size_t c, std::size_t ot
   return curvature_region(markers, r.directional_value(type, dir)) == region;
 }
 
-inline std::size_t next_corner(const Face_graph_arrays& a, Index f, std::size_t c)
-{
-  return c + 1 < a.face_start[f + 1] ? c + 1 : a.face_start[f];
-}
-inline std::size_t previous_corner(const Face_graph_arrays& a, Index f, std::size_t c)
-{
-  return c > a.face_start[f] ? c - 1 : a.face_start[f + 1] - 1;
-}
-
 // Step (1.4.1.1): every vertex of the face, along both of its edges in the face, is in the region.
 inline bool face_in_region(const Mesh_state& st, Index f, Curvature_type type, const std::vector<double>& markers,
                            std::size_t region)
@@ -152,6 +143,8 @@ inline std::size_t g2_grow_domain(const Mesh_state& st, const std::vector<Index>
   std::vector<Index> queue;
   Index next_id = 0;
   auto in_domain = [&](Index g) { return g != NO_FACE && domain_of[g] == domain; };
+  // No growth, snapping or merging across a sharp edge, even one that ends inside the domain.
+  auto neighbor_across = [&](std::size_t c) { return st.barrier_corner[c] ? NO_FACE : a.corner_neighbor[c]; };
 
   // Step (1.4): each curvature region in turn, from left to right.
   for(std::size_t k = 0; k < grown_regions; ++k)
@@ -167,7 +160,7 @@ inline std::size_t g2_grow_domain(const Mesh_state& st, const std::vector<Index>
         const Index f = queue[head];
         for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
         {
-          const Index g = a.corner_neighbor[c];
+          const Index g = neighbor_across(c);
           if(!in_domain(g) || cluster[g] != NO_FACE) continue;
           if(!may_cross(st, f, c, g, type, markers, k)) continue;
           cluster[g] = id;
@@ -206,7 +199,7 @@ inline std::size_t g2_grow_domain(const Mesh_state& st, const std::vector<Index>
         double best_gap = std::numeric_limits<double>::infinity();
         for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
         {
-          const Index g = a.corner_neighbor[c];
+          const Index g = neighbor_across(c);
           if(!in_domain(g) || cluster[g] == NO_FACE) continue;
           const double gap = std::isfinite(v) ? std::abs(v - median[cluster[g]]) : 0.;
           if(gap < best_gap || (gap == best_gap && cluster[g] < best)) { best_gap = gap; best = cluster[g]; }
@@ -228,7 +221,7 @@ inline std::size_t g2_grow_domain(const Mesh_state& st, const std::vector<Index>
     for(std::size_t head = 0; head < queue.size(); ++head)
       for(std::size_t c = a.face_start[queue[head]]; c < a.face_start[queue[head] + 1]; ++c)
       {
-        const Index g = a.corner_neighbor[c];
+        const Index g = neighbor_across(c);
         if(!in_domain(g) || cluster[g] != NO_FACE) continue;
         cluster[g] = id;
         queue.push_back(g);
@@ -256,7 +249,7 @@ inline std::size_t g2_grow_domain(const Mesh_state& st, const std::vector<Index>
       for(Index f : members[i])
         for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
         {
-          const Index g = a.corner_neighbor[c];
+          const Index g = neighbor_across(c);
           if(!in_domain(g) || cluster[g] == i) continue;
           const Vec3 e = sub(a.point(a.corner_vertex[next_corner(a, f, c)]), a.point(a.corner_vertex[c]));
           border[cluster[g]] += norm(e);

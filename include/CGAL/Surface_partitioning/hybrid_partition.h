@@ -27,6 +27,8 @@
 #include <CGAL/Surface_partitioning/surface_classification.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <vector>
 
@@ -84,11 +86,13 @@ struct Hybrid_settings
   /// automatic: a split is kept only if the curvature variance between its pieces is at
   /// least this fraction of the patch's total variance (a jump, not a continuous ramp)
   double minimum_separability = 0.85;
+  double crease_margin = 30.;
   std::map<std::size_t, std::vector<double>> user_markers; ///< G1 patch -> markers (single pass with them)
 };
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
+inline double TUNE(const char* n, double d) { const char* e = std::getenv(n); return e ? std::atof(e) : d; }
 
 template <typename NamedParameters>
 Hybrid_settings hybrid_settings_from(const NamedParameters& np)
@@ -126,6 +130,17 @@ Hybrid_settings hybrid_settings_from(const NamedParameters& np)
   if(!(s.rules.minimum_cluster_ratio >= 0. && s.rules.minimum_cluster_ratio <= 1.))
     throw Invalid_input("minimum_cluster_ratio must be in [0, 1]");
   s.user_markers = choose_parameter(get_parameter(np, internal_np::user_markers), s.user_markers);
+  s.crease_margin = TUNE("CREASE_MARGIN", s.crease_margin);
+  s.minimum_separability = TUNE("SEPARABILITY", s.minimum_separability);
+  s.spread_guard_factor = TUNE("SPREAD_GUARD", s.spread_guard_factor);
+  s.peak_separation_factor = TUNE("PEAK_SEP", s.peak_separation_factor);
+  if(s.mode == G2_mode::AUTOMATIC) {
+  s.markers.peak_concavity_ratio = TUNE("CONCAVITY", s.markers.peak_concavity_ratio);
+  s.markers.peak_population_ratio = TUNE("POPULATION", s.markers.peak_population_ratio);
+  s.rules.minimum_cluster_size = std::size_t(TUNE("CLUSTER_SIZE", double(s.rules.minimum_cluster_size)));
+  s.rules.minimum_cluster_ratio = TUNE("CLUSTER_RATIO", s.rules.minimum_cluster_ratio);
+  s.rules.snapping_layers = int(TUNE("SNAP", s.rules.snapping_layers));
+  }
   for(const auto& um : s.user_markers) check_markers(um.second);
   return s;
 }
@@ -364,12 +379,13 @@ private:
     Mesh_state& st = m_state;
     compute_newell_normals<CGAL::Parallel_if_available_tag>(st.arrays, st.normals, &st.areas);
     // Algorithm 1, step 1: G1.
-    st.number_of_g1_patches =
-      g1_partition_on_arrays(st.arrays, st.normals, m_settings.dihedral_angle_threshold, st.g1, st.statistics);
-    // Step 2.2.1: nodal curvatures inside each G1 patch.
-    estimate_curvatures_on_arrays<CGAL::Parallel_if_available_tag>(
-      st.arrays, st.g1, st.normals, st.areas, estimator_settings(m_settings.estimator, 0), st.curvatures);
-    st.index_corner_records();
+    st.number_of_g1_patches = g1_partition_on_arrays(st.arrays, st.normals, m_settings.dihedral_angle_threshold,
+                                                     st.g1, st.statistics, &st.barrier_corner);
+    keep_standing_out_creases(st.arrays, st.normals, st.g1, m_settings.crease_margin, st.barrier_corner);
+    // Step 2.2.1: nodal curvatures inside each G1 patch, never across a sharp edge.
+    estimate_curvatures_on_arrays<CGAL::Parallel_if_available_tag>(st.arrays, st.g1, st.barrier_corner, st.normals,
+                                                                   st.areas, estimator_settings(m_settings.estimator, 0),
+                                                                   st.curvatures, st.corner_record);
     m_seen.assign(st.curvatures.m_records.size(), 0);
 
     // Optional planar sub-regions; the rest of each G1 patch is split into its connected
@@ -385,7 +401,7 @@ private:
       ps.curvature_threshold = m_settings.planar_curvature_threshold;
       ps.minimum_size = m_settings.minimum_planar_region_size;
       number_of_planar = planar_regions_on_arrays(st.arrays, st.normals, st.areas, st.g1, st.number_of_g1_patches,
-                                                  st.curvatures, ps, planar_region);
+                                                  st.curvatures, st.corner_record, ps, planar_region);
       for(Index f = 0; f < nf; ++f) m_planar[f] = planar_region[f] != NO_FACE;
     }
     m_labels.assign(nf, NO_FACE);
@@ -498,11 +514,14 @@ private:
         values = std::vector<double>(); // no longer needed during the preview below
         const double floor_curvature = diagonal > 0. ? beta / diagonal : 0.;
         const double floor_value = t == Curvature_type::GAUSSIAN ? floor_curvature * floor_curvature : floor_curvature;
+        if(std::getenv("SP_DEBUG")) std::fprintf(stderr, "patch %zu depth %zu faces %zu type %d spread %g floor %g largest %g\n", patch, depth, faces.size(), int(t), spread, floor_value, largest);
         if(spread < (std::max)(floor_value, m_settings.spread_guard_factor * largest)) continue;
         Curvature_histogram h = domain_histogram(faces, t, true);
         if(first) { m_domain_histograms.push_back(h); first = false; }
+        if(std::getenv("SP_DEBUG")) { std::fprintf(stderr, "  range [%g %g] peaks", h.minimum, h.maximum); for(auto pk : h.peaks) std::fprintf(stderr, " %g(%zu)", h.centers[pk], h.counts[pk]); std::fprintf(stderr, " sep %g\n", m_peak_separation[std::size_t(t)]); }
         if(h.markers.empty()) continue;
         const G2_preview p = preview(patch, t, h.markers);
+        if(std::getenv("SP_DEBUG")) std::fprintf(stderr, "  pieces %zu separability %g\n", p.number_of_sub_patches, separability(p, t));
         if(p.number_of_sub_patches < 2) continue;
         if(separability(p, t) < m_settings.minimum_separability) continue;
         const std::size_t before = m_number_of_patches;
@@ -517,6 +536,39 @@ private:
   // Between-piece share of the variance of the face values (Otsu's criterion): near 1 when
   // the pieces have distinct, nearly constant curvatures; 0.75 for a uniform ramp cut in two.
   double separability(const G2_preview& p, Curvature_type type) const
+  {
+    if(TUNE_ROBUST) return robust_separability(p, type);
+    return plain_separability(p, type);
+  }
+  static inline const bool TUNE_ROBUST = std::getenv("ROBUST_SEP") != nullptr;
+  // Robust between-piece share: piece medians against the pieces' median absolute deviations,
+  // so that the in-between values at G2 boundaries (smeared by the fits) do not count as spread.
+  double robust_separability(const G2_preview& p, Curvature_type type) const
+  {
+    std::vector<std::vector<double>> piece(p.number_of_sub_patches);
+    std::vector<double> all;
+    for(std::size_t i = 0; i < p.faces.size(); ++i)
+    {
+      const double v = internal::face_value(m_state, Index(p.faces[i]), type);
+      if(!std::isfinite(v)) continue;
+      piece[p.sub_patch[i]].push_back(v);
+      all.push_back(v);
+    }
+    if(all.size() < 2) return 0.;
+    const double center = internal::quantile(all, 0.5);
+    double between = 0., within = 0.;
+    for(std::vector<double>& v : piece)
+    {
+      if(v.empty()) continue;
+      const double m = internal::quantile(v, 0.5);
+      for(double& x : v) x = std::abs(x - m);
+      const double spread = 1.4826 * internal::quantile(v, 0.5);
+      between += double(v.size()) * (m - center) * (m - center);
+      within += double(v.size()) * spread * spread;
+    }
+    return between + within > 0. ? between / (between + within) : 0.;
+  }
+  double plain_separability(const G2_preview& p, Curvature_type type) const
   {
     std::vector<double> sum(p.number_of_sub_patches, 0.), count(p.number_of_sub_patches, 0.);
     std::vector<double> value(p.faces.size());

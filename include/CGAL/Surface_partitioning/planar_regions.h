@@ -32,9 +32,9 @@ struct Planar_settings
 };
 
 // Element curvature (method.md): the mean over the face's nodes of max(|k1|, |k2|), read
-// from the records of the face's own patch. Infinite when no node has a valid record.
-inline void element_curvatures(const Face_graph_arrays& a, const std::vector<Index>& patch,
-                               const Patch_curvatures& curv, std::vector<double>& out)
+// from the records of the face's corners. Infinite when no node has a valid record.
+inline void element_curvatures(const Face_graph_arrays& a, const Patch_curvatures& curv,
+                               const std::vector<std::uint32_t>& corner_record, std::vector<double>& out)
 {
   out.assign(a.number_of_faces, std::numeric_limits<double>::infinity());
   for(Index f = 0; f < a.number_of_faces; ++f)
@@ -43,8 +43,8 @@ inline void element_curvatures(const Face_graph_arrays& a, const std::vector<Ind
     int n = 0;
     for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
     {
-      const Curvature_record* r = curv.find(a.corner_vertex[c], patch[f]);
-      if(r == nullptr || !r->valid) continue;
+      const Curvature_record* r = &curv.records()[corner_record[c]];
+      if(!r->valid) continue;
       sum += (std::max)(std::abs(r->k1), std::abs(r->k2));
       ++n;
     }
@@ -79,13 +79,14 @@ inline std::vector<double> patch_diagonals(const Face_graph_arrays& a, const std
 inline std::size_t planar_regions_on_arrays(const Face_graph_arrays& a, const std::vector<Vec3>& normals,
                                             const std::vector<double>& areas, const std::vector<Index>& patch,
                                             std::size_t number_of_patches, const Patch_curvatures& curv,
+                                            const std::vector<std::uint32_t>& corner_record,
                                             const Planar_settings& settings, std::vector<Index>& region)
 {
   const std::size_t nf = a.number_of_faces;
   const double beta = settings.angle_degrees * CGAL_PI / 180.;
   const double cos_beta = std::cos(beta) - 1e-12;
   std::vector<double> kappa_face;
-  element_curvatures(a, patch, curv, kappa_face);
+  element_curvatures(a, curv, corner_record, kappa_face);
   std::vector<double> kappa_patch(number_of_patches, settings.curvature_threshold);
   if(settings.curvature_threshold < 0.)
   {
@@ -216,12 +217,14 @@ std::size_t detect_planar_regions(const PolygonMesh& pmesh, FacePatchIdMap face_
   std::size_t number_of_patches = 0;
   for(internal::Index p : patch) number_of_patches = (std::max)(number_of_patches, std::size_t(p) + 1);
 
+  const std::vector<char> barrier = internal::barrier_corners_of_patches(a, normals, patch, 30.);
   Patch_curvatures curv;
+  std::vector<std::uint32_t> corner_record;
   internal::estimate_curvatures_on_arrays<CGAL::Parallel_if_available_tag>(
-    a, patch, normals, areas, internal::estimator_settings(Curvature_estimator::QUADRIC, 0), curv);
+    a, patch, barrier, normals, areas, internal::estimator_settings(Curvature_estimator::QUADRIC, 0), curv, corner_record);
   std::vector<internal::Index> region;
-  const std::size_t n =
-    internal::planar_regions_on_arrays(a, normals, areas, patch, number_of_patches, curv, settings, region);
+  const std::size_t n = internal::planar_regions_on_arrays(a, normals, areas, patch, number_of_patches, curv,
+                                                           corner_record, settings, region);
 
   typedef typename boost::property_traits<FacePlanarRegionMap>::value_type Value;
   std::vector<Value> values(region.size());

@@ -70,11 +70,13 @@ inline bool parse_curvature_estimator(const std::string& s, Curvature_estimator&
 
 /*!
  * \ingroup PkgSurfacePartitioningRef
- * \brief the curvature records of a mesh, one per (vertex, patch) pair.
+ * \brief the curvature records of a mesh, one per (vertex, patch) pair, and one per side
+ * where a sharp edge ends inside the patch (an open crease).
  *
  * Vertices are addressed by their index in the vertex index map and patches by their id.
  * The records of vertex `v` are `records()[i]` for `i` in `[first_record(v), first_record(v+1))`,
- * with `record_patch()[i]` their patch, in increasing patch order.
+ * with `record_patch()[i]` their patch, in increasing patch order (a vertex on an open crease has
+ * several records with one patch: `find()` returns the first).
  */
 class Patch_curvatures
 {
@@ -113,41 +115,206 @@ namespace internal {
 
 struct Neighborhood_scratch
 {
-  std::vector<std::uint32_t> stamp;
+  std::vector<std::uint32_t> stamp, record_stamp; // per vertex, per record
   std::uint32_t generation = 0;
   std::vector<Index> ring, next_ring;
   std::vector<Vec3> points;
 };
 
-// Collects the vertex (first) and its k-rings within the faces of `patch`, growing ring by
-// ring from `first_rings` until at least `min_neighbors` neighbours are found, up to
-// `max_rings`. Returns the number of rings used.
-inline int grow_patch_neighborhood(const Face_graph_arrays& a, const std::vector<Index>& face_patch, Index v,
-                                   Index patch, int first_rings, int max_rings, std::size_t min_neighbors,
-                                   Neighborhood_scratch& s)
+// The records of a mesh: one per vertex *sector*, the faces around a vertex that are
+// connected across edges that are not barriers (sharp, border or non-manifold edges, and
+// edges between patches). A vertex inside a patch has one sector; a vertex on a patch border
+// one per patch, and a vertex on an open crease (a sharp edge that ends inside its patch)
+// one per side: no estimate crosses a sharp edge (method.md, "Open creases").
+struct Record_sectors
+{
+  std::vector<std::uint32_t> face_start; // faces of record r: faces[face_start[r] .. face_start[r + 1])
+  std::vector<Index> faces;
+};
+
+inline std::size_t next_corner(const Face_graph_arrays& a, Index f, std::size_t c)
+{
+  return c + 1 < a.face_start[f + 1] ? c + 1 : a.face_start[f];
+}
+inline std::size_t previous_corner(const Face_graph_arrays& a, Index f, std::size_t c)
+{
+  return c > a.face_start[f] ? c - 1 : a.face_start[f + 1] - 1;
+}
+
+// Builds the records' vertices and patches (in `out`), the record of every corner, and the
+// faces of every record. `barrier_corner[c]` flags the edge (c, c+1) of c's face.
+inline void build_record_sectors(const Face_graph_arrays& a, const std::vector<Index>& face_patch,
+                                 const std::vector<char>& barrier_corner, Patch_curvatures& out,
+                                 std::vector<std::uint32_t>& corner_record, Record_sectors& sectors)
+{
+  const std::size_t nv = a.number_of_vertices;
+  // The corner of each vertex_faces slot, in the order build_vertex_faces() filled them.
+  std::vector<Index> slot_corner(a.vertex_faces.size());
+  {
+    std::vector<Index> fill(a.vertex_start.begin(), a.vertex_start.end() - 1);
+    for(Index f = 0; f < a.number_of_faces; ++f)
+      for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+        slot_corner[fill[a.corner_vertex[c]]++] = static_cast<Index>(c);
+  }
+  corner_record.assign(a.corner_vertex.size(), 0);
+  out.m_start.assign(nv + 1, 0);
+  out.m_patch.clear();
+  out.m_patch.reserve(nv + nv / 4);
+  sectors.face_start.assign(1, 0);
+  sectors.face_start.reserve(nv + nv / 4 + 1);
+  sectors.faces.clear();
+  sectors.faces.reserve(a.vertex_faces.size());
+  std::vector<std::size_t> root, order;
+  for(Index v = 0; v < nv; ++v)
+  {
+    const std::size_t b = a.vertex_start[v], n = a.vertex_start[v + 1] - b;
+    // Union of the slots of v across the non-barrier edges at v (links to the smaller slot).
+    root.resize(n);
+    for(std::size_t i = 0; i < n; ++i) root[i] = i;
+    auto find = [&](std::size_t i) { while(root[i] != i) i = root[i] = root[root[i]]; return i; };
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      const Index f = a.vertex_faces[b + i];
+      const std::size_t c = slot_corner[b + i];
+      for(std::size_t e : {c, previous_corner(a, f, c)}) // the two edges of f at v
+      {
+        const Index g = a.corner_neighbor[e];
+        if(barrier_corner[e] || g == NO_FACE || face_patch[g] != face_patch[f]) continue;
+        for(std::size_t j = 0; j < n; ++j)
+          if(a.vertex_faces[b + j] == g)
+          {
+            const std::size_t ri = find(i), rj = find(j);
+            root[(std::max)(ri, rj)] = (std::min)(ri, rj);
+            break;
+          }
+      }
+    }
+    // Records by patch, then by the smallest face of the sector (slots run by face index).
+    order.resize(n);
+    for(std::size_t i = 0; i < n; ++i) { order[i] = i; root[i] = find(i); }
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+      const Index px = face_patch[a.vertex_faces[b + x]], py = face_patch[a.vertex_faces[b + y]];
+      return px != py ? px < py : root[x] < root[y];
+    });
+    for(std::size_t k = 0; k < n; ++k)
+    {
+      const std::size_t i = order[k];
+      if(k == 0 || root[i] != root[order[k - 1]])
+      {
+        if(k > 0) sectors.face_start.push_back(static_cast<std::uint32_t>(sectors.faces.size()));
+        out.m_patch.push_back(face_patch[a.vertex_faces[b + i]]);
+      }
+      corner_record[slot_corner[b + i]] = static_cast<std::uint32_t>(out.m_patch.size() - 1);
+      sectors.faces.push_back(a.vertex_faces[b + i]);
+    }
+    if(n > 0) sectors.face_start.push_back(static_cast<std::uint32_t>(sectors.faces.size()));
+    out.m_start[v + 1] = static_cast<std::uint32_t>(out.m_patch.size());
+  }
+}
+
+// Barrier corners for a given patch map: edges between patches, border edges, and edges whose
+// normal angle exceeds `angle_degrees` (180: none).
+inline std::vector<char> barrier_corners_of_patches(const Face_graph_arrays& a, const std::vector<Vec3>& normals,
+                                                    const std::vector<Index>& face_patch, double angle_degrees)
+{
+  const double cos_threshold = angle_degrees >= 180. ? -2. : std::cos(angle_degrees * CGAL_PI / 180.) - 1e-12;
+  std::vector<char> barrier(a.corner_vertex.size(), 0);
+  for(Index f = 0; f < a.number_of_faces; ++f)
+    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+    {
+      const Index g = a.corner_neighbor[c];
+      barrier[c] = g == NO_FACE || face_patch[g] != face_patch[f] ||
+                   (!is_degenerate(normals[f]) && !is_degenerate(normals[g]) && dot(normals[f], normals[g]) < cos_threshold);
+    }
+  return barrier;
+}
+
+// The normal angle of the edge at corner c, in degrees (0 for border edges and degenerate faces).
+inline double edge_angle_degrees(const Face_graph_arrays& a, const std::vector<Vec3>& normals, Index f, std::size_t c)
+{
+  const Index g = a.corner_neighbor[c];
+  if(g == NO_FACE || is_degenerate(normals[f]) || is_degenerate(normals[g])) return 0.;
+  return std::acos((std::max)(-1., (std::min)(1., dot(normals[f], normals[g])))) * 180. / CGAL_PI;
+}
+
+// The sharp edges inside a patch that are creases (method.md, "Open creases"). An edge above
+// the G1 angle between two faces of one patch is a crease, and a barrier, only when it stands
+// out from its surroundings: its angle exceeds the largest angle of the edges around it (the
+// edges of the faces at its two end points that touch neither end point) by `margin_degrees`.
+// A coarse fillet, whose normal turns by ~45 degrees per element over several rows, has edges
+// above 30 degrees that are no crease: its neighbouring rows turn as much.
+inline void keep_standing_out_creases(const Face_graph_arrays& a, const std::vector<Vec3>& normals,
+                                      const std::vector<Index>& face_patch, double margin_degrees,
+                                      std::vector<char>& barrier_corner)
+{
+  std::vector<std::size_t> demoted;
+  for(Index f = 0; f < a.number_of_faces; ++f)
+    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+    {
+      const Index g = a.corner_neighbor[c];
+      if(!barrier_corner[c] || g == NO_FACE || face_patch[g] != face_patch[f]) continue;
+      const Index u = a.corner_vertex[c], w = a.corner_vertex[next_corner(a, f, c)];
+      double surrounding = 0.;
+      for(Index end : {u, w})
+        for(std::size_t i = a.vertex_start[end]; i < a.vertex_start[end + 1]; ++i)
+        {
+          const Index h = a.vertex_faces[i];
+          for(std::size_t d = a.face_start[h]; d < a.face_start[h + 1]; ++d)
+          {
+            const Index x = a.corner_vertex[d], y = a.corner_vertex[next_corner(a, h, d)];
+            if(x == u || x == w || y == u || y == w) continue;
+            surrounding = (std::max)(surrounding, edge_angle_degrees(a, normals, h, d));
+          }
+        }
+      if(edge_angle_degrees(a, normals, f, c) < surrounding + margin_degrees) demoted.push_back(c);
+    }
+  for(std::size_t c : demoted) barrier_corner[c] = 0;
+}
+
+// Collects the vertex (first) and its k-rings, growing from the faces of record `record`
+// through the sectors of the vertices reached (so never across a barrier), ring by ring from
+// `first_rings` until at least `min_neighbors` neighbours are found, up to `max_rings`.
+// Returns the number of rings used.
+inline int grow_sector_neighborhood(const Face_graph_arrays& a, const Record_sectors& sectors,
+                                    const std::vector<std::uint32_t>& corner_record, Index v, std::uint32_t record,
+                                    int first_rings, int max_rings, std::size_t min_neighbors, Neighborhood_scratch& s)
 {
   if(s.stamp.size() != a.number_of_vertices) { s.stamp.assign(a.number_of_vertices, 0); s.generation = 0; }
-  if(++s.generation == 0) { std::fill(s.stamp.begin(), s.stamp.end(), 0); s.generation = 1; }
+  if(s.record_stamp.size() != sectors.face_start.size())
+  {
+    s.record_stamp.assign(sectors.face_start.size(), 0);
+    s.generation = 0;
+    std::fill(s.stamp.begin(), s.stamp.end(), 0);
+  }
+  if(++s.generation == 0)
+  {
+    std::fill(s.stamp.begin(), s.stamp.end(), 0);
+    std::fill(s.record_stamp.begin(), s.record_stamp.end(), 0);
+    s.generation = 1;
+  }
   const std::uint32_t g = s.generation;
   s.points.clear();
   s.points.push_back(a.point(v));
   s.stamp[v] = g;
-  s.ring.assign(1, v);
+  s.record_stamp[record] = g;
+  s.ring.assign(1, static_cast<Index>(record));
   int rings = 0;
   while(rings < max_rings && !s.ring.empty())
   {
     s.next_ring.clear();
-    for(Index u : s.ring)
-      for(std::size_t i = a.vertex_start[u]; i < a.vertex_start[u + 1]; ++i)
+    for(Index r : s.ring)
+      for(std::size_t i = sectors.face_start[r]; i < sectors.face_start[r + 1]; ++i)
       {
-        const Index f = a.vertex_faces[i];
-        if(face_patch[f] != patch) continue;
+        const Index f = sectors.faces[i];
         for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
         {
+          const std::uint32_t rc = corner_record[c];
+          if(s.record_stamp[rc] == g) continue;
+          s.record_stamp[rc] = g;
+          s.next_ring.push_back(static_cast<Index>(rc));
           const Index w = a.corner_vertex[c];
           if(s.stamp[w] == g) continue;
           s.stamp[w] = g;
-          s.next_ring.push_back(w);
           s.points.push_back(a.point(w));
         }
       }
@@ -188,25 +355,25 @@ inline Estimator_settings estimator_settings(Curvature_estimator e, std::size_t 
 }
 
 // One record: grow the neighbourhood, fit, and grow again while the fit is ill-conditioned.
-inline void estimate_record(const Face_graph_arrays& a, const std::vector<Index>& face_patch,
-                            const std::vector<Vec3>& face_normals, const std::vector<double>& face_areas, Index v,
-                            Index patch, const Estimator_settings& settings, Neighborhood_scratch& s,
-                            Curvature_record& rec)
+inline void estimate_record(const Face_graph_arrays& a, const Record_sectors& sectors,
+                            const std::vector<std::uint32_t>& corner_record, const std::vector<Vec3>& face_normals,
+                            const std::vector<double>& face_areas, Index v, std::uint32_t record,
+                            const Estimator_settings& settings, Neighborhood_scratch& s, Curvature_record& rec)
 {
   rec = Curvature_record();
   Vec3 mean_normal{0., 0., 0.};
-  for(std::size_t i = a.vertex_start[v]; i < a.vertex_start[v + 1]; ++i)
+  for(std::size_t i = sectors.face_start[record]; i < sectors.face_start[record + 1]; ++i)
   {
-    const Index f = a.vertex_faces[i];
-    if(face_patch[f] == patch) mean_normal = add(mean_normal, scale(face_normals[f], face_areas[f]));
+    const Index f = sectors.faces[i];
+    mean_normal = add(mean_normal, scale(face_normals[f], face_areas[f]));
   }
-  if(!(norm(mean_normal) > 0.)) return; // only degenerate faces around v in this patch
+  if(!(norm(mean_normal) > 0.)) return; // only degenerate faces in this sector
 
   std::size_t wanted = settings.min_neighbors;
   int rings = settings.first_rings;
   for(int attempt = 0; attempt < settings.max_rings; ++attempt)
   {
-    const int used = grow_patch_neighborhood(a, face_patch, v, patch, rings, settings.max_rings, wanted, s);
+    const int used = grow_sector_neighborhood(a, sectors, corner_record, v, record, rings, settings.max_rings, wanted, s);
     const bool exhausted = s.ring.empty() || used >= settings.max_rings; // no more points to offer
     if(exhausted && count_distinct_from_first(s.points) < 5) break; // fewer than 6 distinct points: invalid
     Fit_status st = Fit_status::TOO_FEW_POINTS;
@@ -235,41 +402,29 @@ inline void estimate_record(const Face_graph_arrays& a, const std::vector<Index>
   rec = Curvature_record();
 }
 
-// Estimates the records of every (vertex, patch) pair; every record is computed on its own,
-// so parallel and sequential runs give bit-identical results.
+// Estimates one record per vertex sector (see Record_sectors), and writes the record of each
+// corner to `corner_record`; every record is computed on its own, so parallel and sequential
+// runs give bit-identical results.
 template <typename ConcurrencyTag>
 void estimate_curvatures_on_arrays(const Face_graph_arrays& a, const std::vector<Index>& face_patch,
-                                   const std::vector<Vec3>& face_normals, const std::vector<double>& face_areas,
-                                   const Estimator_settings& settings, Patch_curvatures& out)
+                                   const std::vector<char>& barrier_corner, const std::vector<Vec3>& face_normals,
+                                   const std::vector<double>& face_areas, const Estimator_settings& settings,
+                                   Patch_curvatures& out, std::vector<std::uint32_t>& corner_record)
 {
-  const std::size_t nv = a.number_of_vertices;
-  out.m_start.assign(nv + 1, 0);
-  out.m_patch.clear();
-  out.m_patch.reserve(nv + nv / 4);
-  for(Index v = 0; v < nv; ++v)
-  {
-    const std::size_t first = out.m_patch.size();
-    for(std::size_t i = a.vertex_start[v]; i < a.vertex_start[v + 1]; ++i)
-    {
-      const Index p = face_patch[a.vertex_faces[i]];
-      if(std::find(out.m_patch.begin() + first, out.m_patch.end(), p) == out.m_patch.end())
-        out.m_patch.push_back(p);
-    }
-    std::sort(out.m_patch.begin() + first, out.m_patch.end());
-    out.m_start[v + 1] = static_cast<std::uint32_t>(out.m_patch.size());
-  }
+  Record_sectors sectors;
+  build_record_sectors(a, face_patch, barrier_corner, out, corner_record, sectors);
   out.m_records.assign(out.m_patch.size(), Curvature_record());
 
   // Map each record back to its vertex, so that records run in parallel.
   std::vector<Index> record_vertex(out.m_patch.size());
-  for(Index v = 0; v < nv; ++v)
+  for(Index v = 0; v < a.number_of_vertices; ++v)
     for(std::size_t i = out.m_start[v]; i < out.m_start[v + 1]; ++i) record_vertex[i] = v;
 
   for_each_index_with_scratch<ConcurrencyTag, Neighborhood_scratch>(out.m_records.size(), [&](std::size_t b, std::size_t e,
                                                                                              Neighborhood_scratch& scratch) {
     for(std::size_t i = b; i < e; ++i)
-      estimate_record(a, face_patch, face_normals, face_areas, record_vertex[i], out.m_patch[i], settings,
-                      scratch, out.m_records[i]);
+      estimate_record(a, sectors, corner_record, face_normals, face_areas, record_vertex[i],
+                      static_cast<std::uint32_t>(i), settings, scratch, out.m_records[i]);
   });
 }
 
@@ -299,7 +454,7 @@ void read_face_patches(const PolygonMesh& pmesh, FacePatchIdMap face_patch_id_ma
  *
  * The neighbourhood of vertex `v` in patch `P` starts with the vertices of the faces of `P`
  * incident to `v` (the 1-ring; the 2-ring for the degree-4 estimators), and grows ring by
- * ring, never leaving `P`, while it has too few points or the fit is ill-conditioned. A
+ * ring, never leaving `P` and never crossing a sharp edge, while it has too few points or the fit is ill-conditioned. A
  * vertex whose patch offers fewer than 6 distinct points gets an invalid record
  * (`Curvature_record::valid == false`, NaN curvatures). The quartic estimator falls back
  * to the quadric on patches too small for degree 4.
@@ -326,6 +481,12 @@ void read_face_patches(const PolygonMesh& pmesh, FacePatchIdMap face_patch_id_ma
  *     \cgalParamType{`std::size_t`}
  *     \cgalParamDefault{6 for the degree-2 estimators, 18 for the degree-4 ones}
  *   \cgalParamNEnd
+ *   \cgalParamNBegin{dihedral_angle_threshold}
+ *     \cgalParamDescription{edges whose normal angle exceeds it, in degrees, are barriers like patch borders:
+ *       a vertex on such an edge inside a patch (an open crease) gets one record per side, and no neighbourhood crosses it}
+ *     \cgalParamType{`double`, in [0, 180]; 180 makes only patch borders barriers}
+ *     \cgalParamDefault{30 (the default of `g1_partition()`)}
+ *   \cgalParamNEnd
  *   \cgalParamNBegin{vertex_point_map}
  *     \cgalParamDescription{a property map associating points to the vertices of `pmesh`}
  *     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<PolygonMesh>::%vertex_descriptor` as key type and a 3D point as value type}
@@ -343,7 +504,7 @@ void read_face_patches(const PolygonMesh& pmesh, FacePatchIdMap face_patch_id_ma
  *   \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
- * \returns the records, one per (vertex, patch) pair
+ * \returns the records, one per (vertex, patch) pair, and one per side of an open crease
  * \throws Invalid_input if `pmesh` has no face, a coordinate is not finite or a patch id is negative
  */
 template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename PolygonMesh,
@@ -365,9 +526,14 @@ Patch_curvatures estimate_patch_vertex_curvatures(const PolygonMesh& pmesh, Face
   std::vector<internal::Index> patch;
   internal::read_face_patches(pmesh, face_patch_id_map, np, a.number_of_faces, patch);
 
+  const double angle = internal::checked_angle(
+    choose_parameter(get_parameter(np, internal_np::dihedral_angle_threshold), 30.), "dihedral_angle_threshold");
+  const std::vector<char> barrier = internal::barrier_corners_of_patches(a, normals, patch, angle);
   Patch_curvatures out;
-  internal::estimate_curvatures_on_arrays<ConcurrencyTag>(a, patch, normals, areas,
-                                                          internal::estimator_settings(estimator, min_points), out);
+  std::vector<std::uint32_t> corner_record;
+  internal::estimate_curvatures_on_arrays<ConcurrencyTag>(a, patch, barrier, normals, areas,
+                                                          internal::estimator_settings(estimator, min_points), out,
+                                                          corner_record);
   return out;
 }
 

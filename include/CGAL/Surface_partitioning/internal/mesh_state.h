@@ -27,22 +27,11 @@ struct Mesh_state
   std::size_t number_of_g1_patches = 0;
   Partition_statistics statistics;
   Patch_curvatures curvatures;
-  std::vector<std::uint32_t> corner_record; // record of (corner vertex, G1 patch of the face)
+  std::vector<char> barrier_corner;          // the edge (c, c+1) is sharp, border or non-manifold
+  std::vector<std::uint32_t> corner_record; // record of the corner's vertex sector (vertex_curvatures.h)
 
   const Curvature_record& corner(std::size_t c) const { return curvatures.m_records[corner_record[c]]; }
 
-  void index_corner_records()
-  {
-    corner_record.resize(arrays.corner_vertex.size());
-    for(Index f = 0; f < arrays.number_of_faces; ++f)
-      for(std::size_t c = arrays.face_start[f]; c < arrays.face_start[f + 1]; ++c)
-      {
-        const Index v = arrays.corner_vertex[c];
-        std::size_t i = curvatures.m_start[v];
-        while(curvatures.m_patch[i] != g1[f]) ++i;
-        corner_record[c] = static_cast<std::uint32_t>(i);
-      }
-  }
 };
 
 } // namespace internal

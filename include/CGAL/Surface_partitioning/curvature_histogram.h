@@ -122,21 +122,40 @@ struct Marker_settings
  * \brief builds the histogram of `values` (paper, section 2.2.2) and fills its spline.
  * NaN and infinite values (invalid records) are excluded and counted. When all values are
  * equal, the range is widened symmetrically so that every value falls in the middle bin.
- * \throws Invalid_input if `number_of_bins` is 0
+ *
+ * With `outlier_fraction` > 0 (beyond the paper), the range runs from the `outlier_fraction`
+ * to the 1 - `outlier_fraction` quantile of the values instead of their minimum and maximum,
+ * and the values outside fall into the end bins: a few extreme estimates no longer squeeze
+ * every true peak into a handful of bins.
+ * \throws Invalid_input if `number_of_bins` is 0 or `outlier_fraction` is not in [0, 0.5)
  */
 inline Curvature_histogram compute_curvature_histogram(const std::vector<double>& values, Curvature_type type,
-                                                       std::size_t number_of_bins = 50)
+                                                       std::size_t number_of_bins = 50,
+                                                       double outlier_fraction = 0.)
 {
   if(number_of_bins == 0) throw Invalid_input("number_of_bins must be at least 1");
+  if(!(outlier_fraction >= 0. && outlier_fraction < 0.5)) throw Invalid_input("outlier_fraction must be in [0, 0.5)");
   Curvature_histogram h;
   h.type = type;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  std::vector<double> finite;
+  if(outlier_fraction > 0.) finite.reserve(values.size());
   for(double v : values)
   {
     if(!std::isfinite(v)) { ++h.number_of_excluded; continue; }
     lo = (std::min)(lo, v);
     hi = (std::max)(hi, v);
     ++h.number_of_values;
+    if(outlier_fraction > 0.) finite.push_back(v);
+  }
+  if(outlier_fraction > 0. && finite.size() > 2)
+  {
+    const std::size_t last = finite.size() - 1;
+    const std::size_t low = std::size_t(outlier_fraction * double(last) + 0.5), high = last - low;
+    std::nth_element(finite.begin(), finite.begin() + std::ptrdiff_t(high), finite.end());
+    hi = finite[high];
+    std::nth_element(finite.begin(), finite.begin() + std::ptrdiff_t(low), finite.begin() + std::ptrdiff_t(high));
+    lo = finite[low];
   }
   h.counts.assign(number_of_bins, 0);
   h.centers.assign(number_of_bins, 0.);
@@ -153,7 +172,7 @@ inline Curvature_histogram compute_curvature_histogram(const std::vector<double>
   h.bin_width = (hi - lo) / double(number_of_bins);
   for(std::size_t i = 0; i < number_of_bins; ++i) h.centers[i] = lo + (double(i) + 0.5) * h.bin_width;
   for(double v : values)
-    if(std::isfinite(v)) ++h.counts[h.bin_of(v)];
+    if(std::isfinite(v)) ++h.counts[h.bin_of(v)]; // values beyond the quantile range: end bins
   std::vector<double> y(h.counts.begin(), h.counts.end());
   h.second_derivatives = internal::natural_spline_second_derivatives(y, h.bin_width);
   return h;

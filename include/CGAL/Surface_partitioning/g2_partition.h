@@ -13,8 +13,10 @@
 
 #include <CGAL/Surface_partitioning/curvature_histogram.h>
 #include <CGAL/Surface_partitioning/internal/mesh_state.h>
+#include <CGAL/Surface_partitioning/internal/region_growing.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <vector>
@@ -41,14 +43,15 @@ struct G2_growing_rules
   /// the paper's single pass, Algorithm 2.2 as written, with its 5% rule
   static G2_growing_rules paper() { return G2_growing_rules(); }
   /// our rules for the automatic mode and for user markers: all regions grown, two snapping
-  /// layers, clusters below 20 faces or 1% merged (measured on ../shared/data, see the manual)
+  /// layers, clusters below 20 faces merged. No share of the patch: a 1 % share merged away
+  /// every small fillet of a large patch (measured on ../shared/data/random, see the manual)
   static G2_growing_rules automatic()
   {
     G2_growing_rules r;
     r.grow_last_region = true;
     r.snapping_layers = 2;
     r.minimum_cluster_size = 20;
-    r.minimum_cluster_ratio = 0.01;
+    r.minimum_cluster_ratio = 0.;
     return r;
   }
 };
@@ -139,7 +142,6 @@ inline std::size_t g2_grow_domain(const Mesh_state& st, const std::vector<Index>
   for(Index f : faces) cluster[f] = NO_FACE;
   const std::size_t m = markers.size() + 1; // curvature regions
   const std::size_t grown_regions = rules.grow_last_region ? m : m - 1;
-  std::vector<std::size_t> region_of_cluster;
   std::vector<Index> queue;
   Index next_id = 0;
   auto in_domain = [&](Index g) { return g != NO_FACE && domain_of[g] == domain; };
@@ -151,22 +153,9 @@ inline std::size_t g2_grow_domain(const Mesh_state& st, const std::vector<Index>
     for(Index seed : faces)                                                     // (1.4.1.3)
     {
       if(cluster[seed] != NO_FACE || !face_in_region(st, seed, type, markers, k)) continue; // (1.4.1.1)
-      const Index id = next_id++;
-      region_of_cluster.push_back(k);
-      cluster[seed] = id;
-      queue.assign(1, seed);
-      for(std::size_t head = 0; head < queue.size(); ++head)                     // (1.4.1.2)
-      {
-        const Index f = queue[head];
-        for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
-        {
-          const Index g = neighbor_across(c);
-          if(!in_domain(g) || cluster[g] != NO_FACE) continue;
-          if(!may_cross(st, f, c, g, type, markers, k)) continue;
-          cluster[g] = id;
-          queue.push_back(g);
-        }
-      }
+      grow_faces(a, cluster, seed, next_id++, [&](Index f, std::size_t c, Index g) {     // (1.4.1.2)
+        return in_domain(g) && !st.barrier_corner[c] && may_cross(st, f, c, g, type, markers, k);
+      }, queue);
     }
 
   // Beyond the paper: leftover faces next to grown regions snap to the best-matching one.
@@ -213,20 +202,10 @@ inline std::size_t g2_grow_domain(const Mesh_state& st, const std::vector<Index>
 
   // Step (1.5): the remaining faces, grouped by connectivity.
   for(Index seed : faces)
-  {
-    if(cluster[seed] != NO_FACE) continue;
-    const Index id = next_id++;
-    cluster[seed] = id;
-    queue.assign(1, seed);
-    for(std::size_t head = 0; head < queue.size(); ++head)
-      for(std::size_t c = a.face_start[queue[head]]; c < a.face_start[queue[head] + 1]; ++c)
-      {
-        const Index g = neighbor_across(c);
-        if(!in_domain(g) || cluster[g] != NO_FACE) continue;
-        cluster[g] = id;
-        queue.push_back(g);
-      }
-  }
+    if(cluster[seed] == NO_FACE)
+      grow_faces(a, cluster, seed, next_id++, [&](Index, std::size_t c, Index g) {
+        return in_domain(g) && !st.barrier_corner[c];
+      }, queue);
 
   // Paper 2.2.2 (3): clusters with a small population are merged into the neighbour with the
   // longest shared border, smallest first.
@@ -298,6 +277,477 @@ inline std::vector<double> domain_values(const Mesh_state& st, const std::vector
 
 } // namespace internal
 /// \endcond
+
+/*!
+ * \ingroup PkgSurfacePartitioningRef
+ * \brief the G2 stage of `g2_partition()` and `hybrid_partition()`.
+ */
+enum class G2_mode
+{
+  OFF,       ///< G1 (and planar regions) only
+  SINGLE,    ///< the paper's single pass: one curvature type, 5% thresholds, Algorithm 2.2 as written
+  AUTOMATIC  ///< our default: the recursion with guards and snapping of the manual ("Automatic mode")
+};
+
+/*!
+ * \ingroup PkgSurfacePartitioningRef
+ * \brief a tentative G2 split of one patch, as returned by `Hybrid_partitioner::preview()`.
+ */
+struct G2_preview
+{
+  std::size_t patch = 0;                      ///< the patch that was split
+  Curvature_type type = Curvature_type::MEAN; ///< the curvature type of the markers
+  std::vector<double> markers;                ///< the markers used
+  std::vector<std::size_t> faces;             ///< the faces of the patch (face indices, increasing)
+  std::vector<std::size_t> sub_patch;         ///< the sub-patch of each of `faces`, from 0
+  std::size_t number_of_sub_patches = 0;      ///< number of sub-patches
+};
+
+/*!
+ * \ingroup PkgSurfacePartitioningRef
+ * \brief the settings of the G2 stage, read from the named parameters of `g2_partition()`.
+ */
+struct G2_settings
+{
+  G2_mode mode = G2_mode::AUTOMATIC;          ///< G2 mode
+  Curvature_type type = Curvature_type::MEAN; ///< single pass: the curvature type
+  std::size_t number_of_bins = 50;            ///< histogram bins
+  /// the share of values left out at each end of a histogram's range (they fall in the end
+  /// bins; see `compute_curvature_histogram()`); 0, the paper's [min, max], in both modes:
+  /// 0.2-1 % scored lower on the tuning half of `../shared/data/random` (manual, "Automatic mode")
+  double histogram_outlier_fraction = 0.;
+  Marker_settings markers;                    ///< single pass: the paper's 5%; automatic: 1%
+  G2_growing_rules rules;                     ///< single pass: paper(); automatic: automatic()
+  /// the automatic mode tries these types in turn on every patch (the first that splits wins)
+  std::vector<Curvature_type> automatic_types{Curvature_type::MEAN, Curvature_type::GAUSSIAN,
+                                              Curvature_type::MAXIMUM_PRINCIPAL, Curvature_type::MINIMUM_PRINCIPAL};
+  double peak_separation_factor = 0.3; ///< automatic: delta = factor * 98% quantile of |value| over the mesh
+  /// automatic: no split of a patch whose 2-98 % spread of values is below this angle (degrees)
+  /// over its bounding-box diagonal (squared for K): a patch that bends less is one surface
+  double flatness_angle = 5.;
+  std::size_t maximum_depth = 8; ///< automatic: recursion depth
+  /// automatic: a split is kept only if the pieces' medians explain at least this share of
+  /// the curvature spread, against the pieces' median absolute deviations (a jump, not a ramp)
+  double minimum_separability = 0.85;
+  std::map<std::size_t, std::vector<double>> user_markers; ///< G1 patch -> markers (single pass with them)
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+template <typename NamedParameters>
+G2_settings g2_settings_from(const NamedParameters& np)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using parameters::is_default_parameter;
+  G2_settings s;
+  s.mode = choose_parameter(get_parameter(np, internal_np::g2_mode), s.mode);
+  s.type = choose_parameter(get_parameter(np, internal_np::curvature_type), s.type);
+  s.number_of_bins = choose_parameter(get_parameter(np, internal_np::number_of_bins), s.number_of_bins);
+  if(s.number_of_bins < 3 || s.number_of_bins > 100000)
+    throw Invalid_input("number_of_bins must be in [3, 100000]");
+  s.flatness_angle = checked_angle(choose_parameter(get_parameter(np, internal_np::planar_angle_threshold), s.flatness_angle),
+                                   "planar_angle_threshold");
+  s.markers = marker_settings_from(np);
+  if(s.mode == G2_mode::AUTOMATIC)
+  {
+    s.rules = G2_growing_rules::automatic();
+    if(is_default_parameter<NamedParameters, internal_np::peak_concavity_ratio_t>::value) s.markers.peak_concavity_ratio = 0.01;
+    if(is_default_parameter<NamedParameters, internal_np::peak_population_ratio_t>::value) s.markers.peak_population_ratio = 0.01;
+    // With an explicit curvature type, the automatic mode uses that type only.
+    if(!is_default_parameter<NamedParameters, internal_np::curvature_type_t>::value) s.automatic_types = {s.type};
+  }
+  s.rules.minimum_cluster_ratio =
+    choose_parameter(get_parameter(np, internal_np::minimum_cluster_ratio), s.rules.minimum_cluster_ratio);
+  s.rules.minimum_cluster_size =
+    choose_parameter(get_parameter(np, internal_np::minimum_cluster_size), s.rules.minimum_cluster_size);
+  if(!(s.rules.minimum_cluster_ratio >= 0. && s.rules.minimum_cluster_ratio <= 1.))
+    throw Invalid_input("minimum_cluster_ratio must be in [0, 1]");
+  s.user_markers = choose_parameter(get_parameter(np, internal_np::user_markers), s.user_markers);
+  for(const auto& um : s.user_markers) check_markers(um.second);
+  return s;
+}
+
+// The current patches: the patch of each face, the faces of each patch (increasing), and the
+// curvature type and markers that made each patch.
+struct Patch_set
+{
+  std::vector<Index> labels;
+  std::vector<std::vector<Index>> faces;
+  std::vector<std::pair<Curvature_type, std::vector<double>>> markers;
+
+  std::size_t size() const { return faces.size(); }
+
+  void rebuild_faces(std::size_t number_of_patches)
+  {
+    std::vector<Index> sizes(number_of_patches, 0);
+    for(Index label : labels) ++sizes[label];
+    faces.assign(number_of_patches, {});
+    for(std::size_t p = 0; p < number_of_patches; ++p) faces[p].reserve(sizes[p]); // exact: no growth slack
+    for(Index f = 0; f < labels.size(); ++f) faces[labels[f]].push_back(f);
+  }
+
+  // Sub-patch 0 keeps the patch id, the others get new ids at the end.
+  void apply(const G2_preview& p)
+  {
+    const std::size_t base = size();
+    const std::size_t n = base + (p.number_of_sub_patches > 0 ? p.number_of_sub_patches - 1 : 0);
+    faces.resize(n);
+    faces[p.patch].clear();
+    for(std::size_t i = 0; i < p.faces.size(); ++i)
+    {
+      const Index id = p.sub_patch[i] == 0 ? Index(p.patch) : Index(base + p.sub_patch[i] - 1);
+      labels[p.faces[i]] = id;
+      faces[id].push_back(Index(p.faces[i]));
+    }
+    markers.resize(n, {p.type, p.markers});
+    markers[p.patch] = {p.type, p.markers};
+  }
+
+  // Ids in the order of each patch's smallest face.
+  void renumber()
+  {
+    std::vector<Index> map(size(), NO_FACE);
+    std::vector<std::pair<Curvature_type, std::vector<double>>> renumbered(size());
+    Index n = 0;
+    for(Index& l : labels)
+    {
+      if(map[l] == NO_FACE) { map[l] = n; renumbered[n] = markers[l]; ++n; }
+      l = map[l];
+    }
+    renumbered.resize(n);
+    markers.swap(renumbered);
+    rebuild_faces(n);
+  }
+};
+
+// Scratch arrays of the G2 stage, sized once per mesh; each use touches only a patch's entries.
+struct G2_scratch
+{
+  std::vector<Index> cluster; // per face
+  std::vector<char> seen;     // per curvature record
+  void resize(const Mesh_state& st)
+  {
+    cluster.assign(st.arrays.number_of_faces, NO_FACE);
+    seen.assign(st.curvatures.m_records.size(), 0);
+  }
+};
+
+// The G2 domains (Algorithm 1, step 2): the planar regions (ids 0..number_of_planar-1, kept
+// whole) and the connected components of the rest of each G1 patch.
+inline void build_g2_domains(const Mesh_state& st, const std::vector<Index>& planar_region, std::size_t number_of_planar,
+                             Patch_set& patches)
+{
+  const Face_graph_arrays& a = st.arrays;
+  patches.labels = planar_region;
+  Index next = static_cast<Index>(number_of_planar);
+  for(Index seed = 0; seed < a.number_of_faces; ++seed)
+  {
+    if(patches.labels[seed] != NO_FACE) continue;
+    const Index id = next++;
+    grow_faces(a, patches.labels, seed, id, [&](Index, std::size_t, Index g) { return st.g1[g] == st.g1[seed]; });
+  }
+  patches.markers.assign(next, {Curvature_type::MEAN, {}});
+  patches.rebuild_faces(next);
+}
+
+inline Curvature_histogram patch_histogram(const Mesh_state& st, const std::vector<Index>& faces, Curvature_type type,
+                                           const G2_settings& s, double peak_separation, G2_scratch& scratch)
+{
+  Curvature_histogram h = compute_curvature_histogram(domain_values(st, faces, type, scratch.seen), type,
+                                                      s.number_of_bins, s.histogram_outlier_fraction);
+  Marker_settings m = s.markers;
+  m.minimum_peak_separation = peak_separation;
+  detect_curvature_markers(h, m);
+  return h;
+}
+
+inline G2_preview preview_split(const Mesh_state& st, const Patch_set& patches, std::size_t patch, Curvature_type type,
+                                const std::vector<double>& markers, const G2_growing_rules& rules, G2_scratch& scratch)
+{
+  G2_preview p;
+  p.patch = patch;
+  p.type = type;
+  p.markers = markers;
+  const std::vector<Index>& faces = patches.faces[patch];
+  p.number_of_sub_patches =
+    g2_grow_domain(st, faces, patches.labels, static_cast<Index>(patch), type, markers, rules, scratch.cluster);
+  p.faces.assign(faces.begin(), faces.end());
+  p.sub_patch.reserve(faces.size());
+  for(Index f : faces) p.sub_patch.push_back(scratch.cluster[f]);
+  return p;
+}
+
+// Peak separation of the automatic mode, per type: a fixed fraction of the 98 % quantile of
+// |value| over the whole mesh, fixed for the whole recursion (0 for the types not tried).
+inline std::array<double, 5> automatic_peak_separations(const Mesh_state& st, const G2_settings& s)
+{
+  std::array<double, 5> separation{{0., 0., 0., 0., 0.}};
+  if(s.mode != G2_mode::AUTOMATIC) return separation;
+  for(Curvature_type t : s.automatic_types)
+  {
+    std::vector<double> v;
+    v.reserve(st.curvatures.m_records.size());
+    for(const Curvature_record& r : st.curvatures.m_records)
+      if(r.valid) v.push_back(std::abs(r.value(t)));
+    separation[std::size_t(t)] = s.peak_separation_factor * quantile(std::move(v), 0.98);
+  }
+  return separation;
+}
+
+// Between-piece share of the spread of the face values, robustly: the pieces' medians
+// against their median absolute deviations (scaled to standard deviations), so that the
+// in-between values the fits give next to a G2 boundary do not count as spread. Near 1 when
+// the pieces have distinct, nearly constant curvatures; 0.65 for a uniform ramp cut in two.
+inline double split_separability(const Mesh_state& st, const G2_preview& p, Curvature_type type)
+{
+  std::vector<std::vector<double>> piece(p.number_of_sub_patches);
+  std::vector<double> all;
+  all.reserve(p.faces.size());
+  for(std::size_t i = 0; i < p.faces.size(); ++i)
+  {
+    const double v = face_value(st, Index(p.faces[i]), type);
+    if(!std::isfinite(v)) continue;
+    piece[p.sub_patch[i]].push_back(v);
+    all.push_back(v);
+  }
+  if(all.size() < 2) return 0.;
+  const double center = quantile(std::move(all), 0.5);
+  double between = 0., within = 0.;
+  for(std::vector<double>& v : piece)
+  {
+    if(v.empty()) continue;
+    const double median = quantile(v, 0.5);
+    for(double& x : v) x = std::abs(x - median);
+    const double deviation = 1.4826 * quantile(v, 0.5);
+    between += double(v.size()) * (median - center) * (median - center);
+    within += double(v.size()) * deviation * deviation;
+  }
+  return between + within > 0. ? between / (between + within) : 0.;
+}
+
+// The automatic mode (beyond the paper, manual "Automatic mode"): split a patch with the
+// first curvature type whose histogram has markers and whose split passes the guards, then
+// recurse on each piece. `first_histogram`, when not null, receives the first histogram built.
+inline void automatic_split(const Mesh_state& st, const G2_settings& s, const std::array<double, 5>& peak_separation,
+                            Patch_set& patches, std::size_t root, std::vector<Curvature_histogram>* first_histogram,
+                            G2_scratch& scratch)
+{
+  std::vector<std::pair<std::size_t, std::size_t>> work{{root, 0}};
+  while(!work.empty())
+  {
+    const std::size_t patch = work.back().first, depth = work.back().second;
+    work.pop_back();
+    const std::vector<Index> faces = patches.faces[patch]; // a copy: apply() below changes the lists
+    if(depth >= s.maximum_depth || faces.size() < 2 * s.rules.minimum_cluster_size) continue;
+    const double diagonal = faces_bbox_diagonal(st.arrays, faces);
+    const double flat_curvature = diagonal > 0. ? s.flatness_angle * CGAL_PI / 180. / diagonal : 0.;
+    for(Curvature_type t : s.automatic_types)
+    {
+      std::vector<double> values = domain_values(st, faces, t, scratch.seen);
+      values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }),
+                   values.end());
+      if(values.size() < 3) break;
+      // Guard 1, near-constant patches: the 2-98 % spread of the values.
+      const double spread = quantile(values, 0.98) - quantile(values, 0.02);
+      values = std::vector<double>(); // no longer needed during the preview below
+      if(spread < (t == Curvature_type::GAUSSIAN ? flat_curvature * flat_curvature : flat_curvature)) continue;
+      // Guard 2, comb-shaped histograms of swept surfaces: peaks closer than the separation merge.
+      Curvature_histogram h = patch_histogram(st, faces, t, s, peak_separation[std::size_t(t)], scratch);
+      if(first_histogram) { first_histogram->push_back(h); first_histogram = nullptr; }
+      if(h.markers.empty()) continue;
+      const G2_preview p = preview_split(st, patches, patch, t, h.markers, s.rules, scratch);
+      if(p.number_of_sub_patches < 2) continue;
+      // Guard 3, continuous ramps: the pieces must differ, not just cut a ramp.
+      if(split_separability(st, p, t) < s.minimum_separability) continue;
+      const std::size_t before = patches.size();
+      patches.apply(p);
+      work.emplace_back(patch, depth + 1);
+      for(std::size_t i = before; i < patches.size(); ++i) work.emplace_back(i, depth + 1);
+      break;
+    }
+  }
+}
+
+// Algorithm 1, step 2, on every domain from `first_domain` on: user markers (every mode),
+// else the single pass or the automatic recursion; then ids in the order of the smallest face.
+inline void run_g2_stage(const Mesh_state& st, const G2_settings& s, Patch_set& patches, std::size_t first_domain,
+                         std::vector<Curvature_histogram>& domain_histograms, G2_scratch& scratch)
+{
+  const std::array<double, 5> peak_separation = automatic_peak_separations(st, s);
+  const std::size_t domains = patches.size();
+  for(std::size_t d = first_domain; d < domains; ++d)
+  {
+    auto user = s.user_markers.find(st.g1[patches.faces[d].front()]);
+    if(user != s.user_markers.end())
+      patches.apply(preview_split(st, patches, d, s.type, user->second, s.rules, scratch));
+    else if(s.mode == G2_mode::SINGLE)
+    {
+      Curvature_histogram h = patch_histogram(st, patches.faces[d], s.type, s, 0., scratch);
+      domain_histograms.push_back(h);
+      if(!h.markers.empty()) patches.apply(preview_split(st, patches, d, s.type, h.markers, s.rules, scratch));
+    }
+    else if(s.mode == G2_mode::AUTOMATIC)
+      automatic_split(st, s, peak_separation, patches, d, &domain_histograms, scratch);
+  }
+  patches.renumber();
+}
+
+} // namespace internal
+/// \endcond
+
+/*!
+ * \ingroup PkgSurfacePartitioningRef
+ *
+ * \brief partitions the G1 patches of a polygon mesh along G2 discontinuities (paper,
+ * section 2.2): nodal curvatures per G1 patch, local histograms and markers (Algorithm 2.1)
+ * and region growing by directional curvature (Algorithm 2.2), in the mode `g2_mode`.
+ *
+ * Curvatures are estimated here, inside each G1 patch and never across a crease: an edge of
+ * a patch whose normal angle exceeds `dihedral_angle_threshold` more than the edges around it
+ * (an open crease, which ends inside its patch) is a barrier for the fits and for the growth.
+ * `hybrid_partition()` runs the same stage after its G1 step; call this function when the G1
+ * patches come from elsewhere (a CAD model's faces, `g1_partition()` with other settings).
+ *
+ * \tparam PolygonMesh a model of `FaceListGraph`
+ * \tparam FaceG1PatchMap a model of `ReadablePropertyMap` with `boost::graph_traits<PolygonMesh>::%face_descriptor`
+ *         as key type and an integral value type
+ * \tparam FacePatchIdMap a model of `WritablePropertyMap` with the same key type and an integral value type
+ * \tparam NamedParameters a sequence of named parameters
+ *
+ * \param pmesh the polygon mesh
+ * \param face_g1_patch_map the G1 patch of each face (ids from 0, for example from `g1_partition()`)
+ * \param face_patch_map receives the patch of each face, from 0 to n-1, in the order of their smallest face
+ * \param np an optional sequence of named parameters among the ones listed below
+ *
+ * \cgalNamedParamsBegin
+ *   \cgalParamNBegin{g2_mode}
+ *     \cgalParamDescription{the G2 stage}
+ *     \cgalParamType{`G2_mode`}
+ *     \cgalParamDefault{`G2_mode::AUTOMATIC`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{curvature_type}
+ *     \cgalParamDescription{the curvature of the histograms; in the automatic mode, when given, the only type tried}
+ *     \cgalParamType{`Curvature_type`}
+ *     \cgalParamDefault{`Curvature_type::MEAN`; the automatic mode tries mean, Gaussian, k1, k2 in turn}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{number_of_bins}
+ *     \cgalParamDescription{the bins of each local histogram}
+ *     \cgalParamType{`std::size_t`, in [3, 100000]}
+ *     \cgalParamDefault{50 (the paper's)}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{peak_concavity_ratio}
+ *     \cgalParamDescription{the threshold of Eq. (2), corrected (see `Marker_settings`)}
+ *     \cgalParamType{`double`, in [0, 1)}
+ *     \cgalParamDefault{0.05 in the single pass (the paper's); 0.01 in the automatic mode}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{peak_population_ratio}
+ *     \cgalParamDescription{the threshold of Eq. (3)}
+ *     \cgalParamType{`double`, in [0, 1)}
+ *     \cgalParamDefault{0.05 in the single pass (the paper's); 0.01 in the automatic mode}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{plateau_tolerance}
+ *     \cgalParamDescription{the bins of a plateau stay within this fraction of its maximum}
+ *     \cgalParamType{`double`, in [0, 1)}
+ *     \cgalParamDefault{0.05}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{minimum_cluster_size}
+ *     \cgalParamDescription{clusters below max(`minimum_cluster_size`, `minimum_cluster_ratio` * faces of the patch) merge into a neighbour}
+ *     \cgalParamType{`std::size_t`}
+ *     \cgalParamDefault{1 in the single pass; 20 in the automatic mode}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{minimum_cluster_ratio}
+ *     \cgalParamDescription{see `minimum_cluster_size`}
+ *     \cgalParamType{`double`, in [0, 1]}
+ *     \cgalParamDefault{0.05 in the single pass (the paper's 5 %); 0 in the automatic mode}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{planar_angle_threshold}
+ *     \cgalParamDescription{the automatic mode's flatness guard, in degrees: no split of a patch that bends less over its diagonal}
+ *     \cgalParamType{`double`, in [0, 180]}
+ *     \cgalParamDefault{5}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{user_markers}
+ *     \cgalParamDescription{markers given by the user, per G1 patch id: these patches get one pass with these markers}
+ *     \cgalParamType{`std::map<std::size_t, std::vector<double>>`}
+ *     \cgalParamDefault{none}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{dihedral_angle_threshold}
+ *     \cgalParamDescription{the crease angle, in degrees: an edge inside a G1 patch is a barrier when its normal angle exceeds that of the edges around it by this much}
+ *     \cgalParamType{`double`, in [0, 180]}
+ *     \cgalParamDefault{30 (the G1 angle of `g1_partition()`)}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{curvature_estimator}
+ *     \cgalParamDescription{the nodal curvature estimator}
+ *     \cgalParamType{`Curvature_estimator`}
+ *     \cgalParamDefault{`Curvature_estimator::QUADRIC`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{minimum_fit_points}
+ *     \cgalParamDescription{see `estimate_patch_vertex_curvatures()`}
+ *     \cgalParamType{`std::size_t`}
+ *     \cgalParamDefault{6 for the degree-2 estimators, 18 for the degree-4 ones}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{histograms_output}
+ *     \cgalParamDescription{receives the histograms (with peaks and markers) of the G1 patches}
+ *     \cgalParamType{`std::reference_wrapper<std::vector<Curvature_histogram>>`}
+ *     \cgalParamDefault{not written}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{vertex_point_map}
+ *     \cgalParamDescription{a property map associating points to the vertices of `pmesh`}
+ *     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<PolygonMesh>::%vertex_descriptor` as key type and a 3D point as value type}
+ *     \cgalParamDefault{`boost::get(CGAL::vertex_point, pmesh)`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{vertex_index_map}
+ *     \cgalParamDescription{a property map associating to each vertex of `pmesh` a unique index between 0 and `num_vertices(pmesh) - 1`}
+ *     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<PolygonMesh>::%vertex_descriptor` as key type and `std::size_t` as value type}
+ *     \cgalParamDefault{an automatically indexed internal map}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{face_index_map}
+ *     \cgalParamDescription{a property map associating to each face of `pmesh` a unique index between 0 and `num_faces(pmesh) - 1`}
+ *     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<PolygonMesh>::%face_descriptor` as key type and `std::size_t` as value type}
+ *     \cgalParamDefault{an automatically indexed internal map}
+ *   \cgalParamNEnd
+ * \cgalNamedParamsEnd
+ *
+ * \returns the number of patches
+ * \throws Invalid_input on invalid input (no face, a non-finite coordinate, a negative G1 id, a bad setting)
+ */
+template <typename PolygonMesh, typename FaceG1PatchMap, typename FacePatchIdMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+std::size_t g2_partition(const PolygonMesh& pmesh, FaceG1PatchMap face_g1_patch_map, FacePatchIdMap face_patch_map,
+                         const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using parameters::get_parameter_reference;
+  using parameters::is_default_parameter;
+  internal::check_face_id_map<FacePatchIdMap>();
+  const G2_settings settings = internal::g2_settings_from(np);
+  const double crease_angle = internal::checked_angle(
+    choose_parameter(get_parameter(np, internal_np::dihedral_angle_threshold), 30.), "dihedral_angle_threshold");
+  const Curvature_estimator estimator =
+    choose_parameter(get_parameter(np, internal_np::curvature_estimator), Curvature_estimator::QUADRIC);
+  const std::size_t min_points = choose_parameter(get_parameter(np, internal_np::minimum_fit_points), std::size_t(0));
+
+  internal::Mesh_state st;
+  internal::build_arrays_from_parameters(pmesh, np, st.arrays);
+  internal::compute_newell_normals<CGAL::Parallel_if_available_tag>(st.arrays, st.normals, &st.areas);
+  internal::read_face_patches(pmesh, face_g1_patch_map, np, st.arrays.number_of_faces, st.g1);
+  st.barrier_corner = internal::barrier_corners_of_patches(st.arrays, st.normals, st.g1, crease_angle);
+  internal::estimate_curvatures_without_crossing_creases(st, crease_angle, internal::estimator_settings(estimator, min_points));
+
+  internal::Patch_set patches;
+  internal::build_g2_domains(st, std::vector<internal::Index>(st.arrays.number_of_faces, internal::NO_FACE), 0, patches);
+  internal::G2_scratch scratch;
+  scratch.resize(st);
+  std::vector<Curvature_histogram> histograms;
+  internal::run_g2_stage(st, settings, patches, 0, histograms, scratch);
+
+  internal::write_face_values(pmesh, np, face_patch_map, patches.labels);
+  if constexpr(!is_default_parameter<NamedParameters, internal_np::histograms_output_t>::value)
+    get_parameter_reference(np, internal_np::histograms_output) = std::move(histograms);
+  return patches.size();
+}
 
 } // namespace Surface_partitioning
 } // namespace CGAL

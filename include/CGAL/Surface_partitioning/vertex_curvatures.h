@@ -237,10 +237,11 @@ inline double edge_angle_degrees(const Face_graph_arrays& a, const std::vector<V
   return std::acos((std::max)(-1., (std::min)(1., dot(normals[f], normals[g])))) * 180. / CGAL_PI;
 }
 
-// The sharp edges inside a patch that are creases (method.md, "Open creases"). An edge above
+// The sharp edges inside a patch that are creases (manual, "Open creases"). An edge above
 // the G1 angle between two faces of one patch is a crease, and a barrier, only when it stands
 // out from its surroundings: its angle exceeds the largest angle of the edges around it (the
-// edges of the faces at its two end points that touch neither end point) by `margin_degrees`.
+// edges of the faces at its two end points that touch neither end point) by `margin_degrees`
+// (the G1 angle: the G1 test, taken relative to the local background).
 // A coarse fillet, whose normal turns by ~45 degrees per element over several rows, has edges
 // above 30 degrees that are no crease: its neighbouring rows turn as much.
 inline void keep_standing_out_creases(const Face_graph_arrays& a, const std::vector<Vec3>& normals,
@@ -528,7 +529,8 @@ Patch_curvatures estimate_patch_vertex_curvatures(const PolygonMesh& pmesh, Face
 
   const double angle = internal::checked_angle(
     choose_parameter(get_parameter(np, internal_np::dihedral_angle_threshold), 30.), "dihedral_angle_threshold");
-  const std::vector<char> barrier = internal::barrier_corners_of_patches(a, normals, patch, angle);
+  std::vector<char> barrier = internal::barrier_corners_of_patches(a, normals, patch, angle);
+  internal::keep_standing_out_creases(a, normals, patch, angle, barrier);
   Patch_curvatures out;
   std::vector<std::uint32_t> corner_record;
   internal::estimate_curvatures_on_arrays<ConcurrencyTag>(a, patch, barrier, normals, areas,

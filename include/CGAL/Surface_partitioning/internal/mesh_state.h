@@ -31,8 +31,19 @@ struct Mesh_state
   std::vector<std::uint32_t> corner_record; // record of the corner's vertex sector (vertex_curvatures.h)
 
   const Curvature_record& corner(std::size_t c) const { return curvatures.m_records[corner_record[c]]; }
-
 };
+
+// Step 2.2.1 on the state: `barrier_corner` holds the sharp, border and patch-border edges;
+// the sharp edges inside a patch that are no crease are dropped from it, then the records are
+// estimated per vertex sector.
+inline void estimate_curvatures_without_crossing_creases(Mesh_state& st, double crease_angle,
+                                                         const Estimator_settings& settings)
+{
+  keep_standing_out_creases(st.arrays, st.normals, st.g1, crease_angle, st.barrier_corner);
+  estimate_curvatures_on_arrays<CGAL::Parallel_if_available_tag>(st.arrays, st.g1, st.barrier_corner, st.normals,
+                                                                 st.areas, settings, st.curvatures, st.corner_record);
+}
+
 
 } // namespace internal
 } // namespace Surface_partitioning

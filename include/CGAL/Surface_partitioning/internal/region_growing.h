@@ -1,0 +1,72 @@
+// Copyright (c) 2026 The Surface_partitioning authors.
+// This file is part of Surface_partitioning, a CGAL-style package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The one breadth-first traversal of the package: faces grow into a region across their
+// edges, and the caller decides which edges may be crossed (as CGAL's Region_growing
+// separates the traversal from the acceptance test).
+
+#ifndef CGAL_SURFACE_PARTITIONING_INTERNAL_REGION_GROWING_H
+#define CGAL_SURFACE_PARTITIONING_INTERNAL_REGION_GROWING_H
+
+#include <CGAL/Surface_partitioning/internal/face_graph_arrays.h>
+
+#include <algorithm>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_partitioning {
+namespace internal {
+
+// Grows region `id` from `seed` (which gets `id`): a face g across the edge at corner c of a
+// grown face f joins when region[g] == NO_FACE and accept(f, c, g). `queue` receives the
+// region's faces in the order they joined (first-in first-out, the paper's breadth-first).
+template <typename Accept>
+void grow_faces(const Face_graph_arrays& a, std::vector<Index>& region, Index seed, Index id, const Accept& accept,
+                std::vector<Index>& queue)
+{
+  region[seed] = id;
+  queue.assign(1, seed);
+  for(std::size_t head = 0; head < queue.size(); ++head)
+  {
+    const Index f = queue[head];
+    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+    {
+      const Index g = a.corner_neighbor[c];
+      if(g == NO_FACE || region[g] != NO_FACE || !accept(f, c, g)) continue;
+      region[g] = id;
+      queue.push_back(g);
+    }
+  }
+}
+
+template <typename Accept>
+void grow_faces(const Face_graph_arrays& a, std::vector<Index>& region, Index seed, Index id, const Accept& accept)
+{
+  std::vector<Index> queue;
+  grow_faces(a, region, seed, id, accept, queue);
+}
+
+// The bounding-box diagonal of some faces' corners (0 for none).
+template <typename Faces>
+double faces_bbox_diagonal(const Face_graph_arrays& a, const Faces& faces)
+{
+  const double inf = std::numeric_limits<double>::infinity();
+  Vec3 lo{inf, inf, inf}, hi{-inf, -inf, -inf};
+  bool any = false;
+  for(Index f : faces)
+    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+    {
+      const Vec3 p = a.point(a.corner_vertex[c]);
+      for(int i = 0; i < 3; ++i) { lo[i] = (std::min)(lo[i], p[i]); hi[i] = (std::max)(hi[i], p[i]); }
+      any = true;
+    }
+  return any ? norm(sub(hi, lo)) : 0.;
+}
+
+} // namespace internal
+} // namespace Surface_partitioning
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_PARTITIONING_INTERNAL_REGION_GROWING_H

@@ -1,10 +1,14 @@
-// Scores the partition against the ground-truth labels of ../shared/data/cad: for every
+// Scores the partition against the ground-truth labels of ../shared/data (cad/ and random/): for every
 // part, density and element type, the G1 stage (against .g1labels), the hybrid pipeline
 // (against .labels) and CGAL's PMP::sharp_edges_segmentation (against .labels: it cannot
 // split tangent fillets). Area-weighted Rand index (RI), matched accuracy (MA, best
 // one-to-one matching), and patch counts.
 //
-//   build/bin/score_against_ground_truth [DATA_DIR] [--g2 auto|single] [--planar] [--filter SUBSTRING] [--dump DIR]
+// Prints every mesh, then the mean per family (data folder and density) for the automatic
+// mode, the single pass and CGAL's sharp edges.
+//
+//   build/bin/score_against_ground_truth [DATA_DIR ...] [--planar] [--fine] [--filter SUBSTRING] [--dump DIR]
+//   (default folders: ../shared/data/cad ../shared/data/random)
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -21,6 +25,7 @@
 #include <dirent.h>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -50,80 +55,123 @@ static std::vector<long> read_labels(const std::string& path)
   return v;
 }
 
+namespace {
+
+// Mean Rand index and exact counts of one family (a data folder and a density), per method.
+struct Family_scores
+{
+  double rand_index[3] = {0., 0., 0.}; // automatic, single pass, CGAL sharp edges
+  int exact[3] = {0, 0, 0};            // RI >= 0.99 with the exact patch count
+  int meshes = 0;
+  void add(int method, const sp_bench::Scores& s)
+  {
+    rand_index[method] += s.rand_index;
+    exact[method] += (s.patches == s.truth_patches && s.rand_index >= 0.99);
+  }
+};
+
+std::string folder_name(const std::string& dir)
+{
+  std::string d = dir;
+  while(!d.empty() && d.back() == '/') d.pop_back();
+  return d.substr(d.find_last_of('/') + 1);
+}
+
+} // namespace
+
 int main(int argc, char** argv)
 {
-  std::string dir = "../shared/data/cad", filter, dump;
-  SP::G2_mode mode = SP::G2_mode::AUTOMATIC;
+  std::vector<std::string> dirs;
+  std::string filter, dump;
   bool planar = false, with_fine = false;
   for(int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
-    if(a == "--g2" && i + 1 < argc) { const std::string m = argv[++i]; mode = m == "single" ? SP::G2_mode::SINGLE : SP::G2_mode::AUTOMATIC; }
-    else if(a == "--planar") planar = true;
+    if(a == "--planar") planar = true;
     else if(a == "--fine") with_fine = true;
     else if(a == "--filter" && i + 1 < argc) filter = argv[++i];
     else if(a == "--dump" && i + 1 < argc) dump = argv[++i];
-    else dir = a;
+    else if(a.rfind("--", 0) == 0) { std::cerr << "unknown option " << a << "\n"; return 2; }
+    else dirs.push_back(a);
   }
-  std::vector<std::string> parts;
-  if(DIR* d = opendir(dir.c_str()))
+  if(dirs.empty()) dirs = {"../shared/data/cad", "../shared/data/random"};
+  std::map<std::string, Family_scores> families;
+  std::printf("%-18s %-7s %-5s %7s | %-24s | %-24s | %-24s | %-18s | %6s\n", "part", "density", "elem", "faces",
+              "G1 RI / MA / n (truth)", "automatic RI / MA / n", "single RI / MA / n", "CGAL sharp RI / n", "auto s");
+  for(const std::string& dir : dirs)
   {
-    while(dirent* e = readdir(d))
-      if(e->d_name[0] != '.') parts.push_back(e->d_name);
-    closedir(d);
-  }
-  if(parts.empty()) { std::cerr << "no data in " << dir << "\n"; return 1; }
-  std::sort(parts.begin(), parts.end());
-  std::printf("%-18s %-7s %-5s %7s | %-22s | %-22s | %-22s | %6s\n", "part", "density", "elem", "faces",
-              "G1 RI / MA / n (truth)", "hybrid RI / MA / n (truth)", "CGAL sharp RI / MA / n", "time s");
-  double sum_ri = 0.; int count = 0, exact = 0;
-  for(const std::string& part : parts)
-    for(const char* density : {"coarse", "medium", "fine"})
-      for(const char* elem : {"tri", "quad"})
-      {
-        if(std::string(density) == "fine" && !with_fine) continue;
-        const std::string stem = dir + "/" + part + "/" + part + "_" + density + "_" + elem;
-        if(!filter.empty() && stem.find(filter) == std::string::npos) continue;
-        const std::string off = plain_copy(stem + ".off", "/tmp/sp_score.off");
-        if(off.empty()) continue;
-        const std::vector<long> truth = read_labels(plain_copy(stem + ".labels", "/tmp/sp_score.labels"));
-        const std::vector<long> g1truth = read_labels(plain_copy(stem + ".g1labels", "/tmp/sp_score.g1labels"));
-        Mesh mesh;
-        SP::IO::Input_summary in;
-        try { in = SP::IO::read_polygon_mesh_in_order(off, mesh); }
-        catch(const std::exception& e) { std::cerr << e.what() << "\n"; continue; }
-        CGAL::Real_timer t;
-        t.start();
-        SP::Hybrid_partitioner hp(mesh, SP::parameters::g2_mode(mode).use_planar_regions(planar));
-        t.stop();
-        const std::vector<double>& area = hp.face_areas();
-        std::vector<long> hybrid(hp.face_patches().begin(), hp.face_patches().end());
-        std::vector<long> g1(hp.face_g1_patches().begin(), hp.face_g1_patches().end());
-
-        auto pid = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:pid", 0).first;
-        auto eif = mesh.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
-        PMP::sharp_edges_segmentation(mesh, 30., eif, pid);
-        std::vector<long> sharp(in.polygons.size());
-        for(auto f : mesh.faces()) sharp[f.idx()] = long(pid[f]);
-
-        if(!dump.empty())
+    std::vector<std::string> parts;
+    if(DIR* d = opendir(dir.c_str()))
+    {
+      while(dirent* e = readdir(d))
+        if(e->d_name[0] != '.') parts.push_back(e->d_name);
+      closedir(d);
+    }
+    if(parts.empty()) { std::cerr << "no data in " << dir << "\n"; return 1; }
+    std::sort(parts.begin(), parts.end());
+    for(const std::string& part : parts)
+      for(const char* density : {"coarse", "medium", "fine"})
+        for(const char* elem : {"tri", "quad"})
         {
-          // one line per face: our patch, the truth, the face area (for offline analysis)
-          std::ofstream out(dump + "/" + part + "_" + density + "_" + elem + ".txt");
-          for(std::size_t f = 0; f < hybrid.size(); ++f) out << hybrid[f] << ' ' << truth[f] << ' ' << area[f] << '\n';
+          if(std::string(density) == "fine" && !with_fine) continue;
+          const std::string stem = dir + "/" + part + "/" + part + "_" + density + "_" + elem;
+          if(!filter.empty() && stem.find(filter) == std::string::npos) continue;
+          const std::string off = plain_copy(stem + ".off", "/tmp/sp_score.off");
+          if(off.empty()) continue;
+          const std::vector<long> truth = read_labels(plain_copy(stem + ".labels", "/tmp/sp_score.labels"));
+          const std::vector<long> g1truth = read_labels(plain_copy(stem + ".g1labels", "/tmp/sp_score.g1labels"));
+          Mesh mesh;
+          SP::IO::Input_summary in;
+          try { in = SP::IO::read_polygon_mesh_in_order(off, mesh); }
+          catch(const std::exception& e) { std::cerr << e.what() << "\n"; continue; }
+          CGAL::Real_timer t;
+          t.start();
+          SP::Hybrid_partitioner hp(mesh, SP::parameters::g2_mode(SP::G2_mode::AUTOMATIC).use_planar_regions(planar));
+          t.stop();
+          SP::Hybrid_partitioner single(mesh, SP::parameters::g2_mode(SP::G2_mode::SINGLE).use_planar_regions(planar));
+          const std::vector<double>& area = hp.face_areas();
+          std::vector<long> hybrid(hp.face_patches().begin(), hp.face_patches().end());
+          std::vector<long> paper(single.face_patches().begin(), single.face_patches().end());
+          std::vector<long> g1(hp.face_g1_patches().begin(), hp.face_g1_patches().end());
+
+          auto pid = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:pid", 0).first;
+          auto eif = mesh.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
+          PMP::sharp_edges_segmentation(mesh, 30., eif, pid);
+          std::vector<long> sharp(in.polygons.size());
+          for(auto f : mesh.faces()) sharp[f.idx()] = long(pid[f]);
+
+          if(!dump.empty())
+          {
+            // one line per face: our patch, the truth, the face area (for offline analysis)
+            std::ofstream out(dump + "/" + part + "_" + density + "_" + elem + ".txt");
+            for(std::size_t f = 0; f < hybrid.size(); ++f) out << hybrid[f] << ' ' << truth[f] << ' ' << area[f] << '\n';
+          }
+          const sp_bench::Scores sg = sp_bench::score(g1, g1truth, area);
+          const sp_bench::Scores sh = sp_bench::score(hybrid, truth, area);
+          const sp_bench::Scores ss = sp_bench::score(paper, truth, area);
+          const sp_bench::Scores sc = sp_bench::score(sharp, truth, area);
+          char a[64], b[64], c[64], e[64];
+          std::snprintf(a, sizeof a, "%.3f / %.3f / %zu (%zu)", sg.rand_index, sg.matched_accuracy, sg.patches, sg.truth_patches);
+          std::snprintf(b, sizeof b, "%.3f / %.3f / %zu (%zu)", sh.rand_index, sh.matched_accuracy, sh.patches, sh.truth_patches);
+          std::snprintf(c, sizeof c, "%.3f / %.3f / %zu", ss.rand_index, ss.matched_accuracy, ss.patches);
+          std::snprintf(e, sizeof e, "%.3f / %zu", sc.rand_index, sc.patches);
+          std::printf("%-18s %-7s %-5s %7zu | %-24s | %-24s | %-24s | %-18s | %6.2f\n", part.c_str(), density, elem,
+                      in.polygons.size(), a, b, c, e, t.time());
+          Family_scores& fam = families[folder_name(dir) + " " + density];
+          fam.add(0, sh);
+          fam.add(1, ss);
+          fam.add(2, sc);
+          ++fam.meshes;
         }
-        const sp_bench::Scores sg = sp_bench::score(g1, g1truth, area);
-        const sp_bench::Scores sh = sp_bench::score(hybrid, truth, area);
-        const sp_bench::Scores sc = sp_bench::score(sharp, truth, area);
-        char a[64], b[64], c[64];
-        std::snprintf(a, sizeof a, "%.3f / %.3f / %zu (%zu)", sg.rand_index, sg.matched_accuracy, sg.patches, sg.truth_patches);
-        std::snprintf(b, sizeof b, "%.3f / %.3f / %zu (%zu)", sh.rand_index, sh.matched_accuracy, sh.patches, sh.truth_patches);
-        std::snprintf(c, sizeof c, "%.3f / %.3f / %zu", sc.rand_index, sc.matched_accuracy, sc.patches);
-        std::printf("%-18s %-7s %-5s %7zu | %-22s | %-26s | %-22s | %6.2f\n", part.c_str(), density, elem,
-                    in.polygons.size(), a, b, c, t.time());
-        sum_ri += sh.rand_index; ++count; exact += (sh.patches == sh.truth_patches && sh.rand_index >= 0.99);
-      }
-  std::printf("hybrid: mean RI %.4f over %d meshes; RI >= 0.99 with the exact count on %d of %d\n", sum_ri / count,
-              count, exact, count);
+  }
+  std::printf("\nmean area-weighted Rand index per family (meshes with RI >= 0.99 and the exact patch count)\n");
+  std::printf("%-16s %6s | %-16s | %-16s | %-16s\n", "family", "meshes", "automatic", "single pass", "CGAL G1 (30 deg)");
+  for(const auto& f : families)
+  {
+    const Family_scores& s = f.second;
+    std::printf("%-16s %6d |", f.first.c_str(), s.meshes);
+    for(int m = 0; m < 3; ++m) std::printf(" %.4f (%3d)     |", s.rand_index[m] / s.meshes, s.exact[m]);
+    std::printf("\n");
+  }
   return 0;
 }

@@ -9,7 +9,7 @@ function(sp_add_test name)
   target_compile_definitions(${name} PRIVATE
     SP_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data"
     SP_EXAMPLE_DATA_DIR="${CMAKE_SOURCE_DIR}/examples/data")
-  catch_discover_tests(${name})
+  catch_discover_tests(${name} PROPERTIES SKIP_RETURN_CODE 77)
 endfunction()
 
 sp_add_test(test_parameters)

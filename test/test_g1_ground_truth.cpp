@@ -2,8 +2,7 @@
 // where one threshold separates it: the largest normal angle inside a region is below the
 // smallest across a sharp boundary (the data README's table; the cone apex and coarse
 // fillets are the known exceptions). Skips with a message when the data is absent.
-#define CATCH_CONFIG_MAIN
-#include <catch2/catch.hpp>
+#include "skip.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -51,8 +50,7 @@ TEST_CASE("G1 partition reproduces the .g1labels ground truth", "[g1][data]")
   const std::string dir = std::string(SP_SHARED_DATA_DIR) + "/cad";
   if(!exists(dir + "/box_fillet/box_fillet.json"))
   {
-    WARN("SKIPPED: " << dir << " is absent; the G1 ground-truth test did not run");
-    return;
+    SP_SKIP(dir << " is absent; the G1 ground-truth test did not run");
   }
   int checked = 0, skipped = 0;
   for(const char* part : {"box_chamfer", "box_fillet", "cone", "cylinder", "cylinder_fillet", "fused_primitives",

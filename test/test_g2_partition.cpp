@@ -6,6 +6,9 @@
 #include "analytic_meshes.h"
 
 #include <CGAL/Surface_partitioning/hybrid_partition.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+
+#include <algorithm>
 
 #include <map>
 #include <set>
@@ -106,6 +109,96 @@ TEST_CASE("a pipe elbow: what growing by curvature intervals reaches", "[g2]")
   const std::size_t n = SP::hybrid_partition(m, pid);
   CHECK(n >= 2);
   CHECK(n <= 8);
+}
+
+// The area-weighted share of faces whose patch is the one of the most faces of their true
+// piece (1 when the patches are the pieces).
+template <typename Truth>
+double agreement(const Mesh& m, const Mesh::Property_map<Mesh::Face_index, std::size_t>& pid, const Truth& truth_of)
+{
+  std::map<int, std::map<std::size_t, double>> votes;
+  std::map<Mesh::Face_index, int> truth;
+  double total = 0.;
+  for(auto f : m.faces())
+  {
+    const double area = CGAL::Polygon_mesh_processing::face_area(f, m);
+    truth[f] = truth_of(f);
+    votes[truth[f]][pid[f]] += area;
+    total += area;
+  }
+  double agree = 0.;
+  for(const auto& v : votes)
+  {
+    double best = 0.;
+    for(const auto& c : v.second) best = std::max(best, c.second);
+    agree += best;
+  }
+  return agree / total;
+}
+
+Point centroid(const Mesh& m, Mesh::Face_index f)
+{
+  double x = 0., y = 0., z = 0.;
+  int k = 0;
+  for(auto v : CGAL::vertices_around_face(m.halfedge(f), m)) { x += m.point(v).x(); y += m.point(v).y(); z += m.point(v).z(); ++k; }
+  return Point(x / k, y / k, z / k);
+}
+
+TEST_CASE("two cylinders of different radii, tangent to each other", "[g2][automatic]")
+{
+  // arc of radius 4 (x <= 0) continued tangentially by an arc of radius 1.5, extruded
+  Profile p;
+  p.add_arc(0., 4., 4., -CGAL_PI, -0.5 * CGAL_PI, 24);
+  p.add_arc(0., 1.5, 1.5, -0.5 * CGAL_PI, 0.25 * CGAL_PI, 24);
+  Mesh m = to_mesh(extrusion_soup(p, 8., 32));
+  auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+  CHECK(SP::hybrid_partition(m, pid) == 2);
+  CHECK(agreement(m, pid, [&](Mesh::Face_index f) { return centroid(m, f).x() < 0. ? 0 : 1; }) > 0.97);
+}
+
+TEST_CASE("a shallow crease of 12 degrees, below the G1 angle, separates two planes", "[g2][crease]")
+{
+  const double t = 12. * CGAL_PI / 180.;
+  Profile p;
+  p.add_line(-6., 0., 0., 0., 24);
+  p.add_line(0., 0., 6. * std::cos(t), 6. * std::sin(t), 24);
+  Mesh m = to_mesh(extrusion_soup(p, 6., 24));
+  auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+  auto g1 = m.add_property_map<Mesh::Face_index, std::size_t>("f:g1", 0).first;
+  CHECK(SP::hybrid_partition(m, pid, SP::parameters::face_g1_patch_id_map(g1)) == 2);
+  for(auto f : m.faces()) CHECK(g1[f] == 0); // 12 < 30 degrees: one G1 patch
+  CHECK(agreement(m, pid, [&](Mesh::Face_index f) { return centroid(m, f).x() < 0. ? 0 : 1; }) == Approx(1.));
+  CHECK(SP::hybrid_partition(m, pid, SP::parameters::g2_mode(SP::G2_mode::SINGLE)) == 2);
+}
+
+TEST_CASE("an open crease in a filleted sheet: the fillet and both sides come out", "[g2][crease]")
+{
+  // plane z = 0 (y < 0) | fillet of radius 1 up to the vertical plane y = 1, for x in [0, 6];
+  // the fillet is replaced by a sharp 90-degree edge for x < 2: an open crease that starts at
+  // the border and ends where the fillet begins, so that one G1 patch holds everything
+  auto surface = [](double u, double v) {
+    const double x = 6. * u, s = 12. * v - 6.; // s: arc length across, the fillet around s in [0, pi/2]
+    const bool sharp = x < 2.;
+    if(sharp) return s < 0. ? Point(x, s + 1., 0.) : Point(x, 1., s);
+    if(s < 0.) return Point(x, s, 0.);
+    if(s < 0.5 * CGAL_PI) return Point(x, std::sin(s), 1. - std::cos(s));
+    return Point(x, 1., 1. + s - 0.5 * CGAL_PI);
+  };
+  Mesh m = to_mesh(grid_soup(48, 96, false, false, surface));
+  auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+  auto g1 = m.add_property_map<Mesh::Face_index, std::size_t>("f:g1", 0).first;
+  SP::hybrid_partition(m, pid, SP::parameters::face_g1_patch_id_map(g1));
+  std::set<std::size_t> g1s;
+  for(auto f : m.faces()) g1s.insert(g1[f]);
+  CHECK(g1s.size() == 1);
+  // truth: floor (z ~ 0), wall (y ~ 1 and z > 1 or the sharp part), fillet
+  auto truth = [&](Mesh::Face_index f) {
+    const Point c = centroid(m, f);
+    if(c.z() < 1e-6) return 0;
+    if(std::abs(c.y() - 1.) < 1e-6) return 1;
+    return 2;
+  };
+  CHECK(agreement(m, pid, truth) > 0.97);
 }
 
 TEST_CASE("user markers give the regions the markers define", "[g2][interactive]")

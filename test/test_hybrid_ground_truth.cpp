@@ -1,8 +1,7 @@
 // The hybrid pipeline against ground-truth patches: the bundled part (always), and the
 // medium meshes of ../shared/data/cad where present. Bounds are the scores measured when
 // the defaults were set (benchmark/score_against_ground_truth), so a regression fails here.
-#define CATCH_CONFIG_MAIN
-#include <catch2/catch.hpp>
+#include "skip.h"
 
 #include "partition_scoring.h"
 
@@ -11,8 +10,11 @@
 #include <CGAL/Surface_partitioning/hybrid_partition.h>
 #include <CGAL/Surface_partitioning/IO/polygon_mesh_io.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <unistd.h>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
@@ -52,8 +54,7 @@ TEST_CASE("medium meshes of the development parts", "[hybrid][data]")
   const std::string dir = std::string(SP_SHARED_DATA_DIR) + "/cad";
   if(!std::ifstream(dir + "/box_fillet/box_fillet_medium_tri.off"))
   {
-    WARN("SKIPPED: " << dir << " is absent; the hybrid ground-truth test did not run");
-    return;
+    SP_SKIP(dir << " is absent; the hybrid ground-truth test did not run");
   }
   struct Expect { const char* stem; std::size_t patches; double rand_index; };
   // counts and Rand indices measured with the defaults (see the manual), with a small margin
@@ -70,5 +71,56 @@ TEST_CASE("medium meshes of the development parts", "[hybrid][data]")
     INFO(e.stem << ": " << s.patches << " patches, RI " << s.rand_index);
     CHECK(s.patches == e.patches);
     CHECK(s.rand_index >= e.rand_index);
+  }
+}
+
+namespace {
+
+// A plain copy of a gzip-compressed file, in a per-process temporary file ("" if absent).
+std::string unzipped(const std::string& gz, const std::string& suffix)
+{
+  if(!std::ifstream(gz)) return "";
+  const std::string tmp = "/tmp/sp_hybrid_gt_" + std::to_string(::getpid()) + suffix;
+  if(std::system(("zcat '" + gz + "' > '" + tmp + "'").c_str()) != 0) return "";
+  return tmp;
+}
+
+} // namespace
+
+TEST_CASE("random parts: the levels of each family", "[hybrid][data][random]")
+{
+  const std::string dir = std::string(SP_SHARED_DATA_DIR) + "/random";
+  if(!std::ifstream(dir + "/rand_0036/rand_0036_medium_tri.off.gz"))
+    SP_SKIP(dir << " is absent; the random-part levels did not run");
+  // Mean area-weighted RI per family, measured with the defaults (even seeds tuned, odd seeds
+  // checked; the manual's table): automatic 0.969 coarse, 0.994 medium; the single pass 0.848
+  // and 0.894. Bounds sit 0.01-0.015 under them, so that a change of the rules that costs one
+  // mesh in ten a tenth of its RI fails here.
+  struct Family { const char* density; double automatic, single; double sum[2] = {0., 0.}; int n = 0; };
+  Family families[] = {{"coarse", 0.955, 0.83}, {"medium", 0.984, 0.88}};
+  for(int seed = 0; seed < 40; ++seed)
+    for(Family& fam : families)
+      for(const char* elem : {"tri", "quad"})
+      {
+        char name[32];
+        std::snprintf(name, sizeof name, "rand_%04d", seed);
+        const std::string stem = dir + "/" + name + "/" + name + "_" + fam.density + "_" + elem;
+        const std::string off = unzipped(stem + ".off.gz", ".off");
+        if(off.empty()) continue;
+        const std::string labels = unzipped(stem + ".labels.gz", ".labels");
+        REQUIRE(!labels.empty());
+        const sp_bench::Scores a = score_file(off, labels);
+        const sp_bench::Scores p = score_file(off, labels, SP::G2_mode::SINGLE);
+        fam.sum[0] += a.rand_index;
+        fam.sum[1] += p.rand_index;
+        ++fam.n;
+      }
+  for(const Family& fam : families)
+  {
+    INFO(fam.density << ": " << fam.n << " meshes, automatic " << fam.sum[0] / fam.n << ", single " << fam.sum[1] / fam.n);
+    REQUIRE(fam.n > 50);
+    CHECK(fam.sum[0] / fam.n >= fam.automatic);
+    CHECK(fam.sum[1] / fam.n >= fam.single);
+    CHECK(fam.sum[0] >= fam.sum[1]); // the automatic mode is never below the paper's single pass
   }
 }

@@ -242,6 +242,70 @@ TEST_CASE("patch borders: a rim vertex has one record per patch", "[curvature]")
   CHECK(rims == 64);
 }
 
+// A sheet z = a w(x) |y - 1/2| over the unit square: a crease of 60 degrees between two planes
+// for x <= 1/2 whose angle fades to 0 at x = 1, so that it ends inside the sheet (an open
+// crease: one G1 patch).
+static Mesh sheet_with_open_crease(int n = 40)
+{
+  const double a = std::tan(CGAL_PI / 6.);
+  return to_mesh(grid_soup(n, n, false, false, [a](double x, double y) {
+    const double w = x <= 0.5 ? 1. : 2. * (1. - x);
+    return Point(x, y, a * w * std::abs(y - 0.5));
+  }));
+}
+
+TEST_CASE("open creases: a vertex on one gets a record per side, and no fit crosses it", "[curvature][crease]")
+{
+  Mesh m = sheet_with_open_crease();
+  auto g1 = m.add_property_map<Mesh::Face_index, std::size_t>("f:g1", 0).first;
+  REQUIRE(SP::g1_partition(m, g1) == 1); // the crease separates no patches
+  const SP::Patch_curvatures c = SP::estimate_patch_vertex_curvatures(m, g1);
+  std::size_t on_crease = 0;
+  for(auto v : m.vertices())
+  {
+    const Point& q = m.point(v);
+    if(!(std::abs(q.y() - 0.5) < 1e-9 && q.x() > 0.05 && q.x() < 0.4)) continue;
+    ++on_crease;
+    REQUIRE(c.first_record(v.idx() + 1) - c.first_record(v.idx()) == 2);
+    for(std::size_t i = c.first_record(v.idx()); i < c.first_record(v.idx() + 1); ++i)
+    {
+      const SP::Curvature_record& r = c.records()[i];
+      REQUIRE(r.valid);
+      // every neighbourhood point lies on its side's plane: zero up to rounding (a fit
+      // across the crease gives |H| of the order of the angle over the spacing, ~20)
+      CHECK(std::abs(r.k1) < 1e-8);
+      CHECK(std::abs(r.k2) < 1e-8);
+      CHECK(std::abs(r.normal()[2]) == Approx(std::cos(CGAL_PI / 6.)).epsilon(1e-6)); // the side's own normal
+    }
+  }
+  CHECK(on_crease == 14);
+  // where the crease has faded below the G1 angle, with smooth surroundings, one record
+  for(auto v : m.vertices())
+  {
+    const Point& q = m.point(v);
+    if(std::abs(q.y() - 0.5) < 1e-9 && q.x() > 0.95 && q.x() < 1.)
+      CHECK(c.first_record(v.idx() + 1) - c.first_record(v.idx()) == 1);
+  }
+  // 180 degrees: no crease, one record per vertex of the patch
+  const SP::Patch_curvatures across =
+    SP::estimate_patch_vertex_curvatures(m, g1, SP::parameters::dihedral_angle_threshold(180.));
+  CHECK(across.records().size() == num_vertices(m));
+}
+
+TEST_CASE("a coarse fillet is no crease: its rows turn as much as the edge", "[curvature][crease]")
+{
+  // plane | quarter circle of radius 1 in two elements (45 degrees per edge) | plane
+  Profile p;
+  p.add_line(-6., 0., 0., 0., 12);
+  p.add_arc(0., 1., 1., -0.5 * CGAL_PI, 0., 2);
+  p.add_line(1., 1., 1., 7., 12);
+  Mesh m = to_mesh(extrusion_soup(p, 6., 12));
+  auto g1 = m.add_property_map<Mesh::Face_index, std::size_t>("f:g1", 0).first;
+  REQUIRE(SP::g1_partition(m, g1) == 1);
+  const SP::Patch_curvatures c = SP::estimate_patch_vertex_curvatures(m, g1);
+  CHECK(c.records().size() == num_vertices(m)); // the 45-degree edge in the middle splits no vertex
+}
+
 TEST_CASE("bad input gives flagged records, never a crash or a silent NaN", "[curvature][bad-input]")
 {
   auto records = [](const Soup& s) {

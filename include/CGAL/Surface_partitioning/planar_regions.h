@@ -218,7 +218,7 @@ std::size_t detect_planar_regions(const PolygonMesh& pmesh, FacePatchIdMap face_
   for(internal::Index p : patch) number_of_patches = (std::max)(number_of_patches, std::size_t(p) + 1);
 
   std::vector<char> barrier = internal::barrier_corners_of_patches(a, normals, patch, 30.);
-  internal::keep_standing_out_creases(a, normals, patch, 30., barrier);
+  internal::mark_creases(a, normals, patch, 30., internal::shallow_crease_angle, barrier);
   Patch_curvatures curv;
   std::vector<std::uint32_t> corner_record;
   internal::estimate_curvatures_on_arrays<CGAL::Parallel_if_available_tag>(

@@ -113,6 +113,10 @@ public:
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
+// Creases from this angle (degrees) up to the G1 angle count when they stand out (mark_creases):
+// 4-8 degrees scored the same on ../shared/data/random, whose tilted cuts are 8-25 degrees.
+constexpr double shallow_crease_angle = 5.;
+
 struct Neighborhood_scratch
 {
   std::vector<std::uint32_t> stamp, record_stamp; // per vertex, per record
@@ -237,39 +241,55 @@ inline double edge_angle_degrees(const Face_graph_arrays& a, const std::vector<V
   return std::acos((std::max)(-1., (std::min)(1., dot(normals[f], normals[g])))) * 180. / CGAL_PI;
 }
 
-// The sharp edges inside a patch that are creases (manual, "Open creases"). An edge above
-// the G1 angle between two faces of one patch is a crease, and a barrier, only when it stands
-// out from its surroundings: its angle exceeds the largest angle of the edges around it (the
-// edges of the faces at its two end points that touch neither end point) by `margin_degrees`
-// (the G1 angle: the G1 test, taken relative to the local background).
-// A coarse fillet, whose normal turns by ~45 degrees per element over several rows, has edges
-// above 30 degrees that are no crease: its neighbouring rows turn as much.
-inline void keep_standing_out_creases(const Face_graph_arrays& a, const std::vector<Vec3>& normals,
-                                      const std::vector<Index>& face_patch, double margin_degrees,
-                                      std::vector<char>& barrier_corner)
+// The largest normal angle, in degrees, of the edges around the edge at corner c of face f:
+// the edges of the faces at its two end points that touch neither end point.
+inline double surrounding_edge_angle(const Face_graph_arrays& a, const std::vector<Vec3>& normals, Index f,
+                                     std::size_t c)
 {
-  std::vector<std::size_t> demoted;
+  const Index u = a.corner_vertex[c], w = a.corner_vertex[next_corner(a, f, c)];
+  double surrounding = 0.;
+  for(Index end : {u, w})
+    for(std::size_t i = a.vertex_start[end]; i < a.vertex_start[end + 1]; ++i)
+    {
+      const Index h = a.vertex_faces[i];
+      for(std::size_t d = a.face_start[h]; d < a.face_start[h + 1]; ++d)
+      {
+        const Index x = a.corner_vertex[d], y = a.corner_vertex[next_corner(a, h, d)];
+        if(x == u || x == w || y == u || y == w) continue;
+        surrounding = (std::max)(surrounding, edge_angle_degrees(a, normals, h, d));
+      }
+    }
+  return surrounding;
+}
+
+// The creases inside the patches (manual, "Open creases"), by a G1 test relative to the local
+// background, which an edge must stand out from:
+// - an edge above the G1 angle `angle_degrees` between two faces of one patch is a crease only
+//   if its angle exceeds the surrounding angle by `angle_degrees` too. A coarse fillet, whose
+//   normal turns by ~45 degrees per element over several rows, has edges above 30 degrees that
+//   are no crease: the rows around them turn as much;
+// - an edge of `shallow_degrees` up to the G1 angle is a (shallow) crease if the edges around
+//   it turn less than a third as much: a tilted cut of 8 degrees across a plane. 0 disables.
+// Creases become barriers; the other edges inside a patch are not.
+inline void mark_creases(const Face_graph_arrays& a, const std::vector<Vec3>& normals,
+                         const std::vector<Index>& face_patch, double angle_degrees, double shallow_degrees,
+                         std::vector<char>& barrier_corner)
+{
+  std::vector<std::pair<std::size_t, char>> changes;
   for(Index f = 0; f < a.number_of_faces; ++f)
     for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
     {
       const Index g = a.corner_neighbor[c];
-      if(!barrier_corner[c] || g == NO_FACE || face_patch[g] != face_patch[f]) continue;
-      const Index u = a.corner_vertex[c], w = a.corner_vertex[next_corner(a, f, c)];
-      double surrounding = 0.;
-      for(Index end : {u, w})
-        for(std::size_t i = a.vertex_start[end]; i < a.vertex_start[end + 1]; ++i)
-        {
-          const Index h = a.vertex_faces[i];
-          for(std::size_t d = a.face_start[h]; d < a.face_start[h + 1]; ++d)
-          {
-            const Index x = a.corner_vertex[d], y = a.corner_vertex[next_corner(a, h, d)];
-            if(x == u || x == w || y == u || y == w) continue;
-            surrounding = (std::max)(surrounding, edge_angle_degrees(a, normals, h, d));
-          }
-        }
-      if(edge_angle_degrees(a, normals, f, c) < surrounding + margin_degrees) demoted.push_back(c);
+      if(g == NO_FACE || face_patch[g] != face_patch[f]) continue;
+      const double angle = edge_angle_degrees(a, normals, f, c);
+      if(barrier_corner[c])
+      {
+        if(angle < surrounding_edge_angle(a, normals, f, c) + angle_degrees) changes.emplace_back(c, 0);
+      }
+      else if(shallow_degrees > 0. && angle >= shallow_degrees && 3. * surrounding_edge_angle(a, normals, f, c) <= angle)
+        changes.emplace_back(c, 1);
     }
-  for(std::size_t c : demoted) barrier_corner[c] = 0;
+  for(const auto& ch : changes) barrier_corner[ch.first] = ch.second;
 }
 
 // Collects the vertex (first) and its k-rings, growing from the faces of record `record`
@@ -530,7 +550,7 @@ Patch_curvatures estimate_patch_vertex_curvatures(const PolygonMesh& pmesh, Face
   const double angle = internal::checked_angle(
     choose_parameter(get_parameter(np, internal_np::dihedral_angle_threshold), 30.), "dihedral_angle_threshold");
   std::vector<char> barrier = internal::barrier_corners_of_patches(a, normals, patch, angle);
-  internal::keep_standing_out_creases(a, normals, patch, angle, barrier);
+  internal::mark_creases(a, normals, patch, angle, internal::shallow_crease_angle, barrier);
   Patch_curvatures out;
   std::vector<std::uint32_t> corner_record;
   internal::estimate_curvatures_on_arrays<ConcurrencyTag>(a, patch, barrier, normals, areas,

@@ -39,7 +39,7 @@ struct Mesh_state
 inline void estimate_curvatures_without_crossing_creases(Mesh_state& st, double crease_angle,
                                                          const Estimator_settings& settings)
 {
-  keep_standing_out_creases(st.arrays, st.normals, st.g1, crease_angle, st.barrier_corner);
+  mark_creases(st.arrays, st.normals, st.g1, crease_angle, shallow_crease_angle, st.barrier_corner);
   estimate_curvatures_on_arrays<CGAL::Parallel_if_available_tag>(st.arrays, st.g1, st.barrier_corner, st.normals,
                                                                  st.areas, settings, st.curvatures, st.corner_record);
 }

@@ -171,3 +171,21 @@ TEST_CASE("histogram edge cases", "[histogram][bad-input]")
   CHECK_THROWS_WITH(SP::internal::check_markers({0.2, 0.1}), Catch::Contains("increasing"));
   CHECK_THROWS_AS(SP::internal::check_markers({std::numeric_limits<double>::quiet_NaN()}), SP::Invalid_input);
 }
+
+TEST_CASE("a quantile range keeps a few outliers from squeezing the peaks", "[histogram][outliers]")
+{
+  std::vector<double> v;
+  for(int i = 0; i < 1000; ++i) v.push_back(i < 500 ? 0. : 1.); // two levels
+  for(int i = 0; i < 5; ++i) v.push_back(100.);                   // 0.5 % extreme estimates
+  const SP::Curvature_histogram whole = SP::compute_curvature_histogram(v, SP::Curvature_type::MEAN, 50);
+  CHECK(whole.maximum == 100.);
+  CHECK(whole.bin_of(0.) == whole.bin_of(1.)); // both levels fall in the first bin
+  const SP::Curvature_histogram clipped = SP::compute_curvature_histogram(v, SP::Curvature_type::MEAN, 50, 0.01);
+  CHECK(clipped.minimum == 0.);
+  CHECK(clipped.maximum == 1.);
+  CHECK(clipped.number_of_values == v.size());       // nothing is dropped:
+  CHECK(clipped.counts.back() == 500 + 5);            // the outliers join the end bin
+  CHECK(clipped.bin_of(0.) != clipped.bin_of(1.));
+  CHECK_THROWS_AS(SP::compute_curvature_histogram(v, SP::Curvature_type::MEAN, 50, 0.5), SP::Invalid_input);
+  CHECK_THROWS_AS(SP::compute_curvature_histogram(v, SP::Curvature_type::MEAN, 50, -0.1), SP::Invalid_input);
+}

@@ -201,6 +201,59 @@ TEST_CASE("an open crease in a filleted sheet: the fillet and both sides come ou
   CHECK(agreement(m, pid, truth) > 0.97);
 }
 
+TEST_CASE("a freeform top with a fillet: the top stays whole", "[g2][automatic]")
+{
+  // Revolved profile, bottom to top: disk (z = 0) | cylinder | torus fillet of radius 3 |
+  // the cap z = h - c r^2, tangent to the fillet at r = R0. The cap's meridian curvature falls
+  // continuously from 2c = 0.02 at the apex to 0.016 at its rim: one freeform piece.
+  const double c = 0.01, R0 = 20., rf = 3.;
+  const double slope = 2. * c * R0, t0 = std::atan(slope); // the cap's tangent angle at R0
+  const double cap_rim_z = 30.;                             // z of the cap at R0
+  const double cr = R0 - rf * std::sin(t0), cz = cap_rim_z - rf * std::cos(t0); // fillet centre
+  const double R = cr + rf;                                 // cylinder radius
+  Profile p;
+  p.add_line(0., 0., R, 0., 24);
+  p.add_line(R, 0., R, cz, 24);
+  p.add_arc(cr, cz, rf, 0., 0.5 * CGAL_PI - t0, 10);
+  for(int i = 1; i <= 40; ++i)
+  {
+    const double r = R0 * (1. - double(i) / 40.);
+    p.points.push_back({r, cap_rim_z + c * (R0 * R0 - r * r)});
+  }
+  Mesh m = to_mesh(revolution_soup(p, 96));
+  auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+  const std::size_t n = SP::hybrid_partition(m, pid);
+  auto truth = [&](Mesh::Face_index f) {
+    const Point q = centroid(m, f);
+    const double r = std::hypot(q.x(), q.y());
+    if(q.z() < 1e-9) return 0;     // disk
+    if(q.z() < cz) return 1;       // cylinder
+    if(r > R0) return 2;           // fillet
+    return 3;                      // cap
+  };
+  INFO(n << " patches");
+  CHECK(n == 4);
+  CHECK(agreement(m, pid, truth) > 0.97);
+}
+
+TEST_CASE("the pipeline honours minimum_fit_points", "[hybrid][parameters]")
+{
+  Mesh m = rounded_edge();
+  const SP::Hybrid_partitioner plain(m), wide(m, SP::parameters::minimum_fit_points(30));
+  const auto& a = plain.curvatures().records();
+  const auto& b = wide.curvatures().records();
+  REQUIRE(a.size() == b.size());
+  std::size_t valid = 0, enough = 0;
+  for(std::size_t i = 0; i < b.size(); ++i)
+  {
+    if(!b[i].valid) continue;
+    ++valid;
+    enough += b[i].number_of_points >= 31; // the vertex and at least 30 neighbours
+    CHECK(b[i].number_of_points >= a[i].number_of_points);
+  }
+  CHECK(enough > 0.9 * double(valid)); // border vertices of the open sheet may run out of rings
+}
+
 TEST_CASE("user markers give the regions the markers define", "[g2][interactive]")
 {
   Mesh m = rounded_edge();

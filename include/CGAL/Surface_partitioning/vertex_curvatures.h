@@ -275,6 +275,7 @@ inline void mark_creases(const Face_graph_arrays& a, const std::vector<Vec3>& no
                          const std::vector<Index>& face_patch, double angle_degrees, double shallow_degrees,
                          std::vector<char>& barrier_corner)
 {
+  if(angle_degrees >= 180.) return; // only patch borders are barriers
   std::vector<std::pair<std::size_t, char>> changes;
   for(Index f = 0; f < a.number_of_faces; ++f)
     for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
@@ -298,7 +299,8 @@ inline void mark_creases(const Face_graph_arrays& a, const std::vector<Vec3>& no
 // Returns the number of rings used.
 inline int grow_sector_neighborhood(const Face_graph_arrays& a, const Record_sectors& sectors,
                                     const std::vector<std::uint32_t>& corner_record, Index v, std::uint32_t record,
-                                    int first_rings, int max_rings, std::size_t min_neighbors, Neighborhood_scratch& s)
+                                    int first_rings, int max_rings, std::size_t min_neighbors, Neighborhood_scratch& s,
+                                    const Patch_curvatures* whole_patch = nullptr)
 {
   if(s.stamp.size() != a.number_of_vertices) { s.stamp.assign(a.number_of_vertices, 0); s.generation = 0; }
   if(s.record_stamp.size() != sectors.face_start.size())
@@ -319,6 +321,14 @@ inline int grow_sector_neighborhood(const Face_graph_arrays& a, const Record_sec
   s.stamp[v] = g;
   s.record_stamp[record] = g;
   s.ring.assign(1, static_cast<Index>(record));
+  // With `whole_patch`, every sector of a vertex reached in the record's patch joins too:
+  // the neighbourhood of the patch, across creases (the fallback of estimate_record()).
+  auto add_sectors_of = [&](Index w, std::vector<Index>& ring) {
+    const std::uint32_t patch = whole_patch->m_patch[record];
+    for(std::size_t i = whole_patch->m_start[w]; i < whole_patch->m_start[w + 1]; ++i)
+      if(whole_patch->m_patch[i] == patch && s.record_stamp[i] != g) { s.record_stamp[i] = g; ring.push_back(Index(i)); }
+  };
+  if(whole_patch) add_sectors_of(v, s.ring);
   int rings = 0;
   while(rings < max_rings && !s.ring.empty())
   {
@@ -334,6 +344,7 @@ inline int grow_sector_neighborhood(const Face_graph_arrays& a, const Record_sec
           s.record_stamp[rc] = g;
           s.next_ring.push_back(static_cast<Index>(rc));
           const Index w = a.corner_vertex[c];
+          if(whole_patch) add_sectors_of(w, s.next_ring);
           if(s.stamp[w] == g) continue;
           s.stamp[w] = g;
           s.points.push_back(a.point(w));
@@ -379,7 +390,8 @@ inline Estimator_settings estimator_settings(Curvature_estimator e, std::size_t 
 inline void estimate_record(const Face_graph_arrays& a, const Record_sectors& sectors,
                             const std::vector<std::uint32_t>& corner_record, const std::vector<Vec3>& face_normals,
                             const std::vector<double>& face_areas, Index v, std::uint32_t record,
-                            const Estimator_settings& settings, Neighborhood_scratch& s, Curvature_record& rec)
+                            const Estimator_settings& settings, Neighborhood_scratch& s, Curvature_record& rec,
+                            const Patch_curvatures* whole_patch = nullptr)
 {
   rec = Curvature_record();
   Vec3 mean_normal{0., 0., 0.};
@@ -394,7 +406,8 @@ inline void estimate_record(const Face_graph_arrays& a, const Record_sectors& se
   int rings = settings.first_rings;
   for(int attempt = 0; attempt < settings.max_rings; ++attempt)
   {
-    const int used = grow_sector_neighborhood(a, sectors, corner_record, v, record, rings, settings.max_rings, wanted, s);
+    const int used =
+      grow_sector_neighborhood(a, sectors, corner_record, v, record, rings, settings.max_rings, wanted, s, whole_patch);
     const bool exhausted = s.ring.empty() || used >= settings.max_rings; // no more points to offer
     if(exhausted && count_distinct_from_first(s.points) < 5) break; // fewer than 6 distinct points: invalid
     Fit_status st = Fit_status::TOO_FEW_POINTS;
@@ -444,8 +457,15 @@ void estimate_curvatures_on_arrays(const Face_graph_arrays& a, const std::vector
   for_each_index_with_scratch<ConcurrencyTag, Neighborhood_scratch>(out.m_records.size(), [&](std::size_t b, std::size_t e,
                                                                                              Neighborhood_scratch& scratch) {
     for(std::size_t i = b; i < e; ++i)
+    {
       estimate_record(a, sectors, corner_record, face_normals, face_areas, record_vertex[i],
                       static_cast<std::uint32_t>(i), settings, scratch, out.m_records[i]);
+      // A sector cut off by a crease too short to matter (a sliver of an irregular mesh) may
+      // offer too few points: its record then comes from the whole patch, as without creases.
+      if(!out.m_records[i].valid && out.m_start[record_vertex[i] + 1] - out.m_start[record_vertex[i]] > 1)
+        estimate_record(a, sectors, corner_record, face_normals, face_areas, record_vertex[i],
+                        static_cast<std::uint32_t>(i), settings, scratch, out.m_records[i], &out);
+    }
   });
 }
 

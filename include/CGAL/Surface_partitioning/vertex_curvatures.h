@@ -269,28 +269,57 @@ inline double surrounding_edge_angle(const Face_graph_arrays& a, const std::vect
 //   normal turns by ~45 degrees per element over several rows, has edges above 30 degrees that
 //   are no crease: the rows around them turn as much;
 // - an edge of `shallow_degrees` up to the G1 angle is a (shallow) crease if the edges around
-//   it turn less than a third as much: a tilted cut of 8 degrees across a plane. 0 disables.
-// Creases become barriers; the other edges inside a patch are not.
+//   it turn less than a third as much: a tilted cut of 8 degrees across a plane. 0 disables;
+// - a crease is a line: an edge is kept only if another crease or barrier edge, of other faces,
+//   continues it at both of its end points (the edges of a sliver of an irregular mesh stand out
+//   together, but only continue each other).
+// Creases become barriers; the other edges inside a patch are not. 180 degrees: no creases.
 inline void mark_creases(const Face_graph_arrays& a, const std::vector<Vec3>& normals,
                          const std::vector<Index>& face_patch, double angle_degrees, double shallow_degrees,
                          std::vector<char>& barrier_corner)
 {
-  if(angle_degrees >= 180.) return; // only patch borders are barriers
-  std::vector<std::pair<std::size_t, char>> changes;
+  auto inside_patch = [&](Index f, std::size_t c) {
+    const Index g = a.corner_neighbor[c];
+    return g != NO_FACE && face_patch[g] == face_patch[f];
+  };
+  // candidates: the barriers between patches, and the edges inside patches that stand out
+  std::vector<char> candidate(barrier_corner.size(), 0);
   for(Index f = 0; f < a.number_of_faces; ++f)
     for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
     {
-      const Index g = a.corner_neighbor[c];
-      if(g == NO_FACE || face_patch[g] != face_patch[f]) continue;
+      if(!inside_patch(f, c)) { candidate[c] = barrier_corner[c] ? 2 : 0; continue; } // 2: a patch border
+      if(angle_degrees >= 180.) continue;
       const double angle = edge_angle_degrees(a, normals, f, c);
       if(barrier_corner[c])
-      {
-        if(angle < surrounding_edge_angle(a, normals, f, c) + angle_degrees) changes.emplace_back(c, 0);
-      }
-      else if(shallow_degrees > 0. && angle >= shallow_degrees && 3. * surrounding_edge_angle(a, normals, f, c) <= angle)
-        changes.emplace_back(c, 1);
+        candidate[c] = angle >= surrounding_edge_angle(a, normals, f, c) + angle_degrees;
+      else if(shallow_degrees > 0. && angle >= shallow_degrees)
+        candidate[c] = 3. * surrounding_edge_angle(a, normals, f, c) <= angle;
     }
-  for(const auto& ch : changes) barrier_corner[ch.first] = ch.second;
+  // another candidate edge at vertex `end` of the edge (end, other) between faces f and g; a
+  // crease candidate must lie on neither face (the three edges of a sliver continue each other)
+  auto continued_at = [&](Index end, Index other, Index f, Index g) {
+    for(std::size_t i = a.vertex_start[end]; i < a.vertex_start[end + 1]; ++i)
+    {
+      const Index h = a.vertex_faces[i];
+      for(std::size_t d = a.face_start[h]; d < a.face_start[h + 1]; ++d)
+      {
+        if(!candidate[d]) continue;
+        const bool same_faces = h == f || h == g || a.corner_neighbor[d] == f || a.corner_neighbor[d] == g;
+        if(candidate[d] == 1 && same_faces) continue;
+        const Index x = a.corner_vertex[d], y = a.corner_vertex[next_corner(a, h, d)];
+        if((x == end && y != other) || (y == end && x != other)) return true;
+      }
+    }
+    return false;
+  };
+  for(Index f = 0; f < a.number_of_faces; ++f)
+    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+    {
+      if(!inside_patch(f, c)) continue;
+      const Index u = a.corner_vertex[c], w = a.corner_vertex[next_corner(a, f, c)];
+      const Index g = a.corner_neighbor[c];
+      barrier_corner[c] = candidate[c] && continued_at(u, w, f, g) && continued_at(w, u, f, g);
+    }
 }
 
 // Collects the vertex (first) and its k-rings, growing from the faces of record `record`

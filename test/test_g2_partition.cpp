@@ -144,7 +144,7 @@ Point centroid(const Mesh& m, Mesh::Face_index f)
   return Point(x / k, y / k, z / k);
 }
 
-TEST_CASE("two cylinders of different radii, tangent to each other", "[g2][automatic]")
+TEST_CASE("two cylinders of different radii tangent to each other", "[g2][automatic]")
 {
   // arc of radius 4 (x <= 0) continued tangentially by an arc of radius 1.5, extruded
   Profile p;
@@ -156,7 +156,7 @@ TEST_CASE("two cylinders of different radii, tangent to each other", "[g2][autom
   CHECK(agreement(m, pid, [&](Mesh::Face_index f) { return centroid(m, f).x() < 0. ? 0 : 1; }) > 0.97);
 }
 
-TEST_CASE("a shallow crease of 12 degrees, below the G1 angle, separates two planes", "[g2][crease]")
+TEST_CASE("a shallow crease of 12 degrees below the G1 angle separates two planes", "[g2][crease]")
 {
   const double t = 12. * CGAL_PI / 180.;
   Profile p;
@@ -171,34 +171,61 @@ TEST_CASE("a shallow crease of 12 degrees, below the G1 angle, separates two pla
   CHECK(SP::hybrid_partition(m, pid, SP::parameters::g2_mode(SP::G2_mode::SINGLE)) == 2);
 }
 
-TEST_CASE("an open crease in a filleted sheet: the fillet and both sides come out", "[g2][crease]")
+// A floor (z = 0) and a wall (y = 1) along x in [0, 6], joined by a fillet of radius 1 for
+// x >= 2 and meeting at a sharp 90-degree corner for x < 2: an open crease, from the border to
+// where the fillet begins, so one G1 patch holds everything. Every column has the same nodes
+// across: 24 cells on the floor, 12 on the fillet (or 6 + 6 on both sides of the corner), 24 on
+// the wall, so the mesh conforms where the fillet begins.
+Mesh sheet_with_partial_fillet()
 {
-  // plane z = 0 (y < 0) | fillet of radius 1 up to the vertical plane y = 1, for x in [0, 6];
-  // the fillet is replaced by a sharp 90-degree edge for x < 2: an open crease that starts at
-  // the border and ends where the fillet begins, so that one G1 patch holds everything
-  auto surface = [](double u, double v) {
-    const double x = 6. * u, s = 12. * v - 6.; // s: arc length across, the fillet around s in [0, pi/2]
-    const bool sharp = x < 2.;
-    if(sharp) return s < 0. ? Point(x, s + 1., 0.) : Point(x, 1., s);
-    if(s < 0.) return Point(x, s, 0.);
-    if(s < 0.5 * CGAL_PI) return Point(x, std::sin(s), 1. - std::cos(s));
-    return Point(x, 1., 1. + s - 0.5 * CGAL_PI);
+  const int columns = 48, floor_cells = 24, arc_cells = 12, wall_cells = 24;
+  auto section = [&](double x, int j) {
+    if(j <= floor_cells) return Point(x, -6. + 6. * j / floor_cells, 0.);
+    const int k = j - floor_cells;
+    if(k <= arc_cells)
+    {
+      if(x >= 2.)
+      {
+        const double t = 0.5 * CGAL_PI * k / arc_cells;
+        return Point(x, std::sin(t), 1. - std::cos(t));
+      }
+      const double t = double(k) / arc_cells; // the corner (1, 0) at k = arc_cells / 2
+      return t <= 0.5 ? Point(x, 2. * t, 0.) : Point(x, 1., 2. * t - 1.);
+    }
+    return Point(x, 1., 1. + 6. * (k - arc_cells) / wall_cells);
   };
-  Mesh m = to_mesh(grid_soup(48, 96, false, false, surface));
+  Soup soup;
+  const int rows = floor_cells + arc_cells + wall_cells + 1;
+  for(int i = 0; i <= columns; ++i)
+    for(int j = 0; j < rows; ++j) soup.points.push_back(section(6. * i / columns, j));
+  for(int i = 0; i < columns; ++i)
+    for(int j = 0; j + 1 < rows; ++j)
+    {
+      const std::size_t p00 = std::size_t(i * rows + j), p01 = p00 + 1, p10 = p00 + std::size_t(rows), p11 = p10 + 1;
+      soup.faces.push_back({p00, p10, p11});
+      soup.faces.push_back({p00, p11, p01});
+    }
+  return to_mesh(soup);
+}
+
+TEST_CASE("an open crease in a filleted sheet: floor and wall and fillet come out", "[g2][crease]")
+{
+  Mesh m = sheet_with_partial_fillet();
   auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
   auto g1 = m.add_property_map<Mesh::Face_index, std::size_t>("f:g1", 0).first;
-  SP::hybrid_partition(m, pid, SP::parameters::face_g1_patch_id_map(g1));
+  const std::size_t n = SP::hybrid_partition(m, pid, SP::parameters::face_g1_patch_id_map(g1));
   std::set<std::size_t> g1s;
   for(auto f : m.faces()) g1s.insert(g1[f]);
-  CHECK(g1s.size() == 1);
-  // truth: floor (z ~ 0), wall (y ~ 1 and z > 1 or the sharp part), fillet
+  REQUIRE(g1s.size() == 1); // the crease is open
   auto truth = [&](Mesh::Face_index f) {
     const Point c = centroid(m, f);
-    if(c.z() < 1e-6) return 0;
-    if(std::abs(c.y() - 1.) < 1e-6) return 1;
-    return 2;
+    if(c.z() < 1e-9) return 0;                // floor
+    if(std::abs(c.y() - 1.) < 1e-9) return 1; // wall
+    return 2;                                 // fillet, and the faces where it begins
   };
-  CHECK(agreement(m, pid, truth) > 0.97);
+  INFO(n << " patches");
+  CHECK(n == 3);
+  CHECK(agreement(m, pid, truth) > 0.98);
 }
 
 TEST_CASE("a freeform top with a fillet: the top stays whole", "[g2][automatic]")

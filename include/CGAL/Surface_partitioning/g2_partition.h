@@ -570,8 +570,32 @@ inline void automatic_split(const Mesh_state& st, const G2_settings& s, const st
   }
 }
 
+// Splits every patch into its connected components across the barriers: a crease that closes
+// a loop with other boundaries separates patches even where no marker splits the curvature
+// (two planes meeting at a shallow crease have one curvature).
+inline void split_at_creases(const Mesh_state& st, Patch_set& patches)
+{
+  const Face_graph_arrays& a = st.arrays;
+  std::vector<Index> component(a.number_of_faces, NO_FACE), queue;
+  std::vector<std::pair<Curvature_type, std::vector<double>>> markers;
+  Index n = 0;
+  for(Index seed = 0; seed < a.number_of_faces; ++seed)
+  {
+    if(component[seed] != NO_FACE) continue;
+    const Index patch = patches.labels[seed];
+    markers.push_back(patches.markers[patch]);
+    grow_faces(a, component, seed, n++, [&](Index, std::size_t c, Index g) {
+      return !st.barrier_corner[c] && patches.labels[g] == patch;
+    }, queue);
+  }
+  patches.labels.swap(component);
+  patches.markers.swap(markers);
+  patches.rebuild_faces(n);
+}
+
 // Algorithm 1, step 2, on every domain from `first_domain` on: user markers (every mode),
-// else the single pass or the automatic recursion; then ids in the order of the smallest face.
+// else the single pass or the automatic recursion; then, but for G2_mode::OFF, the split at
+// creases, and ids in the order of the smallest face.
 inline void run_g2_stage(const Mesh_state& st, const G2_settings& s, Patch_set& patches, std::size_t first_domain,
                          std::vector<Curvature_histogram>& domain_histograms, G2_scratch& scratch)
 {
@@ -591,6 +615,7 @@ inline void run_g2_stage(const Mesh_state& st, const G2_settings& s, Patch_set& 
     else if(s.mode == G2_mode::AUTOMATIC)
       automatic_split(st, s, peak_separation, patches, d, &domain_histograms, scratch);
   }
+  if(s.mode != G2_mode::OFF) split_at_creases(st, patches);
   patches.renumber();
 }
 

@@ -271,8 +271,8 @@ inline double surrounding_edge_angle(const Face_graph_arrays& a, const std::vect
 // - an edge of `shallow_degrees` up to the G1 angle is a (shallow) crease if the edges around
 //   it turn less than a third as much: a tilted cut of 8 degrees across a plane. 0 disables;
 // - a crease is a line: an edge is kept only if another crease or barrier edge, of other faces,
-//   continues it at both of its end points (the edges of a sliver of an irregular mesh stand out
-//   together, but only continue each other).
+//   continues it at one of its end points at least (the edges of a sliver of an irregular mesh
+//   stand out together, but only continue each other); the last edge of an open crease stays.
 // Creases become barriers; the other edges inside a patch are not. 180 degrees: no creases.
 inline void mark_creases(const Face_graph_arrays& a, const std::vector<Vec3>& normals,
                          const std::vector<Index>& face_patch, double angle_degrees, double shallow_degrees,
@@ -318,7 +318,7 @@ inline void mark_creases(const Face_graph_arrays& a, const std::vector<Vec3>& no
       if(!inside_patch(f, c)) continue;
       const Index u = a.corner_vertex[c], w = a.corner_vertex[next_corner(a, f, c)];
       const Index g = a.corner_neighbor[c];
-      barrier_corner[c] = candidate[c] && continued_at(u, w, f, g) && continued_at(w, u, f, g);
+      barrier_corner[c] = candidate[c] && (continued_at(u, w, f, g) || continued_at(w, u, f, g));
     }
 }
 

@@ -172,10 +172,10 @@ TEST_CASE("a shallow crease of 12 degrees below the G1 angle separates two plane
 }
 
 // A floor (z = 0) and a wall (y = 1) along x in [0, 6], joined by a fillet of radius 1 for
-// x >= 2 and meeting at a sharp 90-degree corner for x < 2: an open crease, from the border to
-// where the fillet begins, so one G1 patch holds everything. Every column has the same nodes
-// across: 24 cells on the floor, 12 on the fillet (or 6 + 6 on both sides of the corner), 24 on
-// the wall, so the mesh conforms where the fillet begins.
+// x >= 2.5 and meeting at a sharp 90-degree corner for x <= 1.5 (in between, the cross-section
+// blends from one to the other): an open crease, from the border to where the fillet begins,
+// so one G1 patch holds everything. Every column has the same nodes across: 24 cells on the
+// floor, 12 on the fillet (or 6 + 6 on both sides of the corner), 24 on the wall.
 Mesh sheet_with_partial_fillet()
 {
   const int columns = 48, floor_cells = 24, arc_cells = 12, wall_cells = 24;
@@ -184,13 +184,12 @@ Mesh sheet_with_partial_fillet()
     const int k = j - floor_cells;
     if(k <= arc_cells)
     {
-      if(x >= 2.)
-      {
-        const double t = 0.5 * CGAL_PI * k / arc_cells;
-        return Point(x, std::sin(t), 1. - std::cos(t));
-      }
-      const double t = double(k) / arc_cells; // the corner (1, 0) at k = arc_cells / 2
-      return t <= 0.5 ? Point(x, 2. * t, 0.) : Point(x, 1., 2. * t - 1.);
+      const double t = 0.5 * CGAL_PI * k / arc_cells;
+      const double ay = std::sin(t), az = 1. - std::cos(t);  // on the fillet
+      const double u = double(k) / arc_cells;                 // the corner (1, 0) at k = arc_cells / 2
+      const double cy = u <= 0.5 ? 2. * u : 1., cz = u <= 0.5 ? 0. : 2. * u - 1.;
+      const double w = std::min(1., std::max(0., x - 1.5));  // corner for x <= 1.5, fillet from 2.5
+      return Point(x, (1. - w) * cy + w * ay, (1. - w) * cz + w * az);
     }
     return Point(x, 1., 1. + 6. * (k - arc_cells) / wall_cells);
   };
@@ -221,11 +220,15 @@ TEST_CASE("an open crease in a filleted sheet: floor and wall and fillet come ou
     const Point c = centroid(m, f);
     if(c.z() < 1e-9) return 0;                // floor
     if(std::abs(c.y() - 1.) < 1e-9) return 1; // wall
-    return 2;                                 // fillet, and the faces where it begins
+    return 2;                                 // fillet, and the blend where it begins
   };
   INFO(n << " patches");
-  CHECK(n == 3);
-  CHECK(agreement(m, pid, truth) > 0.98);
+  // Floor, wall and fillet come out whole (measured: 2455, 2454 and 672 faces). The blend
+  // zone, x in [1.5, 2.5], is neither corner nor fillet (3 % of the faces): its pieces are
+  // allowed, up to three (measured 3), and count against the agreement (measured 0.977).
+  CHECK(n >= 3);
+  CHECK(n <= 6);
+  CHECK(agreement(m, pid, truth) > 0.97);
 }
 
 TEST_CASE("a freeform top with a fillet: the top stays whole", "[g2][automatic]")

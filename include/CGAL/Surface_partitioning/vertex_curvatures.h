@@ -129,7 +129,7 @@ struct Neighborhood_scratch
 // connected across edges that are not barriers (sharp, border or non-manifold edges, and
 // edges between patches). A vertex inside a patch has one sector; a vertex on a patch border
 // one per patch, and a vertex on an open crease (a sharp edge that ends inside its patch)
-// one per side: no estimate crosses a sharp edge (method.md, "Open creases").
+// one per side: no estimate crosses a sharp edge (manual, "Open creases").
 struct Record_sectors
 {
   std::vector<std::uint32_t> face_start; // faces of record r: faces[face_start[r] .. face_start[r + 1])
@@ -196,10 +196,17 @@ inline void build_record_sectors(const Face_graph_arrays& a, const std::vector<I
     // Records by patch, then by the smallest face of the sector (slots run by face index).
     order.resize(n);
     for(std::size_t i = 0; i < n; ++i) { order[i] = i; root[i] = find(i); }
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    auto before = [&](std::size_t x, std::size_t y) {
       const Index px = face_patch[a.vertex_faces[b + x]], py = face_patch[a.vertex_faces[b + y]];
       return px != py ? px < py : root[x] < root[y];
-    });
+    };
+    for(std::size_t k = 1; k < n; ++k) // a stable insertion sort: a handful of faces, no allocation
+    {
+      const std::size_t key = order[k];
+      std::size_t j = k;
+      for(; j > 0 && before(key, order[j - 1]); --j) order[j] = order[j - 1];
+      order[j] = key;
+    }
     for(std::size_t k = 0; k < n; ++k)
     {
       const std::size_t i = order[k];
@@ -242,24 +249,27 @@ inline double edge_angle_degrees(const Face_graph_arrays& a, const std::vector<V
 }
 
 // The largest normal angle, in degrees, of the edges around the edge at corner c of face f:
-// the edges of the faces at its two end points that touch neither end point.
+// the edges of the faces at its two end points that touch neither end point. (One acos per
+// call: the loop keeps the smallest cosine.)
 inline double surrounding_edge_angle(const Face_graph_arrays& a, const std::vector<Vec3>& normals, Index f,
                                      std::size_t c)
 {
   const Index u = a.corner_vertex[c], w = a.corner_vertex[next_corner(a, f, c)];
-  double surrounding = 0.;
+  double smallest_cosine = 1.;
   for(Index end : {u, w})
     for(std::size_t i = a.vertex_start[end]; i < a.vertex_start[end + 1]; ++i)
     {
       const Index h = a.vertex_faces[i];
+      if(is_degenerate(normals[h])) continue;
       for(std::size_t d = a.face_start[h]; d < a.face_start[h + 1]; ++d)
       {
         const Index x = a.corner_vertex[d], y = a.corner_vertex[next_corner(a, h, d)];
-        if(x == u || x == w || y == u || y == w) continue;
-        surrounding = (std::max)(surrounding, edge_angle_degrees(a, normals, h, d));
+        const Index g = a.corner_neighbor[d];
+        if(x == u || x == w || y == u || y == w || g == NO_FACE || is_degenerate(normals[g])) continue;
+        smallest_cosine = (std::min)(smallest_cosine, dot(normals[h], normals[g]));
       }
     }
-  return surrounding;
+  return std::acos((std::max)(-1., smallest_cosine)) * 180. / CGAL_PI;
 }
 
 // The creases inside the patches (manual, "Open creases"), by a G1 test relative to the local
@@ -284,11 +294,16 @@ inline void mark_creases(const Face_graph_arrays& a, const std::vector<Vec3>& no
   };
   // candidates: the barriers between patches, and the edges inside patches that stand out
   std::vector<char> candidate(barrier_corner.size(), 0);
+  const double cos_shallow = shallow_degrees > 0. ? std::cos(shallow_degrees * CGAL_PI / 180.) : -2.;
   for(Index f = 0; f < a.number_of_faces; ++f)
     for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
     {
       if(!inside_patch(f, c)) { candidate[c] = barrier_corner[c] ? 2 : 0; continue; } // 2: a patch border
       if(angle_degrees >= 180.) continue;
+      const Index g = a.corner_neighbor[c];
+      if(!barrier_corner[c] && (shallow_degrees <= 0. || is_degenerate(normals[f]) || is_degenerate(normals[g]) ||
+                                dot(normals[f], normals[g]) > cos_shallow))
+        continue; // below the shallow angle: most edges, without an acos
       const double angle = edge_angle_degrees(a, normals, f, c);
       if(barrier_corner[c])
         candidate[c] = angle >= surrounding_edge_angle(a, normals, f, c) + angle_degrees;

@@ -65,6 +65,28 @@ TEST_CASE("a box with one rounded edge: plane / fillet / plane", "[g2]")
   CHECK(SP::hybrid_partition(m, pid, SP::parameters::curvature_type(SP::Curvature_type::MAXIMUM_PRINCIPAL)) == 3);
 }
 
+TEST_CASE("g2_partition on given G1 patches equals the pipeline", "[g2][api]")
+{
+  Mesh m = rounded_edge();
+  auto g1 = m.add_property_map<Mesh::Face_index, std::size_t>("f:g1", 0).first;
+  auto ours = m.add_property_map<Mesh::Face_index, std::size_t>("f:g2", 0).first;
+  auto pipeline = m.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+  REQUIRE(SP::g1_partition(m, g1) == 1);
+  std::vector<SP::Curvature_histogram> histograms;
+  CHECK(SP::g2_partition(m, g1, ours, SP::parameters::histograms_output(std::ref(histograms))) == 3);
+  CHECK(histograms.size() == 1);
+  CHECK(SP::hybrid_partition(m, pipeline) == 3);
+  for(auto f : m.faces()) CHECK(ours[f] == pipeline[f]);
+  CHECK(SP::g2_partition(m, g1, ours, SP::parameters::g2_mode(SP::G2_mode::SINGLE)) == 3);
+  CHECK(SP::g2_partition(m, g1, ours, SP::parameters::g2_mode(SP::G2_mode::OFF)) == 1);
+  // bad input: a negative G1 id, a nonsense setting
+  auto bad = get(CGAL::dynamic_face_property_t<int>(), m);
+  for(auto f : m.faces()) put(bad, f, -1);
+  CHECK_THROWS_AS(SP::g2_partition(m, bad, ours), SP::Invalid_input);
+  CHECK_THROWS_AS(SP::g2_partition(m, g1, ours, SP::parameters::number_of_bins(1)), SP::Invalid_input);
+  CHECK_THROWS_AS(SP::g2_partition(m, g1, ours, SP::parameters::dihedral_angle_threshold(-3.)), SP::Invalid_input);
+}
+
 TEST_CASE("a capsule split by Gaussian curvature", "[g2]")
 {
   Mesh m = capsule();

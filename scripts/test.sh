@@ -7,8 +7,16 @@ cd "$(dirname "$0")/.."
 ./scripts/setup_clients.sh
 ./scripts/setup_web.sh
 jobs=$(nproc 2>/dev/null || echo 2)
-ctest --test-dir build --output-on-failure -j"$jobs"
+ctest --test-dir build --output-on-failure -j"$jobs" 2>&1 | tee build/ctest.log || status=$?
+# The skipped tests (data or client absent), listed again at the end where they are seen.
+skipped=$(grep -E '\*\*\*Skipped|Not Run' build/ctest.log | sed -E 's/^ *[0-9]+\/[0-9]+ Test +#[0-9]+: ([^ ]+).*/\1/' | sort -u || true)
+if [ "${status:-0}" -ne 0 ]; then exit "$status"; fi
 # The same suite under ASan + UBSan (clang); SP_SANITIZERS=0 skips it.
 if [ "${SP_SANITIZERS:-1}" != 0 ]; then
   ./scripts/test_sanitizers.sh
+fi
+if [ -n "$skipped" ]; then
+  echo
+  echo "test.sh: skipped (their data or client is absent; see the *** SKIPPED lines above):"
+  echo "$skipped" | sed 's/^/  /'
 fi

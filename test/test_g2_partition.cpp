@@ -288,6 +288,68 @@ TEST_CASE("a freeform top with a fillet: the top stays whole", "[g2][automatic]"
   CHECK(agreement(m, pid, truth) > 0.97);
 }
 
+TEST_CASE("primitive residuals: zero on planes, spheres and cylinders, large on a fold", "[g2][primitive]")
+{
+  // Exact points give residuals at rounding level; the threshold of the automatic mode is 1 %.
+  auto residual_of = [](const Mesh& m) {
+    SP::internal::Face_graph_arrays a;
+    SP::internal::build_arrays_from_parameters(m, SP::parameters::default_values(), a, false);
+    std::vector<SP::internal::Vec3> normals;
+    SP::internal::compute_newell_normals(a, normals);
+    std::vector<SP::internal::Index> faces(a.number_of_faces);
+    for(std::size_t f = 0; f < faces.size(); ++f) faces[f] = SP::internal::Index(f);
+    std::vector<char> seen(a.number_of_vertices, 0);
+    return SP::internal::faces_primitive_residual(a, normals, faces, seen);
+  };
+  CHECK(residual_of(to_mesh(plane_soup(3., 12))) < 1e-9);
+  CHECK(residual_of(to_mesh(icosphere_soup(2., 2))) < 1e-9);
+  CHECK(residual_of(to_mesh(cylinder_soup(1.5, 4., 24, 8))) < 1e-9);
+  // a plane folded at 90 degrees (two equal legs) lies on no primitive: 0.040 measured (the
+  // best is a cylinder through the fold), four times the automatic mode's 1 %
+  Profile fold;
+  fold.add_line(-4., 0., 0., 0., 8);
+  fold.add_line(0., 0., 0., 4., 8);
+  const double folded = residual_of(to_mesh(extrusion_soup(fold, 4., 8)));
+  INFO("fold: " << folded);
+  CHECK(folded > 0.03);
+}
+
+TEST_CASE("fillets two elements wide on a coarse box: the planes come apart", "[g2][automatic][primitive]")
+{
+  // A rounded rectangle 24 x 8 (fillets of radius 0.5, two cells across) extruded: one G1
+  // patch whose fillets are too narrow for their own nodes. Whatever becomes of the fillets,
+  // the four sides must come apart (the real-part case, whose pieces mix curvatures and are
+  // kept by guard 3's primitive test, is rand_0016 in test_hybrid_ground_truth.cpp).
+  const double w = 12., h = 4., r = 0.5;
+  Profile p;
+  p.add_line(-w + r, -h, w - r, -h, 24);
+  p.add_arc(w - r, -h + r, r, -0.5 * CGAL_PI, 0., 2);
+  p.add_line(w, -h + r, w, h - r, 8);
+  p.add_arc(w - r, h - r, r, 0., 0.5 * CGAL_PI, 2);
+  p.add_line(w - r, h, -w + r, h, 24);
+  p.add_arc(-w + r, h - r, r, 0.5 * CGAL_PI, CGAL_PI, 2);
+  p.add_line(-w, h - r, -w, -h + r, 8);
+  p.add_arc(-w + r, -h + r, r, CGAL_PI, 1.5 * CGAL_PI, 2);
+  Mesh m = to_mesh(extrusion_soup(p, 20., 20));
+  auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+  const std::size_t n = SP::hybrid_partition(m, pid);
+  // the patch at the middle of each side
+  auto patch_at = [&](double x, double y) {
+    Mesh::Face_index best;
+    double d = std::numeric_limits<double>::infinity();
+    for(auto f : m.faces())
+    {
+      const Point q = centroid(m, f);
+      const double e = std::hypot(q.x() - x, q.y() - y) + std::abs(q.z() - 10.);
+      if(e < d) { d = e; best = f; }
+    }
+    return pid[best];
+  };
+  const std::set<std::size_t> sides{patch_at(0., -h), patch_at(w, 0.), patch_at(0., h), patch_at(-w, 0.)};
+  INFO(n << " patches");
+  CHECK(sides.size() == 4);
+}
+
 TEST_CASE("the pipeline honours minimum_fit_points", "[hybrid][parameters]")
 {
   Mesh m = rounded_edge();

@@ -26,9 +26,7 @@ sp_bench::Scores score_file(const std::string& off, const std::string& labels, S
 {
   Mesh m;
   SP::IO::read_polygon_mesh_in_order(off, m);
-  std::vector<long> truth;
-  std::ifstream in(labels);
-  for(long x; in >> x;) truth.push_back(x);
+  const std::vector<long> truth = SP::IO::read_labels(labels);
   REQUIRE(truth.size() == num_faces(m));
   SP::Hybrid_partitioner hp(m, SP::parameters::g2_mode(mode));
   std::vector<long> ours(hp.face_patches().begin(), hp.face_patches().end());
@@ -93,11 +91,11 @@ TEST_CASE("random parts: the levels of each family", "[hybrid][data][random]")
   if(!std::ifstream(dir + "/rand_0036/rand_0036_medium_tri.off.gz"))
     SP_SKIP(dir << " is absent; the random-part levels did not run");
   // Mean area-weighted RI per family, measured with the defaults (even seeds tuned, odd seeds
-  // checked; the manual's table): automatic 0.969 coarse, 0.994 medium; the single pass 0.848
-  // and 0.894. Bounds sit 0.01-0.015 under them, so that a change of the rules that costs one
+  // checked; the manual's table): automatic 0.987 coarse, 0.996 medium; the single pass 0.861
+  // and 0.903. Bounds sit 0.01-0.03 under them, so that a change of the rules that costs one
   // mesh in ten a tenth of its RI fails here.
   struct Family { const char* density; double automatic, single; double sum[2] = {0., 0.}; int n = 0; };
-  Family families[] = {{"coarse", 0.955, 0.83}, {"medium", 0.984, 0.88}};
+  Family families[] = {{"coarse", 0.975, 0.83}, {"medium", 0.985, 0.88}};
   for(int seed = 0; seed < 40; ++seed)
     for(Family& fam : families)
       for(const char* elem : {"tri", "quad"})
@@ -122,5 +120,27 @@ TEST_CASE("random parts: the levels of each family", "[hybrid][data][random]")
     CHECK(fam.sum[0] / fam.n >= fam.automatic);
     CHECK(fam.sum[1] / fam.n >= fam.single);
     CHECK(fam.sum[0] >= fam.sum[1]); // the automatic mode is never below the paper's single pass
+  }
+}
+
+TEST_CASE("plates whose fillets are one or two elements wide: the planes come apart", "[hybrid][data][random]")
+{
+  // Coarse quad meshes of plates with fillets of radius 0.65 and 0.91: every fillet node lies
+  // on a G2 boundary, the pieces of the split mix curvatures and guard 3's separability
+  // rejected it (RI 0.323 with 1 patch, 0.728); its primitive test keeps it (0.940, 0.994).
+  const std::string dir = std::string(SP_SHARED_DATA_DIR) + "/random";
+  if(!std::ifstream(dir + "/rand_0016/rand_0016_coarse_quad.off.gz"))
+    SP_SKIP(dir << " is absent; the narrow-fillet plates did not run");
+  const struct { const char* name; double rand_index; } cases[] = {{"rand_0016", 0.92}, {"rand_0023", 0.98}};
+  for(const auto& c : cases)
+  {
+    const std::string stem = dir + "/" + c.name + "/" + c.name + "_coarse_quad";
+    const std::string off = unzipped(stem + ".off.gz", ".off");
+    const std::string labels = unzipped(stem + ".labels.gz", ".labels");
+    REQUIRE(!off.empty());
+    REQUIRE(!labels.empty());
+    const sp_bench::Scores s = score_file(off, labels);
+    INFO(c.name << ": " << s.patches << " patches, RI " << s.rand_index);
+    CHECK(s.rand_index >= c.rand_index);
   }
 }

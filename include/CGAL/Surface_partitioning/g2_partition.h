@@ -13,6 +13,7 @@
 
 #include <CGAL/Surface_partitioning/curvature_histogram.h>
 #include <CGAL/Surface_partitioning/internal/mesh_state.h>
+#include <CGAL/Surface_partitioning/internal/primitive_fit.h>
 #include <CGAL/Surface_partitioning/internal/region_growing.h>
 
 #include <algorithm>
@@ -329,6 +330,14 @@ struct G2_settings
   /// automatic: a split is kept only if the pieces' medians explain at least this share of
   /// the curvature spread, against the pieces' median absolute deviations (a jump, not a ramp)
   double minimum_separability = 0.85;
+  /// automatic: a split below `minimum_separability` is kept all the same when its pieces lie
+  /// on primitives (plane, sphere, cylinder): the mean RMS residual of the pieces' best fits,
+  /// over their diagonals, is at most this...
+  double maximum_primitive_residual = 0.01;
+  /// ...and this many times below the residual of the whole patch (a box of planes whose
+  /// fillets are one or two elements wide: their nodes take in-between values, the pieces
+  /// mix curvatures, yet each piece is nearly one plane and the whole is not)
+  double minimum_primitive_gain = 5.;
   std::map<std::size_t, std::vector<double>> user_markers; ///< G1 patch -> markers (single pass with them)
 };
 
@@ -427,10 +436,12 @@ struct G2_scratch
 {
   std::vector<Index> cluster; // per face
   std::vector<char> seen;     // per curvature record
+  std::vector<char> node_seen; // per vertex
   void resize(const Mesh_state& st)
   {
     cluster.assign(st.arrays.number_of_faces, NO_FACE);
     seen.assign(st.curvatures.m_records.size(), 0);
+    node_seen.assign(st.arrays.number_of_vertices, 0);
   }
 };
 
@@ -527,6 +538,23 @@ inline double split_separability(const Mesh_state& st, const G2_preview& p, Curv
   return between + within > 0. ? between / (between + within) : 0.;
 }
 
+// Whether the pieces of a split lie on primitives much better than the whole patch does
+// (issue 14 item 4; the manual, "Automatic mode", guard 3): the face-weighted mean of the
+// pieces' relative residuals against that of the whole.
+inline bool pieces_lie_on_primitives(const Mesh_state& st, const G2_preview& p, const G2_settings& s,
+                                     G2_scratch& scratch)
+{
+  std::vector<std::vector<Index>> pieces(p.number_of_sub_patches);
+  for(std::size_t i = 0; i < p.faces.size(); ++i) pieces[p.sub_patch[i]].push_back(Index(p.faces[i]));
+  double mean = 0.;
+  for(const std::vector<Index>& piece : pieces)
+    mean += double(piece.size()) * faces_primitive_residual(st.arrays, st.normals, piece, scratch.node_seen);
+  mean /= double((std::max)(p.faces.size(), std::size_t(1)));
+  if(mean > s.maximum_primitive_residual) return false;
+  const double whole = faces_primitive_residual(st.arrays, st.normals, p.faces, scratch.node_seen);
+  return mean * s.minimum_primitive_gain <= whole;
+}
+
 // The automatic mode (beyond the paper, manual "Automatic mode"): split a patch with the
 // first curvature type whose histogram has markers and whose split passes the guards, then
 // recurse on each piece. `first_histogram`, when not null, receives the first histogram built.
@@ -559,8 +587,9 @@ inline void automatic_split(const Mesh_state& st, const G2_settings& s, const st
       if(h.markers.empty()) continue;
       const G2_preview p = preview_split(st, patches, patch, t, h.markers, s.rules, scratch);
       if(p.number_of_sub_patches < 2) continue;
-      // Guard 3, continuous ramps: the pieces must differ, not just cut a ramp.
-      if(split_separability(st, p, t) < s.minimum_separability) continue;
+      // Guard 3, continuous ramps: the pieces must differ, not just cut a ramp, unless they
+      // lie on primitives where the whole does not.
+      if(split_separability(st, p, t) < s.minimum_separability && !pieces_lie_on_primitives(st, p, s, scratch)) continue;
       const std::size_t before = patches.size();
       patches.apply(p);
       work.emplace_back(patch, depth + 1);

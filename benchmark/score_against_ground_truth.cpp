@@ -47,12 +47,10 @@ static std::string plain_copy(const std::string& path, const std::string& tmp)
   return tmp;
 }
 
+// A label file that is absent reads as no labels (that mesh is skipped).
 static std::vector<long> read_labels(const std::string& path)
 {
-  std::vector<long> v;
-  std::ifstream in(path);
-  for(long x; in >> x;) v.push_back(x);
-  return v;
+  return path.empty() ? std::vector<long>() : SP::IO::read_labels(path);
 }
 
 namespace {

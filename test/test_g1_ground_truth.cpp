@@ -61,11 +61,7 @@ TEST_CASE("G1 partition reproduces the .g1labels ground truth", "[g1][data]")
         const std::string stem = dir + "/" + part + "/" + part + "_" + density + "_" + elem;
         const std::string off = plain(stem + ".off", "/tmp/sp_g1gt.off");
         if(off.empty()) continue;
-        std::vector<long> truth;
-        {
-          std::ifstream in(plain(stem + ".g1labels", "/tmp/sp_g1gt.labels"));
-          for(long x; in >> x;) truth.push_back(x);
-        }
+        const std::vector<long> truth = SP::IO::read_labels(plain(stem + ".g1labels", "/tmp/sp_g1gt.labels"));
         Mesh m;
         SP::IO::read_polygon_mesh_in_order(off, m);
         REQUIRE(num_faces(m) == truth.size());

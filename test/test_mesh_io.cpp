@@ -105,3 +105,28 @@ TEST_CASE("atomic writes leave existing files alone on failure", "[io]")
   CHECK(SP::IO::internal::pending_temporary_files().empty());
   std::remove(path.c_str());
 }
+
+TEST_CASE("label files: written, read back, and bad ones rejected", "[io][bad-input]")
+{
+  const std::vector<long> labels{0, 3, 1, 1, 2};
+  SP::IO::write_labels("sp_test_labels.txt", labels);
+  CHECK(SP::IO::read_labels("sp_test_labels.txt") == labels);
+  std::remove("sp_test_labels.txt");
+  CHECK_THROWS_WITH(SP::IO::read_labels("sp_test_no_such.labels"), Catch::Contains("cannot be opened"));
+  write("sp_test_bad.labels", "0\n1\npatch\n");
+  CHECK_THROWS_WITH(SP::IO::read_labels("sp_test_bad.labels"), Catch::Contains("near label 2"));
+  std::remove("sp_test_bad.labels");
+}
+
+TEST_CASE("a soup in memory gets the reader's checks and repairs", "[io][bad-input]")
+{
+  std::vector<K::Point_3> points{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  Mesh m;
+  const SP::IO::Input_summary s = SP::IO::polygon_soup_to_mesh_in_order(points, {{0, 1, 2, 3}, {0, 0, 1}}, m, "soup");
+  CHECK(num_faces(m) == 1);
+  CHECK(s.number_of_dropped_faces == 1);
+  CHECK(s.face_of_polygon == std::vector<long>{0, -1});
+  CHECK_THROWS_WITH(SP::IO::polygon_soup_to_mesh_in_order(points, {{0, 1, 7}}, m, "soup"),
+                    Catch::Contains("soup: face 0 has vertex index 7 out of range"));
+  CHECK_THROWS_WITH(SP::IO::polygon_soup_to_mesh_in_order(points, {}, m, "soup"), Catch::Contains("no faces"));
+}

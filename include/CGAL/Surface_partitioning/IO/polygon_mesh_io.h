@@ -238,69 +238,16 @@ inline Soup_defects soup_defects(std::size_t number_of_points, const std::vector
 } // namespace internal
 /// \endcond
 
-/*!
- * \ingroup PkgSurfacePartitioningIO
- * \brief reads OFF, OBJ, PLY or STL into `mesh` (a `CGAL::Surface_mesh`), keeping the input
- * order: mesh face i comes from the i-th kept input face, and mesh vertex i is input vertex
- * i (vertices duplicated to repair non-manifold spots come after).
- *
- * Repairs: repeated consecutive indices are removed; faces left with fewer than 3 distinct
- * vertices are dropped (`face_of_polygon` says -1); orientation is made consistent and
- * non-manifold edges and vertices are split by `CGAL::Polygon_mesh_processing::orient_polygon_soup()`.
- * \throws Invalid_input naming the file and the problem: unreadable or unknown format,
- * no faces, an index out of range, a non-finite coordinate
- */
-template <typename Mesh>
-Input_summary read_polygon_mesh_in_order(const std::string& path, Mesh& mesh)
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// The checks and repairs of read_polygon_mesh_in_order() and polygon_soup_to_mesh_in_order(),
+// then the mesh; `source` names the input in messages.
+template <typename Mesh, typename Point>
+void soup_to_mesh_in_order(const std::string& path, std::vector<Point> points, std::vector<std::vector<std::size_t>> polygons,
+                           Mesh& mesh, Input_summary& s)
 {
-  typedef typename boost::property_traits<typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type Point;
-  Input_summary s;
-  struct stat st;
-  if(::stat(path.c_str(), &st) != 0) throw Invalid_input(path + ": no such file");
-  if(S_ISDIR(st.st_mode)) throw Invalid_input(path + ": is a directory, not a mesh file");
-  std::string ext = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  const bool fe_format = ext == ".msh" || ext == ".vtk" || ext == ".vtu" || ext == ".inp";
-  if(ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".stl" && !fe_format)
-    throw Invalid_input(path + ": unknown format '" + ext + "' (expected .off, .obj, .ply, .stl, .msh, .vtk, .vtu or .inp)");
-  s.format = ext.substr(1);
-
-  std::vector<Point> points;
-  std::vector<std::vector<std::size_t>> polygons;
-  if(ext == ".off")
-    internal::read_off_soup(path, points, polygons);
-  else if(fe_format)
-  {
-    std::shared_ptr<FE_model> model = std::make_shared<FE_model>(
-      ext == ".msh" ? read_gmsh_msh(path) : ext == ".vtk" ? read_vtk_legacy(path) : ext == ".vtu" ? read_vtu(path) : read_abaqus_inp(path));
-    FE_surface surface = extract_boundary_surface(*model, path);
-    s.from_volume = surface.from_volume;
-    s.number_of_volume_elements = model->number_of_volume_elements();
-    s.number_of_ignored_elements = model->number_of_ignored_elements + surface.number_of_ignored_surface_elements;
-    for(std::size_t n : surface.point_node) s.point_ids.push_back(model->node_ids[n]);
-    for(std::size_t e : surface.face_element) s.polygon_element_ids.push_back(model->element_ids[e]);
-    s.polygon_local_faces = std::move(surface.face_local_face);
-    for(const auto& x : surface.points) points.emplace_back(x[0], x[1], x[2]);
-    polygons = std::move(surface.polygons);
-    s.fe_model = std::move(model);
-  }
-  else
-  {
-    bool ok = false;
-    try { ok = CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false)); }
-    catch(const std::exception& e) { throw Invalid_input(path + ": cannot be read (" + e.what() + ")"); }
-    if(!ok) throw Invalid_input(path + ": cannot be read as " + ext.substr(1) + " (malformed or truncated)");
-  }
   if(polygons.empty()) throw Invalid_input(path + ": the mesh has no faces");
-
-  s.number_of_points = points.size();
-  s.number_of_polygons = polygons.size();
-  if(!fe_format)
-  {
-    for(std::size_t i = 0; i < points.size(); ++i) s.point_ids.push_back((long long)i + 1);
-    for(std::size_t i = 0; i < polygons.size(); ++i) s.polygon_element_ids.push_back((long long)i + 1);
-    s.polygon_local_faces.assign(polygons.size(), std::int8_t(-1));
-  }
   for(std::size_t i = 0; i < points.size(); ++i)
   {
     const double x = CGAL::to_double(points[i].x()), y = CGAL::to_double(points[i].y()), z = CGAL::to_double(points[i].z());
@@ -355,6 +302,103 @@ Input_summary read_polygon_mesh_in_order(const std::string& path, Mesh& mesh)
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, kept, mesh);
   if(num_faces(mesh) != kept.size() || num_vertices(mesh) < s.number_of_points)
     throw Invalid_input(path + ": the faces cannot be assembled into a surface mesh");
+}
+
+} // namespace internal
+/// \endcond
+
+/*!
+ * \ingroup PkgSurfacePartitioningIO
+ * \brief reads OFF, OBJ, PLY or STL into `mesh` (a `CGAL::Surface_mesh`), keeping the input
+ * order: mesh face i comes from the i-th kept input face, and mesh vertex i is input vertex
+ * i (vertices duplicated to repair non-manifold spots come after).
+ *
+ * Repairs: repeated consecutive indices are removed; faces left with fewer than 3 distinct
+ * vertices are dropped (`face_of_polygon` says -1); orientation is made consistent and
+ * non-manifold edges and vertices are split by `CGAL::Polygon_mesh_processing::orient_polygon_soup()`.
+ * \throws Invalid_input naming the file and the problem: unreadable or unknown format,
+ * no faces, an index out of range, a non-finite coordinate
+ */
+template <typename Mesh>
+Input_summary read_polygon_mesh_in_order(const std::string& path, Mesh& mesh)
+{
+  typedef typename boost::property_traits<typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type Point;
+  Input_summary s;
+  struct stat st;
+  if(::stat(path.c_str(), &st) != 0) throw Invalid_input(path + ": no such file");
+  if(S_ISDIR(st.st_mode)) throw Invalid_input(path + ": is a directory, not a mesh file");
+  std::string ext = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  const bool fe_format = ext == ".msh" || ext == ".vtk" || ext == ".vtu" || ext == ".inp";
+  if(ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".stl" && !fe_format)
+    throw Invalid_input(path + ": unknown format '" + ext + "' (expected .off, .obj, .ply, .stl, .msh, .vtk, .vtu or .inp)");
+  s.format = ext.substr(1);
+
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  if(ext == ".off")
+    internal::read_off_soup(path, points, polygons);
+  else if(fe_format)
+  {
+    std::shared_ptr<FE_model> model = std::make_shared<FE_model>(
+      ext == ".msh" ? read_gmsh_msh(path) : ext == ".vtk" ? read_vtk_legacy(path) : ext == ".vtu" ? read_vtu(path) : read_abaqus_inp(path));
+    FE_surface surface = extract_boundary_surface(*model, path);
+    s.from_volume = surface.from_volume;
+    s.number_of_volume_elements = model->number_of_volume_elements();
+    s.number_of_ignored_elements = model->number_of_ignored_elements + surface.number_of_ignored_surface_elements;
+    for(std::size_t n : surface.point_node) s.point_ids.push_back(model->node_ids[n]);
+    for(std::size_t e : surface.face_element) s.polygon_element_ids.push_back(model->element_ids[e]);
+    s.polygon_local_faces = std::move(surface.face_local_face);
+    for(const auto& x : surface.points) points.emplace_back(x[0], x[1], x[2]);
+    polygons = std::move(surface.polygons);
+    s.fe_model = std::move(model);
+  }
+  else
+  {
+    bool ok = false;
+    try { ok = CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false)); }
+    catch(const std::exception& e) { throw Invalid_input(path + ": cannot be read (" + e.what() + ")"); }
+    if(!ok) throw Invalid_input(path + ": cannot be read as " + ext.substr(1) + " (malformed or truncated)");
+  }
+  s.number_of_points = points.size();
+  s.number_of_polygons = polygons.size();
+  if(!fe_format)
+  {
+    for(std::size_t i = 0; i < points.size(); ++i) s.point_ids.push_back((long long)i + 1);
+    for(std::size_t i = 0; i < polygons.size(); ++i) s.polygon_element_ids.push_back((long long)i + 1);
+    s.polygon_local_faces.assign(polygons.size(), std::int8_t(-1));
+  }
+  internal::soup_to_mesh_in_order(path, std::move(points), std::move(polygons), mesh, s);
+  return s;
+}
+
+/*!
+ * \ingroup PkgSurfacePartitioningIO
+ * \brief builds `mesh` (a `CGAL::Surface_mesh`) from a polygon soup with the checks and
+ * repairs of `read_polygon_mesh_in_order()`, keeping the order: mesh face i comes from the
+ * i-th kept polygon, mesh vertex i is point i. For callers that hold arrays (the Python
+ * module, meshes made in memory by a mesher).
+ * \param points the points (moved in)
+ * \param polygons the polygons, indices into `points` from 0 (moved in)
+ * \param mesh receives the mesh (cleared first)
+ * \param source names the input in the messages
+ * \returns the counts and repairs, as for a file (`format` is "soup")
+ * \throws Invalid_input naming `source` and the problem: no faces, an index out of range, a
+ * non-finite coordinate, faces that cannot be assembled
+ */
+template <typename Mesh>
+Input_summary polygon_soup_to_mesh_in_order(
+  std::vector<typename boost::property_traits<typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type> points,
+  std::vector<std::vector<std::size_t>> polygons, Mesh& mesh, const std::string& source = "the mesh")
+{
+  Input_summary s;
+  s.format = "soup";
+  s.number_of_points = points.size();
+  s.number_of_polygons = polygons.size();
+  for(std::size_t i = 0; i < points.size(); ++i) s.point_ids.push_back((long long)i + 1);
+  for(std::size_t i = 0; i < polygons.size(); ++i) s.polygon_element_ids.push_back((long long)i + 1);
+  s.polygon_local_faces.assign(polygons.size(), std::int8_t(-1));
+  internal::soup_to_mesh_in_order(source, std::move(points), std::move(polygons), mesh, s);
   return s;
 }
 
@@ -599,6 +643,22 @@ inline std::vector<long> labels_in_input_order(const Input_summary& in, const st
         if(v < vertex_label.size() && vertex_label[v] >= 0) { out[i] = vertex_label[v]; break; }
     }
   return out;
+}
+
+/*!
+ * \ingroup PkgSurfacePartitioningIO
+ * \brief reads a label file: one integer per line, as `write_labels()` writes and as the
+ * `.labels` files of the ground-truth data are.
+ * \throws Invalid_input if the file cannot be opened or holds anything but integers
+ */
+inline std::vector<long> read_labels(const std::string& path)
+{
+  std::ifstream in(path);
+  if(!in) throw Invalid_input(path + ": cannot be opened");
+  std::vector<long> labels;
+  for(long x; in >> x;) labels.push_back(x);
+  if(!in.eof()) throw Invalid_input(path + ": not a label file (one integer per line) near label " + std::to_string(labels.size()));
+  return labels;
 }
 
 /// writes one integer per line, atomically

@@ -4,7 +4,8 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
-packages=(cmake g++ make pkg-config libcgal-dev libeigen3-dev libtbb-dev libboost-dev zlib1g-dev libcpp-httplib-dev nlohmann-json3-dev doxygen catch2 python3 gzip)
+packages=(cmake g++ make pkg-config libcgal-dev libeigen3-dev libtbb-dev libboost-dev zlib1g-dev libcpp-httplib-dev nlohmann-json3-dev doxygen catch2 python3 gzip
+          python3-dev pybind11-dev python3-pybind11 python3-numpy)
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")

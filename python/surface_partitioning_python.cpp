@@ -1,0 +1,271 @@
+// The Python module `surface_partitioning` (pybind11): the library's reader, the whole
+// pipeline and the nodal curvatures on numpy arrays, for scripts that hold meshes in memory
+// (Gmsh's API, meshio, PyVista). The keyword names follow the command line.
+//
+//   read_mesh(path) -> (points, faces)
+//   partition(points, faces, g1_angle=30, g2="auto", planar=False, planar_angle=5, curvature=None,
+//             bins=50, markers=None, estimator="quadric", return_report=False) -> labels [, report]
+//   curvatures(points, faces, estimator="quadric", g1_angle=30) -> (n, 5): k1, k2, mean, gaussian, k12
+//   write_partition(path, points, faces, labels)   .ply, .off, .msh, .vtu or .inp, as the CLI's -o
+//
+// Bad input raises ValueError with the library's message; the GIL is released while the
+// library computes.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL/Surface_partitioning/hybrid_partition.h>
+#include <CGAL/Surface_partitioning/IO/polygon_mesh_io.h>
+
+#include "partition_report.h" // the report of `surface_partitioning partition --report`
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace py = pybind11;
+namespace SP = CGAL::Surface_partitioning;
+namespace tool = Surface_partitioning_tool;
+typedef tool::Mesh Mesh;
+typedef tool::K::Point_3 Point;
+
+namespace {
+
+struct Soup
+{
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+};
+
+std::vector<Point> points_from(const py::object& object)
+{
+  py::array_t<double, py::array::c_style | py::array::forcecast> a;
+  try { a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(object); }
+  catch(const py::error_already_set&) { a = {}; }
+  if(!a || a.ndim() != 2 || a.shape(1) != 3)
+    throw SP::Invalid_input("points must be an (n, 3) array of numbers");
+  std::vector<Point> points;
+  points.reserve(std::size_t(a.shape(0)));
+  auto r = a.unchecked<2>();
+  for(py::ssize_t i = 0; i < a.shape(0); ++i) points.emplace_back(r(i, 0), r(i, 1), r(i, 2));
+  return points;
+}
+
+std::size_t index_from(long long v, std::size_t face)
+{
+  if(v < 0)
+    throw SP::Invalid_input("face " + std::to_string(face) + " has vertex index " + std::to_string(v) + " (negative)");
+  return std::size_t(v);
+}
+
+// faces: an (m, k) integer array, or a sequence of sequences (mixed triangles and quads)
+std::vector<std::vector<std::size_t>> polygons_from(const py::object& object)
+{
+  std::vector<std::vector<std::size_t>> polygons;
+  if(py::isinstance<py::array>(object))
+  {
+    const py::array any = py::reinterpret_borrow<py::array>(object);
+    if(any.dtype().kind() != 'i' && any.dtype().kind() != 'u')
+      throw SP::Invalid_input("faces must be an integer array or a list of lists of integers");
+    if(any.ndim() != 2 || any.shape(1) < 3) throw SP::Invalid_input("faces must be an (m, 3) or (m, 4) array");
+    const auto a = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(object);
+    auto r = a.unchecked<2>();
+    polygons.resize(std::size_t(a.shape(0)));
+    for(py::ssize_t i = 0; i < a.shape(0); ++i)
+      for(py::ssize_t j = 0; j < a.shape(1); ++j) polygons[std::size_t(i)].push_back(index_from(r(i, j), std::size_t(i)));
+    return polygons;
+  }
+  if(!py::isinstance<py::sequence>(object) || py::isinstance<py::str>(object))
+    throw SP::Invalid_input("faces must be an integer array or a list of lists of integers");
+  for(const py::handle face : py::reinterpret_borrow<py::sequence>(object))
+  {
+    if(!py::isinstance<py::sequence>(face) || py::isinstance<py::str>(face))
+      throw SP::Invalid_input("face " + std::to_string(polygons.size()) + " is not a list of vertex indices");
+    std::vector<std::size_t> polygon;
+    for(const py::handle v : py::reinterpret_borrow<py::sequence>(face))
+    {
+      if(!py::isinstance<py::int_>(v) && !(py::isinstance<py::array>(v) && py::reinterpret_borrow<py::array>(v).ndim() == 0))
+        throw SP::Invalid_input("face " + std::to_string(polygons.size()) + " has a vertex index that is not an integer");
+      polygon.push_back(index_from(v.cast<long long>(), polygons.size()));
+    }
+    polygons.push_back(std::move(polygon));
+  }
+  return polygons;
+}
+
+Soup soup_from(const py::object& points, const py::object& faces)
+{
+  return Soup{points_from(points), polygons_from(faces)};
+}
+
+py::array_t<std::int32_t> int32_array(const std::vector<long>& v)
+{
+  py::array_t<std::int32_t> out(py::ssize_t(v.size()));
+  auto w = out.mutable_unchecked<1>();
+  for(std::size_t i = 0; i < v.size(); ++i) w(py::ssize_t(i)) = std::int32_t(v[i]);
+  return out;
+}
+
+SP::Curvature_estimator estimator_from(const std::string& name)
+{
+  SP::Curvature_estimator e;
+  if(!SP::parse_curvature_estimator(name, e))
+    throw SP::Invalid_input("estimator: unknown estimator '" + name + "' (quadric, quartic, jet2 or jet4)");
+  return e;
+}
+
+py::tuple read_mesh(const std::string& path)
+{
+  SP::IO::Input_summary in;
+  {
+    py::gil_scoped_release release;
+    Mesh mesh;
+    in = SP::IO::read_polygon_mesh_in_order(path, mesh);
+  }
+  py::array_t<double> points({py::ssize_t(in.points.size()), py::ssize_t(3)});
+  auto p = points.mutable_unchecked<2>();
+  for(std::size_t i = 0; i < in.points.size(); ++i)
+    for(int k = 0; k < 3; ++k) p(py::ssize_t(i), k) = in.points[i][std::size_t(k)];
+  bool uniform = true;
+  for(const auto& q : in.polygons) uniform = uniform && q.size() == in.polygons.front().size();
+  if(!uniform) return py::make_tuple(points, py::cast(in.polygons));
+  py::array_t<std::int64_t> faces({py::ssize_t(in.polygons.size()), py::ssize_t(in.polygons.front().size())});
+  auto f = faces.mutable_unchecked<2>();
+  for(std::size_t i = 0; i < in.polygons.size(); ++i)
+    for(std::size_t k = 0; k < in.polygons[i].size(); ++k) f(py::ssize_t(i), py::ssize_t(k)) = std::int64_t(in.polygons[i][k]);
+  return py::make_tuple(points, faces);
+}
+
+py::object partition(const py::object& points, const py::object& faces, double g1_angle, const std::string& g2,
+                     bool planar, double planar_angle, const std::optional<std::string>& curvature, std::size_t bins,
+                     const std::optional<std::map<std::size_t, std::vector<double>>>& markers,
+                     const std::string& estimator, bool return_report)
+{
+  if(g2 != "auto" && g2 != "single" && g2 != "off") throw SP::Invalid_input("g2 must be 'auto', 'single' or 'off', got '" + g2 + "'");
+  SP::Curvature_type type = SP::Curvature_type::MEAN;
+  if(curvature && !SP::parse_curvature_type(*curvature, type))
+    throw SP::Invalid_input("curvature: unknown type '" + *curvature + "' (gaussian, mean, k1, k2 or k12)");
+  const SP::Curvature_estimator e = estimator_from(estimator);
+  const std::map<std::size_t, std::vector<double>> user_markers = markers ? *markers : std::map<std::size_t, std::vector<double>>();
+  Soup soup = soup_from(points, faces);
+
+  std::vector<long> labels;
+  std::string report;
+  {
+    py::gil_scoped_release release;
+    Mesh mesh;
+    const SP::IO::Input_summary in =
+      SP::IO::polygon_soup_to_mesh_in_order(std::move(soup.points), std::move(soup.polygons), mesh, "partition()");
+    const SP::G2_mode mode = g2 == "off" ? SP::G2_mode::OFF : g2 == "single" ? SP::G2_mode::SINGLE : SP::G2_mode::AUTOMATIC;
+    auto np = SP::parameters::dihedral_angle_threshold(g1_angle)
+                .use_planar_regions(planar)
+                .planar_angle_threshold(planar_angle)
+                .curvature_estimator(e)
+                .g2_mode(mode)
+                .number_of_bins(bins)
+                .user_markers(user_markers);
+    // As on the command line, an explicit curvature type restricts the automatic mode to it.
+    const SP::Hybrid_partitioner partitioner =
+      curvature ? SP::Hybrid_partitioner(mesh, np.curvature_type(type)) : SP::Hybrid_partitioner(mesh, np);
+    for(const auto& m : user_markers)
+      if(m.first >= partitioner.number_of_g1_patches())
+        throw SP::Invalid_input("markers names G1 patch " + std::to_string(m.first) + " but there are " +
+                                std::to_string(partitioner.number_of_g1_patches()));
+    const std::vector<std::size_t> mesh_labels(partitioner.face_patches().begin(), partitioner.face_patches().end());
+    labels = SP::IO::labels_in_input_order(in, mesh_labels);
+    if(return_report)
+    {
+      std::ostringstream out;
+      tool::write_partition_report(out, tool::Report_context{"<arrays>", g2, bool(curvature), type, {}}, in, mesh,
+                                   partitioner);
+      report = out.str();
+    }
+  }
+  py::array_t<std::int32_t> result = int32_array(labels);
+  if(!return_report) return std::move(result);
+  return py::make_tuple(result, py::module_::import("json").attr("loads")(report));
+}
+
+py::array_t<double> curvatures(const py::object& points, const py::object& faces, const std::string& estimator,
+                               double g1_angle)
+{
+  const SP::Curvature_estimator e = estimator_from(estimator);
+  Soup soup = soup_from(points, faces);
+  const std::size_t n = soup.points.size();
+  std::vector<double> values(n * 5, std::numeric_limits<double>::quiet_NaN());
+  {
+    py::gil_scoped_release release;
+    Mesh mesh;
+    SP::IO::polygon_soup_to_mesh_in_order(std::move(soup.points), std::move(soup.polygons), mesh, "curvatures()");
+    // as `surface_partitioning curvature`: per G1 patch, a vertex on several reports the
+    // patch with the most faces around it
+    auto g1 = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:g1", 0).first;
+    SP::g1_partition(mesh, g1, SP::parameters::dihedral_angle_threshold(g1_angle));
+    const SP::Patch_curvatures curv = SP::estimate_patch_vertex_curvatures(
+      mesh, g1, SP::parameters::curvature_estimator(e).dihedral_angle_threshold(g1_angle));
+    const std::vector<const SP::Curvature_record*> records = SP::dominant_patch_records(mesh, g1, curv);
+    for(std::size_t v = 0; v < n && v < records.size(); ++v)
+      if(const SP::Curvature_record* r = records[v])
+      {
+        const double row[5] = {r->k1, r->k2, r->mean(), r->gaussian(), r->k12()};
+        std::copy(row, row + 5, values.begin() + std::ptrdiff_t(5 * v));
+      }
+  }
+  py::array_t<double> out({py::ssize_t(n), py::ssize_t(5)});
+  std::copy(values.begin(), values.end(), out.mutable_data());
+  return out;
+}
+
+void write_partition(const std::string& path, const py::object& points, const py::object& faces, const py::object& labels)
+{
+  Soup soup = soup_from(points, faces);
+  const auto ids = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(labels);
+  if(!ids || ids.ndim() != 1 || std::size_t(ids.shape(0)) != soup.polygons.size())
+    throw SP::Invalid_input("labels must be a 1-D integer array with one id per face (" +
+                            std::to_string(soup.polygons.size()) + " faces)");
+  std::vector<long> patch(ids.data(), ids.data() + ids.shape(0));
+  py::gil_scoped_release release;
+  Mesh mesh;
+  const SP::IO::Input_summary in =
+    SP::IO::polygon_soup_to_mesh_in_order(std::move(soup.points), std::move(soup.polygons), mesh, "write_partition()");
+  SP::IO::write_partitioned_mesh(path, in, patch, SP::IO::Partition_fields());
+}
+
+} // namespace
+
+PYBIND11_MODULE(surface_partitioning, m)
+{
+  m.doc() = "Hybrid G1/G2 partitioning of finite element surface meshes (CGAL-style C++ package)";
+  py::register_exception_translator([](std::exception_ptr p) {
+    try { if(p) std::rethrow_exception(p); }
+    catch(const SP::Invalid_input& e) { PyErr_SetString(PyExc_ValueError, e.what()); }
+  });
+  m.def("read_mesh", &read_mesh, py::arg("path"),
+        "Reads OFF, OBJ, PLY, STL, Gmsh .msh, VTK .vtk/.vtu or Abaqus .inp (the boundary of volume elements).\n"
+        "Returns (points, faces): an (n, 3) float64 array, and an (m, 3) or (m, 4) int64 array, or a list\n"
+        "of lists for mixed meshes, in the file's order.");
+  m.def("partition", &partition, py::arg("points"), py::arg("faces"), py::kw_only(), py::arg("g1_angle") = 30.,
+        py::arg("g2") = "auto", py::arg("planar") = false, py::arg("planar_angle") = 5.,
+        py::arg("curvature") = py::none(), py::arg("bins") = 50, py::arg("markers") = py::none(),
+        py::arg("estimator") = "quadric", py::arg("return_report") = false,
+        "Partitions a mesh into patches (Algorithm 1). Returns an int32 array of patch ids, one per face\n"
+        "(-1 for a face dropped as degenerate); with return_report=True, (labels, report) where report is\n"
+        "the dict of `surface_partitioning partition --report`. g2: 'auto', 'single' or 'off'; curvature:\n"
+        "None (the automatic choice), 'gaussian', 'mean', 'k1', 'k2' or 'k12'; markers: {G1 patch: [x1, ...]};\n"
+        "estimator: 'quadric', 'quartic', 'jet2' or 'jet4'. Angles in degrees.");
+  m.def("curvatures", &curvatures, py::arg("points"), py::arg("faces"), py::kw_only(), py::arg("estimator") = "quadric",
+        py::arg("g1_angle") = 30.,
+        "Nodal curvatures, per G1 patch (a vertex on several reports the one with the most faces around it).\n"
+        "Returns an (n, 5) float64 array: k1, k2, mean, gaussian, k12 (convex-positive; NaN where no estimate).");
+  m.def("write_partition", &write_partition, py::arg("path"), py::arg("points"), py::arg("faces"), py::arg("labels"),
+        "Writes the mesh with one patch id per face, as `surface_partitioning partition -o`: .ply, .off, .msh\n"
+        "(one physical group per patch), .vtu or .inp (*SURFACE per patch); written to a temporary file, then renamed.");
+}

@@ -11,6 +11,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(SP_BUILD_TESTS "Build the Catch2 tests" ON)
 option(SP_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(SP_BUILD_PYTHON "Build the Python module (needs pybind11)" ON)
 option(SP_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 
 # ---- dependencies -----------------------------------------------------------
@@ -31,11 +32,12 @@ if(TBB_FOUND)
 endif()
 
 # ---- the header-only package ------------------------------------------------
+include(GNUInstallDirs)
 add_library(Surface_partitioning INTERFACE)
 add_library(CGAL::Surface_partitioning ALIAS Surface_partitioning)
 target_include_directories(Surface_partitioning INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(Surface_partitioning INTERFACE CGAL::CGAL CGAL::Eigen3_support ZLIB::ZLIB)
 if(TARGET CGAL::TBB_support)
   target_link_libraries(Surface_partitioning INTERFACE CGAL::TBB_support)
@@ -43,6 +45,25 @@ if(TARGET CGAL::TBB_support)
 else()
   message(STATUS "Surface_partitioning: TBB not found, sequential only")
 endif()
+
+# ---- install: cmake --install build --prefix P, then find_package(Surface_partitioning) ----
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(SP_WITH_TBB 0)
+if(TARGET CGAL::TBB_support)
+  set(SP_WITH_TBB 1)
+endif()
+set_target_properties(Surface_partitioning PROPERTIES EXPORT_NAME Surface_partitioning)
+install(TARGETS Surface_partitioning EXPORT Surface_partitioningTargets)
+install(DIRECTORY include/CGAL DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(SP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Surface_partitioning)
+install(EXPORT Surface_partitioningTargets NAMESPACE CGAL:: DESTINATION ${SP_CMAKE_DIR})
+configure_package_config_file(cmake/Surface_partitioningConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/Surface_partitioningConfig.cmake INSTALL_DESTINATION ${SP_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/Surface_partitioningConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Surface_partitioningConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/Surface_partitioningConfigVersion.cmake DESTINATION ${SP_CMAKE_DIR})
 
 function(sp_add_program name)
   add_executable(${name} ${ARGN})
@@ -65,6 +86,9 @@ if(DOXYGEN_FOUND)
 endif()
 
 add_subdirectory(tools)
+if(SP_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 add_subdirectory(examples)
 if(SP_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)

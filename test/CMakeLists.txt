@@ -37,7 +37,7 @@ endforeach()
 find_program(SP_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(SP_SYSTEM_PYTHON)
   add_test(NAME fe_clients COMMAND ${SP_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_fe_clients.py
-           $<TARGET_FILE:surface_partitioning> ${CMAKE_SOURCE_DIR}/../shared/data/cad/plate_holes/plate_holes.brep
+           $<TARGET_FILE:surface_partitioning> ${CMAKE_SOURCE_DIR}/examples/data/plate_holes.brep
            ${CMAKE_CURRENT_BINARY_DIR}/fe_clients)
   set_tests_properties(fe_clients PROPERTIES SKIP_RETURN_CODE 77)
 endif()
@@ -53,4 +53,23 @@ endif()
 # The manual builds without a Doxygen warning (an undocumented public entity fails it).
 if(DOXYGEN_FOUND)
   add_test(NAME manual_builds COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target doc)
+endif()
+
+# The installed package found by a separate project (find_package), on Surface_mesh and Polyhedron_3.
+add_test(NAME install_find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${CMAKE_BINARY_DIR}
+         ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install)
+set_tests_properties(install_find_package PROPERTIES TIMEOUT 900)
+
+# The Python module on numpy arrays, against the CLI (skipped, exit 77, without the module or numpy).
+if(SP_SYSTEM_PYTHON AND SP_BUILD_PYTHON)
+  add_test(NAME python_module COMMAND ${SP_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_python_module.py
+           ${CMAKE_BINARY_DIR}/python $<TARGET_FILE:surface_partitioning> ${CMAKE_SOURCE_DIR}/examples/data
+           ${CMAKE_CURRENT_BINARY_DIR}/python_module)
+  set_tests_properties(python_module PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()
+if(SP_SYSTEM_PYTHON AND TARGET surface_partitioning_python)
+  add_test(NAME example_python COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
+           ${SP_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/examples/python/partition_mesh.py
+           ${CMAKE_SOURCE_DIR}/examples/data/plate_holes.off ${CMAKE_CURRENT_BINARY_DIR}/plate_holes_patches.vtu)
+  set_tests_properties(example_python PROPERTIES PASS_REGULAR_EXPRESSION "16 patches")
 endif()

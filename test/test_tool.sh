@@ -149,4 +149,19 @@ for delay in 0.3 0.8 1.5 2.5; do
   echo "ok   SIGINT after $delay s: exit $status, output $( [ -f "$work/int.ply" ] && echo complete || echo absent ), no temporary file"
 done
 
+# On a terminal (a pseudo-terminal from script(1)), partition keeps one progress line on stderr
+# with every stage and its time; redirected, it prints none.
+if command -v script >/dev/null; then
+  script -qec "'$tool' partition '$in' --labels '$work/p.txt'" "$work/typescript" >/dev/null 2>&1
+  progress=$(tr '\r' '\n' < "$work/typescript" | grep 'surface_partitioning: read' | tail -1)
+  for stage in read G1 curvatures G2 write; do
+    echo "$progress" | grep -q "$stage [0-9.]* s" || { echo "FAIL progress line: no time for $stage in '$progress'"; fail=1; }
+  done
+  "$tool" partition "$in" --labels "$work/p.txt" 2>"$work/err" >/dev/null
+  grep -q 'surface_partitioning: read' "$work/err" && { echo "FAIL progress line on a redirected stderr"; fail=1; }
+  echo "ok   progress line on a terminal: $progress"
+else
+  echo "*** progress line not checked: script(1) is absent ***"
+fi
+
 exit $fail

@@ -23,6 +23,7 @@
 
 #include <mutex>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <csignal>
 #include <cstdio>
@@ -179,10 +180,50 @@ struct Stage_timer
   }
 };
 
+// On a terminal, `partition` shows each stage as it starts and its time when it ends, on one
+// line of stderr that is rewritten in place.
+struct Progress_line
+{
+  bool enabled = false, ended = false;
+  std::string finished, current;
+  CGAL::Real_timer timer;
+
+  ~Progress_line()
+  {
+    if(enabled && !ended) std::cerr << "\n"; // an error message follows on its own line
+  }
+
+  void start(const std::string& stage)
+  {
+    finish();
+    current = stage;
+    timer.reset();
+    timer.start();
+    if(enabled)
+      std::cerr << "\rsurface_partitioning: " << finished << (finished.empty() ? "" : ", ") << current << " ...\x1b[K"
+                << std::flush;
+  }
+  void finish()
+  {
+    if(current.empty()) return;
+    timer.stop();
+    char t[32];
+    std::snprintf(t, sizeof t, " %.2f s", timer.time());
+    finished += (finished.empty() ? "" : ", ") + current + t;
+    current.clear();
+  }
+  void end()
+  {
+    finish();
+    ended = true;
+    if(enabled) std::cerr << "\rsurface_partitioning: " << finished << "\x1b[K\n" << std::flush;
+  }
+};
+
 template <typename Params>
 SP::Hybrid_partitioner make_partitioner(const Mesh& mesh, const Params& np) { return SP::Hybrid_partitioner(mesh, np); }
 
-SP::Hybrid_partitioner partition(const Options& o, const Mesh& mesh)
+SP::Hybrid_partitioner partition(const Options& o, const Mesh& mesh, Progress_line* progress = nullptr)
 {
   const SP::G2_mode mode = o.g2 == "off" ? SP::G2_mode::OFF : o.g2 == "single" ? SP::G2_mode::SINGLE : SP::G2_mode::AUTOMATIC;
   auto base = SP::parameters::dihedral_angle_threshold(o.g1_angle)
@@ -191,7 +232,12 @@ SP::Hybrid_partitioner partition(const Options& o, const Mesh& mesh)
                 .curvature_estimator(o.estimator)
                 .g2_mode(mode)
                 .number_of_bins(o.bins)
-                .user_markers(o.markers);
+                .user_markers(o.markers)
+                .stage_callback([progress](const char* stage) {
+                  if(progress == nullptr) return;
+                  if(std::string(stage) == "done") progress->finish();
+                  else progress->start(stage);
+                });
   // An explicit --curvature restricts the automatic mode to that type.
   SP::Hybrid_partitioner partitioner = o.curvature_given ? make_partitioner(mesh, base.curvature_type(o.type))
                                                          : make_partitioner(mesh, base);
@@ -251,15 +297,19 @@ int run_serve(const Options& o)
 
 int run_partition(const Options& o)
 {
-  Stage_timer timer{o.quiet, {}, {}};
+  Progress_line progress;
+  progress.enabled = !o.quiet && ::isatty(STDERR_FILENO);
+  Stage_timer timer{o.quiet || progress.enabled, {}, {}}; // the progress line shows the times itself
   timer.start();
+  progress.start("read");
   Mesh mesh;
   const SP::IO::Input_summary in = SP::IO::read_polygon_mesh_in_order(o.input, mesh);
   timer.stop("read");
 
   timer.start();
-  SP::Hybrid_partitioner partitioner = partition(o, mesh);
+  SP::Hybrid_partitioner partitioner = partition(o, mesh, &progress);
   timer.stop("partition");
+  progress.start("write");
 
   const std::vector<std::size_t> mesh_labels(partitioner.face_patches().begin(), partitioner.face_patches().end());
   const std::vector<long> labels = SP::IO::labels_in_input_order(in, mesh_labels);
@@ -298,6 +348,7 @@ int run_partition(const Options& o)
     SP::IO::write_partitioned_mesh(o.output, in, labels, fields);
   }
   timer.stop("write");
+  progress.end();
 
   const std::size_t np = partitioner.number_of_patches();
   if(!o.report.empty())

@@ -28,6 +28,7 @@
 #include <CGAL/Surface_partitioning/surface_classification.h>
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <vector>
 
@@ -48,6 +49,9 @@ struct Hybrid_settings : G2_settings
   std::size_t minimum_planar_region_size = 10;  ///< smaller planar regions are dropped
   Curvature_estimator estimator = Curvature_estimator::QUADRIC; ///< nodal curvature estimator
   std::size_t minimum_fit_points = 0;           ///< 0: the estimator's default (see `estimate_patch_vertex_curvatures()`)
+  /// called with the name of each stage of Algorithm 1 as it starts ("G1", "curvatures",
+  /// "planar", "G2") and with "done" at the end: for progress displays; empty: not called
+  std::function<void(const char*)> stage_callback;
 };
 
 /// \cond SKIP_IN_MANUAL
@@ -70,6 +74,7 @@ Hybrid_settings hybrid_settings_from(const NamedParameters& np)
   s.minimum_planar_region_size = ps.minimum_size;
   s.estimator = choose_parameter(get_parameter(np, internal_np::curvature_estimator), s.estimator);
   s.minimum_fit_points = choose_parameter(get_parameter(np, internal_np::minimum_fit_points), s.minimum_fit_points);
+  s.stage_callback = choose_parameter(get_parameter(np, internal_np::stage_callback), s.stage_callback);
   return s;
 }
 
@@ -106,6 +111,7 @@ public:
   {
     internal::build_arrays_from_parameters(pmesh, np, m_state.arrays);
     run_algorithm_1();
+    m_settings.stage_callback = nullptr; // it may refer to the caller's locals
   }
 
   /// the settings in use
@@ -203,10 +209,20 @@ private:
   // Algorithm 1.
   void run_algorithm_1()
   {
+    announce("G1");
     partition_by_g1_discontinuity();          // step 1
+    announce("curvatures");
     estimate_nodal_curvatures();              // step 2.2.1 (before the planar step, which reads them)
+    if(m_settings.use_planar_regions) announce("planar");
     const std::size_t number_of_planar = separate_planar_regions(); // step 1, optional
+    announce("G2");
     partition_by_g2_discontinuity(number_of_planar);                // step 2.2.2-2.2.3
+    announce("done");
+  }
+
+  void announce(const char* stage) const
+  {
+    if(m_settings.stage_callback) m_settings.stage_callback(stage);
   }
 
   void partition_by_g1_discontinuity()
@@ -400,6 +416,11 @@ private:
  *     \cgalParamDescription{receives the counts of the G1 stage}
  *     \cgalParamType{`std::reference_wrapper<Partition_statistics>`}
  *     \cgalParamDefault{not written}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{stage_callback}
+ *     \cgalParamDescription{called with the name of each stage as it starts: "G1", "curvatures", "planar" (with `use_planar_regions`), "G2", then "done"; for progress displays}
+ *     \cgalParamType{a callable `void(const char*)`}
+ *     \cgalParamDefault{not called}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{vertex_point_map}
  *     \cgalParamDescription{a property map associating points to the vertices of `pmesh`}

@@ -37,4 +37,5 @@
   X(face_g1_patch_id_t, face_g1_patch_id, face_g1_patch_id_map)                               \
   X(face_is_planar_t, face_is_planar, face_is_planar_map)                                     \
   X(patch_parent_output_t, patch_parent_output, patch_parent_output)                          \
-  X(histograms_output_t, histograms_output, histograms_output)
+  X(histograms_output_t, histograms_output, histograms_output)                                \
+  X(stage_callback_t, stage_callback, stage_callback)

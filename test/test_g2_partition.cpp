@@ -12,6 +12,7 @@
 
 #include <map>
 #include <set>
+#include <string>
 
 namespace SP = CGAL::Surface_partitioning;
 using namespace sp_test;
@@ -348,6 +349,22 @@ TEST_CASE("fillets two elements wide on a coarse box: the planes come apart", "[
   const std::set<std::size_t> sides{patch_at(0., -h), patch_at(w, 0.), patch_at(0., h), patch_at(-w, 0.)};
   INFO(n << " patches");
   CHECK(sides.size() == 4);
+}
+
+TEST_CASE("stage_callback names the stages of Algorithm 1 in order", "[hybrid][parameters]")
+{
+  Mesh m = rounded_edge();
+  auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+  std::vector<std::string> stages;
+  auto record = [&stages](const char* stage) { stages.emplace_back(stage); };
+  SP::hybrid_partition(m, pid, SP::parameters::stage_callback(record));
+  CHECK(stages == std::vector<std::string>{"G1", "curvatures", "G2", "done"});
+  stages.clear();
+  SP::hybrid_partition(m, pid, SP::parameters::stage_callback(record).use_planar_regions(true));
+  CHECK(stages == std::vector<std::string>{"G1", "curvatures", "planar", "G2", "done"});
+  // the partitioner does not keep the callback (it may refer to the caller's locals)
+  const SP::Hybrid_partitioner hp(m, SP::parameters::stage_callback(record));
+  CHECK(!hp.settings().stage_callback);
 }
 
 TEST_CASE("the pipeline honours minimum_fit_points", "[hybrid][parameters]")

@@ -59,15 +59,16 @@ std::vector<Point> points_from(const py::object& object)
   return points;
 }
 
-std::size_t index_from(long long v, std::size_t face)
+std::size_t index_from(long long v, std::size_t face, const std::string& source)
 {
   if(v < 0)
-    throw SP::Invalid_input("face " + std::to_string(face) + " has vertex index " + std::to_string(v) + " (negative)");
+    throw SP::Invalid_input(source + ": face " + std::to_string(face) + " has vertex index " + std::to_string(v) +
+                            " (negative)");
   return std::size_t(v);
 }
 
 // faces: an (m, k) integer array, or a sequence of sequences (mixed triangles and quads)
-std::vector<std::vector<std::size_t>> polygons_from(const py::object& object)
+std::vector<std::vector<std::size_t>> polygons_from(const py::object& object, const std::string& source)
 {
   std::vector<std::vector<std::size_t>> polygons;
   if(py::isinstance<py::array>(object))
@@ -80,7 +81,7 @@ std::vector<std::vector<std::size_t>> polygons_from(const py::object& object)
     auto r = a.unchecked<2>();
     polygons.resize(std::size_t(a.shape(0)));
     for(py::ssize_t i = 0; i < a.shape(0); ++i)
-      for(py::ssize_t j = 0; j < a.shape(1); ++j) polygons[std::size_t(i)].push_back(index_from(r(i, j), std::size_t(i)));
+      for(py::ssize_t j = 0; j < a.shape(1); ++j) polygons[std::size_t(i)].push_back(index_from(r(i, j), std::size_t(i), source));
     return polygons;
   }
   if(!py::isinstance<py::sequence>(object) || py::isinstance<py::str>(object))
@@ -94,16 +95,16 @@ std::vector<std::vector<std::size_t>> polygons_from(const py::object& object)
     {
       if(!py::isinstance<py::int_>(v) && !(py::isinstance<py::array>(v) && py::reinterpret_borrow<py::array>(v).ndim() == 0))
         throw SP::Invalid_input("face " + std::to_string(polygons.size()) + " has a vertex index that is not an integer");
-      polygon.push_back(index_from(v.cast<long long>(), polygons.size()));
+      polygon.push_back(index_from(v.cast<long long>(), polygons.size(), source));
     }
     polygons.push_back(std::move(polygon));
   }
   return polygons;
 }
 
-Soup soup_from(const py::object& points, const py::object& faces)
+Soup soup_from(const py::object& points, const py::object& faces, const std::string& source)
 {
-  return Soup{points_from(points), polygons_from(faces)};
+  return Soup{points_from(points), polygons_from(faces, source)};
 }
 
 py::array_t<std::int32_t> int32_array(const std::vector<long>& v)
@@ -155,7 +156,7 @@ py::object partition(const py::object& points, const py::object& faces, double g
     throw SP::Invalid_input("curvature: unknown type '" + *curvature + "' (gaussian, mean, k1, k2 or k12)");
   const SP::Curvature_estimator e = estimator_from(estimator);
   const std::map<std::size_t, std::vector<double>> user_markers = markers ? *markers : std::map<std::size_t, std::vector<double>>();
-  Soup soup = soup_from(points, faces);
+  Soup soup = soup_from(points, faces, "partition()");
 
   std::vector<long> labels;
   std::string report;
@@ -198,7 +199,7 @@ py::array_t<double> curvatures(const py::object& points, const py::object& faces
                                double g1_angle)
 {
   const SP::Curvature_estimator e = estimator_from(estimator);
-  Soup soup = soup_from(points, faces);
+  Soup soup = soup_from(points, faces, "curvatures()");
   const std::size_t n = soup.points.size();
   std::vector<double> values(n * 5, std::numeric_limits<double>::quiet_NaN());
   {
@@ -226,7 +227,7 @@ py::array_t<double> curvatures(const py::object& points, const py::object& faces
 
 void write_partition(const std::string& path, const py::object& points, const py::object& faces, const py::object& labels)
 {
-  Soup soup = soup_from(points, faces);
+  Soup soup = soup_from(points, faces, "write_partition()");
   const auto ids = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(labels);
   if(!ids || ids.ndim() != 1 || std::size_t(ids.shape(0)) != soup.polygons.size())
     throw SP::Invalid_input("labels must be a 1-D integer array with one id per face (" +

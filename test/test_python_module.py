@@ -65,6 +65,14 @@ check(np.array_equal(labels_r, labels), "return_report: the same labels")
 check(isinstance(report, dict) and len(report["patches"]) == 16 and report["g1_patches"] == 9
       and report["input"]["faces"] == len(faces), "return_report: the --report dict (16 patches, 9 G1 patches)")
 check(sum(p["faces"] for p in report["patches"]) == len(faces), "report: the patches hold every face")
+written = os.path.join(work, "plate_patches.off")
+sp.write_partition(written, points, faces, labels)
+written_points, written_faces = sp.read_mesh(written)
+check(np.allclose(written_points, points) and np.array_equal(written_faces, faces), "write_partition: the mesh reads back")
+vtu = os.path.join(work, "plate_patches.vtu")
+sp.write_partition(vtu, points, faces, labels)
+check(os.path.getsize(vtu) > 0 and not [f for f in os.listdir(work) if f.endswith(".tmp")],
+      "write_partition: a .vtu, no temporary file left")
 # a mixed mesh: one quad split into two triangles stays a list of lists on read
 quad_points = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [2, 0, 0]], float)
 mixed = [[0, 1, 2, 3], [1, 4, 2]]
@@ -127,7 +135,7 @@ def raises(call, needle, what):
 
 tri = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], float)
 raises(lambda: sp.partition(tri, [[0, 1, 5]]), "out of range", "an index out of range")
-raises(lambda: sp.partition(tri, [[0, 1, -1]]), "negative", "a negative index")
+raises(lambda: sp.partition(tri, [[0, 1, -1]]), "partition(): face 0 has vertex index -1 (negative)", "a negative index")
 raises(lambda: sp.partition(np.array([[0, 0, np.nan], [1, 0, 0], [0, 1, 0]]), [[0, 1, 2]]), "non-finite", "NaN")
 raises(lambda: sp.partition(tri, np.zeros((0, 3), dtype=np.int64)), "no faces", "no faces")
 raises(lambda: sp.partition(tri[:, :2], [[0, 1, 2]]), "(n, 3)", "points of the wrong shape")
@@ -146,6 +154,9 @@ with open(unknown_format, "w") as f:
     f.write("0 0 0\n")
 raises(lambda: sp.read_mesh(unknown_format), "unknown format", "read_mesh of an unknown format")
 raises(lambda: sp.curvatures(tri, [[0, 1, 9]]), "out of range", "curvatures: an index out of range")
+raises(lambda: sp.write_partition(os.path.join(work, "w.off"), tri, [[0, 1, 2]], [0, 1]), "one id per face",
+       "write_partition: labels of the wrong length")
+raises(lambda: sp.write_partition(os.path.join(work, "w.xyz"), tri, [[0, 1, 2]], [0]), "unknown output format", "write_partition: an unknown format")
 
 # ---- 4. the GIL is released -------------------------------------------------------------------
 big_points, big_faces = icosphere(6, 1.0)  # 81920 faces

@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
 ctest --test-dir build --output-on-failure -j"$jobs" 2>&1 | tee build/ctest.log || status=$?
 # The skipped tests (data or client absent), listed again at the end where they are seen.
-skipped=$(grep -E '\*\*\*Skipped|Not Run' build/ctest.log | sed -E 's/^ *[0-9]+\/[0-9]+ Test +#[0-9]+: ([^ ]+).*/\1/' | sort -u || true)
+skipped=$(sed -nE 's/^[[:space:]]*[0-9]+ - (.*) \((Skipped|Not Run)\)$/\1/p' build/ctest.log || true)
 if [ "${status:-0}" -ne 0 ]; then exit "$status"; fi
 # The same suite under ASan + UBSan (clang); SP_SANITIZERS=0 skips it.
 if [ "${SP_SANITIZERS:-1}" != 0 ]; then

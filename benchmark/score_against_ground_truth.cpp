@@ -18,7 +18,7 @@
 #include <CGAL/Surface_partitioning/hybrid_partition.h>
 #include <CGAL/Surface_partitioning/IO/polygon_mesh_io.h>
 
-#include "../test/include/partition_scoring.h"
+#include "include/partition_scoring.h"
 
 #include <cstdio>
 #include <cstdlib>

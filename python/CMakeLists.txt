@@ -14,7 +14,6 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
 endif()
 pybind11_add_module(surface_partitioning_python MODULE surface_partitioning_python.cpp)
 target_link_libraries(surface_partitioning_python PRIVATE CGAL::Surface_partitioning)
-target_include_directories(surface_partitioning_python PRIVATE ${CMAKE_SOURCE_DIR}/tools)
 target_compile_options(surface_partitioning_python PRIVATE -Wall -Wextra)
 set_target_properties(surface_partitioning_python PROPERTIES
   OUTPUT_NAME surface_partitioning

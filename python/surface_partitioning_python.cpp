@@ -15,9 +15,8 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <CGAL/Surface_partitioning/hybrid_partition.h>
+#include <CGAL/Surface_partitioning/IO/partition_report.h>
 #include <CGAL/Surface_partitioning/IO/polygon_mesh_io.h>
-
-#include "partition_report.h" // the report of `surface_partitioning partition --report`
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -33,9 +32,9 @@
 
 namespace py = pybind11;
 namespace SP = CGAL::Surface_partitioning;
-namespace tool = Surface_partitioning_tool;
-typedef tool::Mesh Mesh;
-typedef tool::K::Point_3 Point;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point;
+typedef CGAL::Surface_mesh<Point> Mesh;
 
 namespace {
 
@@ -150,7 +149,8 @@ py::object partition(const py::object& points, const py::object& faces, double g
                      const std::optional<std::map<std::size_t, std::vector<double>>>& markers,
                      const std::string& estimator, bool return_report)
 {
-  if(g2 != "auto" && g2 != "single" && g2 != "off") throw SP::Invalid_input("g2 must be 'auto', 'single' or 'off', got '" + g2 + "'");
+  SP::G2_mode mode = SP::G2_mode::AUTOMATIC;
+  if(!SP::parse_g2_mode(g2, mode)) throw SP::Invalid_input("g2 must be 'auto', 'single' or 'off', got '" + g2 + "'");
   SP::Curvature_type type = SP::Curvature_type::MEAN;
   if(curvature && !SP::parse_curvature_type(*curvature, type))
     throw SP::Invalid_input("curvature: unknown type '" + *curvature + "' (gaussian, mean, k1, k2 or k12)");
@@ -165,7 +165,6 @@ py::object partition(const py::object& points, const py::object& faces, double g
     Mesh mesh;
     const SP::IO::Input_summary in =
       SP::IO::polygon_soup_to_mesh_in_order(std::move(soup.points), std::move(soup.polygons), mesh, "partition()");
-    const SP::G2_mode mode = g2 == "off" ? SP::G2_mode::OFF : g2 == "single" ? SP::G2_mode::SINGLE : SP::G2_mode::AUTOMATIC;
     auto np = SP::parameters::dihedral_angle_threshold(g1_angle)
                 .use_planar_regions(planar)
                 .planar_angle_threshold(planar_angle)
@@ -185,8 +184,7 @@ py::object partition(const py::object& points, const py::object& faces, double g
     if(return_report)
     {
       std::ostringstream out;
-      tool::write_partition_report(out, tool::Report_context{"<arrays>", g2, bool(curvature), type, {}}, in, mesh,
-                                   partitioner);
+      SP::IO::write_partition_report(out, SP::IO::Report_context{"<arrays>", bool(curvature), type, {}}, in, partitioner);
       report = out.str();
     }
   }
@@ -234,9 +232,9 @@ void write_partition(const std::string& path, const py::object& points, const py
                             std::to_string(soup.polygons.size()) + " faces)");
   std::vector<long> patch(ids.data(), ids.data() + ids.shape(0));
   py::gil_scoped_release release;
-  Mesh mesh;
+  // the checks and repairs of the reader, without the halfedge structure: the writer needs none
   const SP::IO::Input_summary in =
-    SP::IO::polygon_soup_to_mesh_in_order(std::move(soup.points), std::move(soup.polygons), mesh, "write_partition()");
+    SP::IO::summarize_polygon_soup(std::move(soup.points), std::move(soup.polygons), "write_partition()");
   SP::IO::write_partitioned_mesh(path, in, patch, SP::IO::Partition_fields());
 }
 

@@ -3,9 +3,11 @@
 #include <catch2/catch.hpp>
 
 #include <CGAL/Surface_partitioning/curvature_histogram.h>
+#include <CGAL/Surface_partitioning/IO/histogram_io.h>
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace SP = CGAL::Surface_partitioning;
 
@@ -188,4 +190,29 @@ TEST_CASE("a quantile range keeps a few outliers from squeezing the peaks", "[hi
   CHECK(clipped.bin_of(0.) != clipped.bin_of(1.));
   CHECK_THROWS_AS(SP::compute_curvature_histogram(v, SP::Curvature_type::MEAN, 50, 0.5), SP::Invalid_input);
   CHECK_THROWS_AS(SP::compute_curvature_histogram(v, SP::Curvature_type::MEAN, 50, -0.1), SP::Invalid_input);
+}
+
+TEST_CASE("the histogram JSON: one schema, spline samples, no NaN", "[histogram][io]")
+{
+  const SP::Curvature_histogram h = from_counts(gaussian_bumps(50, {{12., 40.}, {35., 30.}}));
+  std::ostringstream out;
+  SP::IO::write_histogram_json(out, h);
+  const std::string j = out.str();
+  for(const char* key : {"\"curvature\"", "\"minimum\"", "\"maximum\"", "\"bin_width\"", "\"number_of_values\"",
+                         "\"number_of_excluded\"", "\"centers\"", "\"counts\"", "\"second_derivatives\"", "\"spline_x\"",
+                         "\"spline_y\"", "\"peaks\"", "\"markers\""})
+    CHECK(j.find(key) != std::string::npos);
+  std::vector<double> xs, ys;
+  SP::IO::internal::sample_histogram_spline(h, xs, ys);
+  CHECK(xs.size() == 8 * 50 + 1);
+  CHECK(ys.size() == xs.size());
+  CHECK(xs.front() == Approx(-0.5));
+  CHECK(xs.back() == Approx(50.5));
+  // an empty histogram (no valid value) writes null, never nan, which JSON does not allow
+  SP::Curvature_histogram empty = SP::compute_curvature_histogram({}, SP::Curvature_type::MEAN, 50);
+  empty.minimum = std::numeric_limits<double>::quiet_NaN();
+  std::ostringstream e;
+  SP::IO::write_histogram_json(e, empty);
+  CHECK(e.str().find("nan") == std::string::npos);
+  CHECK(e.str().find("\"minimum\": null") != std::string::npos);
 }

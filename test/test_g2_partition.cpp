@@ -489,3 +489,57 @@ TEST_CASE("G2 bad input", "[g2][bad-input]")
   CHECK_THROWS_AS(SP::hybrid_partition(lone, lp, SP::parameters::user_markers(std::map<std::size_t, std::vector<double>>{{0, {1., 0.}}})),
                   SP::Invalid_input);
 }
+
+TEST_CASE("the partitioner's queries: patch summaries, face curvatures, G1 boundary edges", "[hybrid][api]")
+{
+  Mesh m = rounded_edge();
+  const SP::Hybrid_partitioner hp(m, SP::parameters::dihedral_angle_threshold(5.)); // fillet edges turn 7.5 degrees
+  const std::vector<SP::Patch_summary> patches = hp.patch_summaries();
+  REQUIRE(patches.size() == hp.number_of_patches());
+  std::size_t faces = 0;
+  double area = 0.;
+  for(std::size_t p = 0; p < patches.size(); ++p)
+  {
+    faces += patches[p].number_of_faces;
+    area += patches[p].area;
+    CHECK(patches[p].g1_patch == hp.parent_g1_patch(p));
+    CHECK(patches[p].markers == hp.patch_markers(p));
+    CHECK(patches[p].surface.type == hp.surface(p).type);
+  }
+  CHECK(faces == num_faces(m));
+  CHECK(area == Approx(CGAL::Polygon_mesh_processing::area(m)).epsilon(1e-9));
+
+  // the G1 boundary: every border edge and every edge between two G1 patches, each once
+  std::set<std::pair<std::size_t, std::size_t>> expected, got;
+  const auto& g1 = hp.face_g1_patches();
+  for(auto e : m.edges())
+  {
+    const auto h = m.halfedge(e), o = m.opposite(h);
+    if(m.is_border(h) || m.is_border(o) || g1[m.face(h)] != g1[m.face(o)])
+      expected.insert(std::minmax(std::size_t(m.source(h)), std::size_t(m.target(h))));
+  }
+  const auto edges = hp.g1_boundary_edges();
+  for(const auto& e : edges) got.insert(std::minmax(e[0], e[1]));
+  CHECK(edges.size() == got.size());
+  CHECK(got == expected);
+  CHECK(hp.number_of_g1_patches() > 1); // the 5-degree G1 angle cut the fillet: inner edges are counted too
+  CHECK(expected.size() > hp.statistics().number_of_border_edges);
+
+  // face curvatures: on the capsule's cylinder (radius 1), H = 1/2 (convex, outward). The
+  // 64-sector ring has h = 0.1; the quadric's error is O(h^2) = 1 %, so 3 % is a safe bound.
+  Mesh c = capsule();
+  const SP::Hybrid_partitioner cp(c, SP::parameters::g2_mode(SP::G2_mode::OFF));
+  const std::vector<double> mean = cp.face_curvatures(SP::Curvature_type::MEAN);
+  REQUIRE(mean.size() == num_faces(c));
+  std::size_t on_cylinder = 0;
+  for(auto f : c.faces())
+  {
+    bool inside = true;
+    for(auto v : vertices_around_face(c.halfedge(f), c)) inside = inside && c.point(v).z() > 0.5 && c.point(v).z() < 3.5;
+    if(!inside) continue;
+    ++on_cylinder;
+    CHECK(mean[std::size_t(f)] == Approx(0.5).margin(0.015));
+  }
+  CHECK(on_cylinder > 100);
+  CHECK(cp.g1_boundary_edges().empty()); // closed and G1-smooth
+}

@@ -3,7 +3,7 @@
 // the defaults were set (benchmark/score_against_ground_truth), so a regression fails here.
 #include "skip.h"
 
-#include "partition_scoring.h"
+#include "../benchmark/include/partition_scoring.h" // the scores of score_against_ground_truth
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>

@@ -8,6 +8,8 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
+#include <sstream>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
@@ -129,4 +131,52 @@ TEST_CASE("a soup in memory gets the reader's checks and repairs", "[io][bad-inp
   CHECK_THROWS_WITH(SP::IO::polygon_soup_to_mesh_in_order(points, {{0, 1, 7}}, m, "soup"),
                     Catch::Contains("soup: face 0 has vertex index 7 out of range"));
   CHECK_THROWS_WITH(SP::IO::polygon_soup_to_mesh_in_order(points, {}, m, "soup"), Catch::Contains("no faces"));
+}
+
+TEST_CASE("the file-extension helper and the stream writer", "[io]")
+{
+  CHECK(SP::IO::file_extension("a/b.PLY") == ".ply");
+  CHECK(SP::IO::file_extension("dir.d/file").empty()); // a dot in a folder name is no extension
+  CHECK(SP::IO::file_extension("noext").empty());
+
+  Mesh m;
+  const SP::IO::Input_summary s = read("OFF\n4 4 0\n" + tetra_points + tetra_faces, m);
+  const std::vector<long> labels{0, 1, 1, 2};
+  // the stream overload writes the bytes the file overload writes
+  for(const std::string format : {"ply", "off", "msh", "vtu", "inp"})
+  {
+    const std::string path = "sp_test_stream_writer." + format;
+    SP::IO::write_partitioned_mesh(path, s, labels);
+    std::ifstream in(path, std::ios::binary);
+    const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ostringstream out(std::ios::out | std::ios::binary);
+    SP::IO::write_partitioned_mesh(out, format, s, labels);
+    INFO(format);
+    CHECK(out.str() == file);
+    CHECK(!file.empty());
+    std::remove(path.c_str());
+  }
+  std::ostringstream out;
+  CHECK_THROWS_WITH(SP::IO::write_partitioned_mesh(out, "xyz", s, labels), Catch::Contains("unknown output format 'xyz'"));
+  CHECK_THROWS_WITH(SP::IO::write_partitioned_mesh(out, "ply", s, std::vector<long>(2, 0)),
+                    Catch::Contains("one label per input face"));
+  CHECK_THROWS_WITH(SP::IO::write_partitioned_mesh("sp_test_stream_writer.PLX", s, labels),
+                    Catch::Contains("unknown output format '.plx'"));
+}
+
+TEST_CASE("a soup summary without a mesh equals the one with it", "[io][bad-input]")
+{
+  // a repeated index (dropped face) and an inconsistently oriented face (repaired)
+  std::vector<K::Point_3> points{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const std::vector<std::vector<std::size_t>> faces{{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 2, 3}, {0, 0, 1}};
+  Mesh m;
+  const SP::IO::Input_summary with_mesh = SP::IO::polygon_soup_to_mesh_in_order(points, faces, m, "soup");
+  const SP::IO::Input_summary summary = SP::IO::summarize_polygon_soup(points, faces, "soup");
+  CHECK(summary.face_of_polygon == with_mesh.face_of_polygon);
+  CHECK(summary.number_of_dropped_faces == 1);
+  CHECK(summary.number_of_reoriented_faces == with_mesh.number_of_reoriented_faces);
+  CHECK(summary.number_of_reoriented_faces >= 1);
+  CHECK(summary.point_ids == std::vector<long long>{1, 2, 3, 4});
+  CHECK(summary.polygon_element_ids == std::vector<long long>{1, 2, 3, 4, 5});
+  CHECK_THROWS_WITH(SP::IO::summarize_polygon_soup(points, {{0, 1, 9}}, "soup"), Catch::Contains("soup: face 0 has vertex index 9"));
 }

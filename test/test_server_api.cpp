@@ -19,7 +19,7 @@ tool::Interactive_session make_session(SP::G2_mode mode = SP::G2_mode::OFF)
   tool::Mesh mesh;
   SP::IO::Input_summary in = SP::IO::read_polygon_mesh_in_order(input, mesh);
   SP::Hybrid_partitioner p(mesh, SP::parameters::g2_mode(mode));
-  return tool::Interactive_session(tool::Report_context{input, "off", false, SP::Curvature_type::MEAN, {}}, std::move(mesh),
+  return tool::Interactive_session(tool::Report_context{input, false, SP::Curvature_type::MEAN, {}}, std::move(mesh),
                                    std::move(in), std::move(p));
 }
 

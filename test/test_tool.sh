@@ -45,6 +45,14 @@ check "curvature" 0 "$tool" curvature "$in" -o "$work/c.txt" --estimator quartic
 [ "$(($(wc -l < "$work/c.txt") - 1))" = "$(sed -n 2p "$in" | awk '{print $1}')" ] || { echo "FAIL curvature: one line per vertex"; fail=1; }
 # isolated vertices (0 and 5) get nan lines, in input order
 printf 'OFF\n6 4 0\n9 9 9\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n5 5 5\n3 1 3 2\n3 1 2 4\n3 2 3 4\n3 1 4 3\n' > "$work/iso.off"
+# --g1-angle is the crease angle of `curvature` too, as of `partition` (regression: it stayed
+# 30 degrees). At 180 degrees nothing is a crease: the fits run across the plate's 90-degree
+# edges, and the largest |H| is ten times that of the hole walls at 30 (measured 1.15 and 0.12).
+check "curvature --g1-angle 180" 0 "$tool" curvature "$in" -o "$work/c180.txt" --g1-angle 180
+check "curvature --g1-angle 30" 0 "$tool" curvature "$in" -o "$work/c30.txt" --g1-angle 30
+largest_mean() { awk 'NR > 1 && $3 != "nan" { v = $3 < 0 ? -$3 : $3; if(v > m) m = v } END { print m + 0 }' "$1"; }
+awk -v wide="$(largest_mean "$work/c180.txt")" -v sharp="$(largest_mean "$work/c30.txt")" 'BEGIN { exit !(wide > 3 * sharp) }' ||
+  { echo "FAIL curvature: --g1-angle does not set the crease angle ($(largest_mean "$work/c180.txt") vs $(largest_mean "$work/c30.txt"))"; fail=1; }
 check "curvature with isolated vertices" 0 "$tool" curvature "$work/iso.off" -o "$work/iso.txt"
 [ "$(wc -l < "$work/iso.txt")" = "7" ] || { echo "FAIL isolated vertices: one line per vertex"; fail=1; }
 check "histogram svg" 0 "$tool" histogram "$in" --patch 0 -o "$work/h.svg"

@@ -14,22 +14,27 @@
 #ifndef SURFACE_PARTITIONING_TOOLS_INTERACTIVE_SESSION_H
 #define SURFACE_PARTITIONING_TOOLS_INTERACTIVE_SESSION_H
 
-#include "partition_report.h"
-
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Real_timer.h>
+#include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_partitioning/hybrid_partition.h>
+#include <CGAL/Surface_partitioning/IO/histogram_io.h>
+#include <CGAL/Surface_partitioning/IO/partition_report.h>
 #include <CGAL/Surface_partitioning/IO/polygon_mesh_io.h>
 
 #include <nlohmann/json.hpp>
 
-#include <cstdio>
-#include <fstream>
+#include <cstdint>
 #include <map>
 #include <sstream>
 #include <string>
-#include <unistd.h>
+#include <vector>
 
 namespace Surface_partitioning_tool {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+using CGAL::Surface_partitioning::IO::Report_context;
 
 struct Http_response
 {
@@ -151,45 +156,31 @@ private:
             {"number_of_sub_patches", p.number_of_sub_patches}, {"sub_patch", p.sub_patch}, {"elapsed_ms", 1000. * t.time()}};
   }
 
+  // the library's histogram JSON, with the patch
   nlohmann::json histogram_json(const Query& q) const
   {
     const auto p = q.find("patch"), t = q.find("type");
     if(p == q.end() || t == q.end()) throw Bad_request("expected ?patch=P&type=T");
-    const CGAL::Surface_partitioning::Curvature_histogram h = m_partitioner.histogram(patch_of(p->second), type_of(t->second));
-    std::vector<double> xs, ys;
-    const std::size_t samples = 8 * h.counts.size() + 1;
-    const double lo = h.centers.empty() ? 0. : h.centers.front() - h.bin_width, hi = h.centers.empty() ? 0. : h.centers.back() + h.bin_width;
-    for(std::size_t i = 0; i < samples && hi > lo; ++i)
-    {
-      const double x = lo + (hi - lo) * double(i) / double(samples - 1);
-      xs.push_back(x);
-      ys.push_back(h.spline(x));
-    }
-    return {{"patch", patch_of(p->second)}, {"type", CGAL::Surface_partitioning::curvature_type_name(h.type)},
-            {"minimum", h.minimum}, {"maximum", h.maximum}, {"bin_width", h.bin_width}, {"centers", h.centers},
-            {"counts", h.counts}, {"peaks", h.peaks}, {"markers", h.markers}, {"spline_x", xs}, {"spline_y", ys},
-            {"number_of_values", h.number_of_values}};
+    const std::size_t patch = patch_of(p->second);
+    std::ostringstream out;
+    CGAL::Surface_partitioning::IO::write_histogram_json(out, m_partitioner.histogram(patch, type_of(t->second)));
+    nlohmann::json j = nlohmann::json::parse(out.str());
+    j["patch"] = patch;
+    return j;
   }
 
   nlohmann::json patches_json() const
   {
-    const auto& part = m_partitioner;
     nlohmann::json patches = nlohmann::json::array();
-    std::vector<std::size_t> faces(part.number_of_patches(), 0);
-    std::vector<double> area(part.number_of_patches(), 0.);
-    for(std::size_t f = 0; f < part.face_patches().size(); ++f)
+    const auto summaries = m_partitioner.patch_summaries();
+    for(std::size_t p = 0; p < summaries.size(); ++p)
     {
-      ++faces[part.face_patches()[f]];
-      area[part.face_patches()[f]] += part.face_areas()[f];
+      const CGAL::Surface_partitioning::Patch_summary& s = summaries[p];
+      patches.push_back({{"id", p}, {"faces", s.number_of_faces}, {"area", s.area}, {"g1_patch", s.g1_patch},
+                         {"curvature", CGAL::Surface_partitioning::curvature_type_name(s.curvature)},
+                         {"markers", s.markers}, {"surface", CGAL::Surface_partitioning::surface_type_name(s.surface.type)}});
     }
-    for(std::size_t p = 0; p < part.number_of_patches(); ++p)
-    {
-      const CGAL::Surface_partitioning::Patch_surface s = part.surface(p);
-      patches.push_back({{"id", p}, {"faces", faces[p]}, {"area", area[p]}, {"g1_patch", part.parent_g1_patch(p)},
-                         {"curvature", CGAL::Surface_partitioning::curvature_type_name(part.patch_marker_type(p))},
-                         {"markers", part.patch_markers(p)}, {"surface", CGAL::Surface_partitioning::surface_type_name(s.type)}});
-    }
-    return {{"labels", part.face_patches()}, {"patches", patches}, {"number_of_patches", part.number_of_patches()}};
+    return {{"labels", m_partitioner.face_patches()}, {"patches", patches}, {"number_of_patches", summaries.size()}};
   }
 
   nlohmann::json mesh_json() const
@@ -209,18 +200,11 @@ private:
       for(auto v : vertices_around_face(m_mesh.halfedge(f), m_mesh)) corners.push_back(std::uint32_t(v));
       offsets.push_back(std::uint32_t(corners.size()));
     }
-    // G1 edges: borders and edges between two G1 patches
     std::vector<std::uint32_t> g1_edges;
-    const auto& g1 = m_partitioner.face_g1_patches();
-    for(auto e : m_mesh.edges())
+    for(const auto& e : m_partitioner.g1_boundary_edges())
     {
-      const auto h = m_mesh.halfedge(e), o = m_mesh.opposite(h);
-      const bool border = m_mesh.is_border(h) || m_mesh.is_border(o);
-      if(border || g1[m_mesh.face(h)] != g1[m_mesh.face(o)])
-      {
-        g1_edges.push_back(std::uint32_t(m_mesh.source(h)));
-        g1_edges.push_back(std::uint32_t(m_mesh.target(h)));
-      }
+      g1_edges.push_back(std::uint32_t(e[0]));
+      g1_edges.push_back(std::uint32_t(e[1]));
     }
     nlohmann::json j = patches_json();
     j["file"] = m_context.input_file;
@@ -228,7 +212,7 @@ private:
     j["face_corners"] = corners;
     j["face_offsets"] = offsets;
     j["g1_edges"] = g1_edges;
-    j["g1_labels"] = g1;
+    j["g1_labels"] = m_partitioner.face_g1_patches();
     j["number_of_g1_patches"] = m_partitioner.number_of_g1_patches();
     return j;
   }
@@ -252,23 +236,14 @@ private:
     if(format == "report")
     {
       std::ostringstream out;
-      write_partition_report(out, m_context, m_input, m_mesh, m_partitioner);
+      CGAL::Surface_partitioning::IO::write_partition_report(out, m_context, m_input, m_partitioner);
       return {200, "application/json", out.str()};
     }
     if(format == "ply")
     {
-      // through the library's writer, into a private temporary file
-      char name[] = "/tmp/surface_partitioning_export_XXXXXX";
-      const int fd = ::mkstemp(name);
-      if(fd < 0) throw std::runtime_error("cannot create a temporary file");
-      ::close(fd);
-      const std::string path = std::string(name) + ".ply";
-      std::rename(name, path.c_str());
-      try { CGAL::Surface_partitioning::IO::write_partitioned_mesh(path, m_input, input_order_labels()); }
-      catch(...) { std::remove(path.c_str()); throw; }
-      std::ifstream in(path, std::ios::binary);
-      std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-      std::remove(path.c_str());
+      std::ostringstream out(std::ios::out | std::ios::binary);
+      CGAL::Surface_partitioning::IO::write_partitioned_mesh(out, "ply", m_input, input_order_labels());
+      const std::string bytes = out.str();
       return {200, "application/octet-stream", bytes};
     }
     throw Bad_request("format must be labels, ply or report");

@@ -15,9 +15,9 @@
 #include <CGAL/Surface_partitioning/hybrid_partition.h>
 #include <CGAL/Surface_partitioning/IO/polygon_mesh_io.h>
 #include <CGAL/Surface_partitioning/IO/histogram_io.h>
+#include <CGAL/Surface_partitioning/IO/partition_report.h>
 
 #include "interactive_session.h"
-#include "partition_report.h"
 
 #include <httplib.h>
 
@@ -83,7 +83,7 @@ struct Options
   std::string command, input, output, labels, report;
   double g1_angle = 30., planar_angle = 5.;
   bool planar = false, quiet = false, curvature_given = false;
-  std::string g2 = "auto";
+  SP::G2_mode g2 = SP::G2_mode::AUTOMATIC;
   SP::Curvature_type type = SP::Curvature_type::MEAN;
   SP::Curvature_estimator estimator = SP::Curvature_estimator::QUADRIC;
   std::size_t bins = 50;
@@ -117,8 +117,7 @@ Options parse(int argc, char** argv)
     else if(a == "--planar-angle" && partition_like) o.planar_angle = parse_number(a, value());
     else if(a == "--g2" && partition_like)
     {
-      o.g2 = value();
-      if(o.g2 != "auto" && o.g2 != "single" && o.g2 != "off") throw Usage_error("--g2 must be auto, single or off");
+      if(!SP::parse_g2_mode(value(), o.g2)) throw Usage_error("--g2 must be auto, single or off");
     }
     else if(a == "--curvature" && o.command != "curvature")
     {
@@ -166,31 +165,21 @@ Options parse(int argc, char** argv)
   return o;
 }
 
-struct Stage_timer
+// Times the stages of `partition` (read, G1, curvatures, planar, G2, write) for the report's
+// `timings_s`, and shows them: on a terminal, one stderr line rewritten in place as each
+// stage starts and ends; elsewhere, a line for each stage slower than 1 s; nothing with --quiet.
+struct Stage_clock
 {
-  bool quiet;
-  CGAL::Real_timer t;
+  enum class Display { NONE, SLOW_STAGES, PROGRESS_LINE };
+  Display display = Display::NONE;
   std::vector<std::pair<std::string, double>> stages;
-  void start() { t.reset(); t.start(); }
-  void stop(const std::string& name)
-  {
-    t.stop();
-    stages.emplace_back(name, t.time());
-    if(!quiet && t.time() > 1.) std::cerr << "surface_partitioning: " << name << " took " << t.time() << " s\n";
-  }
-};
-
-// On a terminal, `partition` shows each stage as it starts and its time when it ends, on one
-// line of stderr that is rewritten in place.
-struct Progress_line
-{
-  bool enabled = false, ended = false;
-  std::string finished, current;
+  std::string current;
   CGAL::Real_timer timer;
+  bool ended = false;
 
-  ~Progress_line()
+  ~Stage_clock()
   {
-    if(enabled && !ended) std::cerr << "\n"; // an error message follows on its own line
+    if(display == Display::PROGRESS_LINE && !ended) std::cerr << "\n"; // an error message follows on its own line
   }
 
   void start(const std::string& stage)
@@ -199,44 +188,54 @@ struct Progress_line
     current = stage;
     timer.reset();
     timer.start();
-    if(enabled)
-      std::cerr << "\rsurface_partitioning: " << finished << (finished.empty() ? "" : ", ") << current << " ...\x1b[K"
+    if(display == Display::PROGRESS_LINE)
+      std::cerr << "\rsurface_partitioning: " << finished() << (stages.empty() ? "" : ", ") << current << " ...\x1b[K"
                 << std::flush;
   }
   void finish()
   {
     if(current.empty()) return;
     timer.stop();
-    char t[32];
-    std::snprintf(t, sizeof t, " %.2f s", timer.time());
-    finished += (finished.empty() ? "" : ", ") + current + t;
+    stages.emplace_back(current, timer.time());
+    if(display == Display::SLOW_STAGES && timer.time() > 1.)
+      std::cerr << "surface_partitioning: " << current << " took " << timer.time() << " s\n";
     current.clear();
   }
   void end()
   {
     finish();
     ended = true;
-    if(enabled) std::cerr << "\rsurface_partitioning: " << finished << "\x1b[K\n" << std::flush;
+    if(display == Display::PROGRESS_LINE) std::cerr << "\rsurface_partitioning: " << finished() << "\x1b[K\n" << std::flush;
+  }
+  std::string finished() const
+  {
+    std::string text;
+    for(const auto& s : stages)
+    {
+      char t[32];
+      std::snprintf(t, sizeof t, " %.2f s", s.second);
+      text += (text.empty() ? "" : ", ") + s.first + t;
+    }
+    return text;
   }
 };
 
 template <typename Params>
 SP::Hybrid_partitioner make_partitioner(const Mesh& mesh, const Params& np) { return SP::Hybrid_partitioner(mesh, np); }
 
-SP::Hybrid_partitioner partition(const Options& o, const Mesh& mesh, Progress_line* progress = nullptr)
+SP::Hybrid_partitioner partition(const Options& o, const Mesh& mesh, Stage_clock* clock = nullptr)
 {
-  const SP::G2_mode mode = o.g2 == "off" ? SP::G2_mode::OFF : o.g2 == "single" ? SP::G2_mode::SINGLE : SP::G2_mode::AUTOMATIC;
   auto base = SP::parameters::dihedral_angle_threshold(o.g1_angle)
                 .use_planar_regions(o.planar)
                 .planar_angle_threshold(o.planar_angle)
                 .curvature_estimator(o.estimator)
-                .g2_mode(mode)
+                .g2_mode(o.g2)
                 .number_of_bins(o.bins)
                 .user_markers(o.markers)
-                .stage_callback([progress](const char* stage) {
-                  if(progress == nullptr) return;
-                  if(std::string(stage) == "done") progress->finish();
-                  else progress->start(stage);
+                .stage_callback([clock](const char* stage) {
+                  if(clock == nullptr) return;
+                  if(std::string(stage) == "done") clock->finish();
+                  else clock->start(stage);
                 });
   // An explicit --curvature restricts the automatic mode to that type.
   SP::Hybrid_partitioner partitioner = o.curvature_given ? make_partitioner(mesh, base.curvature_type(o.type))
@@ -259,7 +258,7 @@ int run_serve(const Options& o)
   Mesh mesh;
   SP::IO::Input_summary in = SP::IO::read_polygon_mesh_in_order(o.input, mesh);
   SP::Hybrid_partitioner partitioner = partition(o, mesh);
-  tool::Interactive_session session(tool::Report_context{o.input, o.g2, o.curvature_given, o.type, {}}, std::move(mesh),
+  tool::Interactive_session session(tool::Report_context{o.input, o.curvature_given, o.type, {}}, std::move(mesh),
                                     std::move(in), std::move(partitioner));
 
   httplib::Server server;
@@ -295,66 +294,55 @@ int run_serve(const Options& o)
   return 0;
 }
 
+// The .vtu arrays besides the patch ids: G1 patches, curvatures per point (of the vertex's
+// dominant G1 patch) and the mean curvature per face (in its own G1 patch), in input order.
+SP::IO::Partition_fields vtu_fields(const SP::IO::Input_summary& in, const Mesh& mesh, const SP::Hybrid_partitioner& partitioner)
+{
+  SP::IO::Partition_fields fields;
+  const std::vector<std::size_t> g1(partitioner.face_g1_patches().begin(), partitioner.face_g1_patches().end());
+  fields.g1_labels = SP::IO::labels_in_input_order(in, g1);
+  const auto records = SP::dominant_patch_records(mesh, CGAL::make_property_map(g1), partitioner.curvatures());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> k1(in.points.size(), nan), k2(in.points.size(), nan), mean(in.points.size(), nan), gauss(in.points.size(), nan);
+  for(std::size_t v = 0; v < in.points.size() && v < records.size(); ++v)
+    if(records[v]) { k1[v] = records[v]->k1; k2[v] = records[v]->k2; mean[v] = records[v]->mean(); gauss[v] = records[v]->gaussian(); }
+  fields.point_reals = {{"k1", k1}, {"k2", k2}, {"mean_curvature", mean}, {"gaussian_curvature", gauss}};
+  const std::vector<double> face_mean = partitioner.face_curvatures(SP::Curvature_type::MEAN);
+  std::vector<double> input_face_mean(in.polygons.size(), nan);
+  for(std::size_t i = 0; i < in.polygons.size(); ++i)
+    if(in.face_of_polygon[i] >= 0) input_face_mean[i] = face_mean[std::size_t(in.face_of_polygon[i])];
+  fields.face_reals = {{"mean_curvature", input_face_mean}};
+  return fields;
+}
+
 int run_partition(const Options& o)
 {
-  Progress_line progress;
-  progress.enabled = !o.quiet && ::isatty(STDERR_FILENO);
-  Stage_timer timer{o.quiet || progress.enabled, {}, {}}; // the progress line shows the times itself
-  timer.start();
-  progress.start("read");
+  Stage_clock clock;
+  clock.display = o.quiet ? Stage_clock::Display::NONE
+                  : ::isatty(STDERR_FILENO) ? Stage_clock::Display::PROGRESS_LINE
+                                            : Stage_clock::Display::SLOW_STAGES;
+  clock.start("read");
   Mesh mesh;
   const SP::IO::Input_summary in = SP::IO::read_polygon_mesh_in_order(o.input, mesh);
-  timer.stop("read");
+  SP::Hybrid_partitioner partitioner = partition(o, mesh, &clock);
 
-  timer.start();
-  SP::Hybrid_partitioner partitioner = partition(o, mesh, &progress);
-  timer.stop("partition");
-  progress.start("write");
-
+  clock.start("write");
   const std::vector<std::size_t> mesh_labels(partitioner.face_patches().begin(), partitioner.face_patches().end());
   const std::vector<long> labels = SP::IO::labels_in_input_order(in, mesh_labels);
-
-  timer.start();
   if(!o.labels.empty()) SP::IO::write_labels(o.labels, labels);
   if(!o.output.empty())
   {
     SP::IO::Partition_fields fields;
-    const std::string out_ext = o.output.size() >= 4 ? o.output.substr(o.output.size() - 4) : "";
-    if(out_ext == ".vtu")
-    {
-      // G1 patches, and curvatures per point (dominant patch) and per face (its own patch)
-      const std::vector<std::size_t> g1(partitioner.face_g1_patches().begin(), partitioner.face_g1_patches().end());
-      fields.g1_labels = SP::IO::labels_in_input_order(in, g1);
-      const auto records = SP::dominant_patch_records(mesh, CGAL::make_property_map(g1), partitioner.curvatures());
-      const double nan = std::numeric_limits<double>::quiet_NaN();
-      std::vector<double> k1(in.points.size(), nan), k2(in.points.size(), nan), mean(in.points.size(), nan), gauss(in.points.size(), nan);
-      for(std::size_t v = 0; v < in.points.size() && v < records.size(); ++v)
-        if(records[v]) { k1[v] = records[v]->k1; k2[v] = records[v]->k2; mean[v] = records[v]->mean(); gauss[v] = records[v]->gaussian(); }
-      fields.point_reals = {{"k1", k1}, {"k2", k2}, {"mean_curvature", mean}, {"gaussian_curvature", gauss}};
-      std::vector<double> face_mean(in.polygons.size(), nan);
-      for(std::size_t i = 0; i < in.polygons.size(); ++i)
-      {
-        if(in.face_of_polygon[i] < 0) continue;
-        const std::size_t patch = g1[std::size_t(in.face_of_polygon[i])];
-        double sum = 0.;
-        std::size_t n = 0;
-        for(std::size_t v : in.polygons[i])
-          if(const SP::Curvature_record* r = partitioner.curvatures().find(v, patch))
-            if(r->valid) { sum += r->mean(); ++n; }
-        if(n) face_mean[i] = sum / double(n);
-      }
-      fields.face_reals = {{"mean_curvature", face_mean}};
-    }
+    if(SP::IO::file_extension(o.output) == ".vtu") fields = vtu_fields(in, mesh, partitioner);
     SP::IO::write_partitioned_mesh(o.output, in, labels, fields);
   }
-  timer.stop("write");
-  progress.end();
+  clock.end();
 
   const std::size_t np = partitioner.number_of_patches();
   if(!o.report.empty())
   {
-    tool::Report_context context{o.input, o.g2, o.curvature_given, o.type, timer.stages};
-    SP::IO::write_atomically(o.report, [&](std::ostream& out) { tool::write_partition_report(out, context, in, mesh, partitioner); });
+    const tool::Report_context context{o.input, o.curvature_given, o.type, clock.stages};
+    SP::IO::write_atomically(o.report, [&](std::ostream& out) { SP::IO::write_partition_report(out, context, in, partitioner); });
   }
   if(!o.quiet)
   {
@@ -370,12 +358,14 @@ int run_curvature(const Options& o)
 {
   Mesh mesh;
   const SP::IO::Input_summary in = SP::IO::read_polygon_mesh_in_order(o.input, mesh);
-  auto g1 = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:g1", 0).first;
-  SP::g1_partition(mesh, g1, SP::parameters::dihedral_angle_threshold(o.g1_angle));
-  const SP::Patch_curvatures curv =
-    SP::estimate_patch_vertex_curvatures(mesh, g1, SP::parameters::curvature_estimator(o.estimator));
+  // the curvatures of `partition` with the same options: G1 patches and creases at --g1-angle
+  const SP::Hybrid_partitioner partitioner(mesh, SP::parameters::dihedral_angle_threshold(o.g1_angle)
+                                                   .curvature_estimator(o.estimator)
+                                                   .g2_mode(SP::G2_mode::OFF));
+  const std::vector<std::size_t> g1(partitioner.face_g1_patches().begin(), partitioner.face_g1_patches().end());
   // A vertex on several G1 patches reports the patch with the most faces around it.
-  const std::vector<const SP::Curvature_record*> records = SP::dominant_patch_records(mesh, g1, curv);
+  const std::vector<const SP::Curvature_record*> records =
+    SP::dominant_patch_records(mesh, CGAL::make_property_map(g1), partitioner.curvatures());
   std::size_t invalid = 0;
   SP::IO::write_atomically(o.output, [&](std::ostream& out) {
     out.precision(10);
@@ -403,9 +393,9 @@ int run_histogram(const Options& o)
     throw SP::Invalid_input(o.input + ": there is no G1 patch " + std::to_string(o.patch) + " (there are " +
                             std::to_string(partitioner.number_of_patches()) + ")");
   const SP::Curvature_histogram h = partitioner.histogram(std::size_t(o.patch), o.type);
-  const std::string ext = o.output.size() >= 4 ? o.output.substr(o.output.size() - 4) : "";
+  const std::string ext = SP::IO::file_extension(o.output);
   if(ext == ".svg") SP::IO::write_histogram_svg(o.output, h, "G1 patch " + std::to_string(o.patch));
-  else if(ext == "json") SP::IO::write_histogram_json(o.output, h);
+  else if(ext == ".json") SP::IO::write_histogram_json(o.output, h);
   else throw Usage_error("-o must end in .json or .svg");
   return 0;
 }

@@ -4,7 +4,7 @@
 //
 // Paper section 2.2.2: the local histogram of nodal curvatures of one patch, its cubic
 // spline (Eq. 1), and the automatic curvature markers (Algorithm 2.1, with the errata of
-// method.md: Eq. (2) reads y_i'' / min{y_j'' < 0} > threshold, and it selects peaks).
+// the manual, section 2 "Histogram and markers": Eq. (2) reads y_i'' / min{y_j'' < 0} > threshold, and it selects peaks).
 
 #ifndef CGAL_SURFACE_PARTITIONING_CURVATURE_HISTOGRAM_H
 #define CGAL_SURFACE_PARTITIONING_CURVATURE_HISTOGRAM_H

@@ -9,11 +9,13 @@
 #ifndef CGAL_SURFACE_PARTITIONING_CURVATURE_RECORD_H
 #define CGAL_SURFACE_PARTITIONING_CURVATURE_RECORD_H
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace CGAL {
 namespace Surface_partitioning {
@@ -147,7 +149,7 @@ public:
     return (k2 - k1) * c * s;
   }
 
-  /// the directional value used by G2 region growing (method.md): the nodal value for K, H,
+  /// the directional value used by G2 region growing (manual, section 2 "G2 region growing"): the nodal value for K, H,
   /// k1 and k2, and the geodesic torsion along the edge for k12
   double directional_value(Curvature_type t, const Vector& direction) const
   {
@@ -167,6 +169,48 @@ private:
     s /= l;
     return true;
   }
+};
+
+/*!
+ * \ingroup PkgSurfacePartitioningRef
+ * \brief the curvature records of a mesh, one per (vertex, patch) pair, and one per side
+ * where a sharp edge ends inside the patch (an open crease).
+ *
+ * Vertices are addressed by their index in the vertex index map and patches by their id.
+ * The records of vertex `v` are `records()[i]` for `i` in `[first_record(v), first_record(v+1))`,
+ * with `record_patch()[i]` their patch, in increasing patch order (a vertex on an open crease has
+ * several records with one patch: `find()` returns the first).
+ */
+class Patch_curvatures
+{
+public:
+  /// the record of vertex `v` in `patch`, or `nullptr` if `v` has no face in `patch`
+  const Curvature_record* find(std::size_t v, std::size_t patch) const
+  {
+    for(std::size_t i = m_start[v]; i < m_start[v + 1]; ++i)
+      if(m_patch[i] == patch) return &m_records[i];
+    return nullptr;
+  }
+  /// the number of vertices
+  std::size_t number_of_vertices() const { return m_start.empty() ? 0 : m_start.size() - 1; }
+  /// the index of the first record of vertex `v` (records of `v` end at `first_record(v + 1)`)
+  std::size_t first_record(std::size_t v) const { return m_start[v]; }
+  /// all records, by vertex, then by patch
+  const std::vector<Curvature_record>& records() const { return m_records; }
+  /// the patch of each record
+  const std::vector<std::uint32_t>& record_patch() const { return m_patch; }
+  /// the number of records with `valid == false`
+  std::size_t number_of_invalid_records() const
+  {
+    return std::size_t(std::count_if(m_records.begin(), m_records.end(),
+                                     [](const Curvature_record& r) { return !r.valid; }));
+  }
+
+  /// \cond SKIP_IN_MANUAL
+  std::vector<std::uint32_t> m_start; // records never exceed the corners, which fit in 32 bits
+  std::vector<std::uint32_t> m_patch;
+  std::vector<Curvature_record> m_records;
+  /// \endcond
 };
 
 } // namespace Surface_partitioning

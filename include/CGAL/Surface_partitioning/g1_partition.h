@@ -12,6 +12,8 @@
 #include <CGAL/Surface_partitioning/parameters.h>
 #include <CGAL/Surface_partitioning/errors.h>
 #include <CGAL/Surface_partitioning/internal/face_graph_arrays.h>
+#include <CGAL/Surface_partitioning/internal/mesh_parameters.h>
+#include <CGAL/Surface_partitioning/internal/region_growing.h>
 
 #include <boost/property_map/property_map.hpp>
 
@@ -42,15 +44,8 @@ struct Partition_statistics
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-inline double checked_angle(double degrees, const char* name)
-{
-  if(!std::isfinite(degrees) || degrees < 0. || degrees > 180.)
-    throw Invalid_input(std::string(name) + " must be in [0, 180] degrees, got " + std::to_string(degrees));
-  return degrees;
-}
-
 // The edge (corner c, c+1) of face f is a G1 discontinuity. Degenerate faces have no normal:
-// their edges never stop growth here; the faces are assigned afterwards (method.md).
+// their edges never stop growth here; the faces are assigned afterwards (manual, section 2 "G1").
 inline bool is_g1_edge(const Vec3& nf, const Vec3& ng, double cos_threshold)
 {
   return dot(nf, ng) < cos_threshold;
@@ -146,87 +141,18 @@ inline std::size_t g1_partition_on_arrays(const Face_graph_arrays& a, const std:
   // patches; a cluster of degenerate faces that touches no patch becomes its own patch.
   if(stats.number_of_degenerate_faces > 0)
   {
+    auto any_face = [](Index, std::size_t, Index) { return true; };
     queue.clear();
     for(Index f = 0; f < nf; ++f)
       if(patch[f] != NO_FACE) queue.push_back(f);
-    for(std::size_t head = 0; head < queue.size(); ++head)
-    {
-      const Index f = queue[head];
-      for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
-      {
-        const Index g = a.corner_neighbor[c];
-        if(g == NO_FACE || patch[g] != NO_FACE) continue;
-        patch[g] = patch[f];
-        queue.push_back(g);
-      }
-    }
+    grow_faces_from_queue(a, patch, any_face, queue);
     for(Index seed = 0; seed < nf; ++seed)
     {
       if(patch[seed] != NO_FACE) continue;
-      const Index id = static_cast<Index>(n++);
-      patch[seed] = id;
-      queue.assign(1, seed);
-      for(std::size_t head = 0; head < queue.size(); ++head)
-        for(std::size_t c = a.face_start[queue[head]]; c < a.face_start[queue[head] + 1]; ++c)
-        {
-          const Index g = a.corner_neighbor[c];
-          if(g == NO_FACE || patch[g] != NO_FACE) continue;
-          patch[g] = id;
-          queue.push_back(g);
-        }
+      grow_faces(a, patch, seed, static_cast<Index>(n++), any_face, queue);
     }
   }
   return n;
-}
-
-// Builds the arrays from the mesh and the CGAL parameters of `np` (vertex_point_map,
-// vertex_index_map, face_index_map).
-template <typename PolygonMesh, typename NamedParameters>
-void build_arrays_from_parameters(const PolygonMesh& pmesh, const NamedParameters& np, Face_graph_arrays& a,
-                                  bool with_vertex_faces = true)
-{
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  typename GetVertexPointMap<PolygonMesh, NamedParameters>::const_type vpm =
-    choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, pmesh));
-  build_face_graph_arrays(pmesh, vpm, CGAL::get_initialized_vertex_index_map(pmesh, np),
-                          CGAL::get_initialized_face_index_map(pmesh, np), a, with_vertex_faces);
-}
-
-// Writes per-face values (in face index order) to a face property map.
-template <typename PolygonMesh, typename NamedParameters, typename FaceMap, typename Values>
-void write_face_values(const PolygonMesh& pmesh, const NamedParameters& np, FaceMap map, const Values& values)
-{
-  typedef typename boost::property_traits<FaceMap>::value_type Value;
-  auto fim = CGAL::get_initialized_face_index_map(pmesh, np);
-  for(auto f : faces(pmesh))
-    put(map, f, static_cast<Value>(values[static_cast<std::size_t>(get(fim, f))]));
-}
-
-// Writes one flag per corner (the order of build_face_graph_arrays) to an edge map.
-template <typename PolygonMesh, typename NamedParameters, typename EdgeMap>
-void write_corner_flags_to_edges(const PolygonMesh& pmesh, const NamedParameters& np, EdgeMap eif,
-                                 const Face_graph_arrays& a, const std::vector<char>& flags)
-{
-  std::vector<typename boost::graph_traits<PolygonMesh>::face_descriptor> by_index(a.number_of_faces);
-  auto fim = CGAL::get_initialized_face_index_map(pmesh, np);
-  for(auto f : faces(pmesh)) by_index[static_cast<std::size_t>(get(fim, f))] = f;
-  for(auto e : edges(pmesh)) put(eif, e, false);
-  std::size_t c = 0;
-  for(std::size_t fi = 0; fi < a.number_of_faces; ++fi)
-    for(auto h : CGAL::halfedges_around_face(halfedge(by_index[fi], pmesh), pmesh))
-    {
-      if(flags[c] == 1) put(eif, edge(h, pmesh), true);
-      ++c;
-    }
-}
-
-template <typename FaceMap>
-void check_face_id_map()
-{
-  typedef typename boost::property_traits<FaceMap>::value_type Value;
-  static_assert(std::is_integral<Value>::value,
-                "Surface_partitioning: the face patch id map must have an integral value type");
 }
 
 } // namespace internal
@@ -305,8 +231,7 @@ std::size_t g1_partition(const PolygonMesh& pmesh, FacePatchIdMap face_patch_id_
   using parameters::get_parameter;
   internal::check_face_id_map<FacePatchIdMap>();
 
-  const double angle = internal::checked_angle(
-    choose_parameter(get_parameter(np, internal_np::dihedral_angle_threshold), 30.), "dihedral_angle_threshold");
+  const double angle = internal::read_dihedral_angle_threshold(np);
 
   internal::Face_graph_arrays a;
   internal::build_arrays_from_parameters(pmesh, np, a, false);

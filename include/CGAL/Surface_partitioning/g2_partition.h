@@ -12,6 +12,7 @@
 #define CGAL_SURFACE_PARTITIONING_G2_PARTITION_H
 
 #include <CGAL/Surface_partitioning/curvature_histogram.h>
+#include <CGAL/Surface_partitioning/vertex_curvatures.h>
 #include <CGAL/Surface_partitioning/internal/mesh_state.h>
 #include <CGAL/Surface_partitioning/internal/primitive_fit.h>
 #include <CGAL/Surface_partitioning/internal/region_growing.h>
@@ -20,6 +21,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -131,94 +133,82 @@ inline bool may_cross(const Mesh_state& st, Index f, std::size_t c, Index g, Cur
   return true;
 }
 
-// Splits one domain (faces with domain_of[f] == domain) into clusters; writes cluster ids
-// 0..r-1 (in the order of their smallest face) to cluster[f] for the domain's faces, and
-// returns r. `faces` lists the domain's faces in increasing order.
-inline std::size_t g2_grow_domain(const Mesh_state& st, const std::vector<Index>& faces,
-                                  const std::vector<Index>& domain_of, Index domain, Curvature_type type,
-                                  const std::vector<double>& markers, const G2_growing_rules& rules,
-                                  std::vector<Index>& cluster)
+// The faces of one G2 domain and the edges growth may cross: none across a sharp edge, even
+// one that ends inside the domain.
+struct Domain_view
 {
-  const Face_graph_arrays& a = st.arrays;
-  for(Index f : faces) cluster[f] = NO_FACE;
-  const std::size_t m = markers.size() + 1; // curvature regions
-  const std::size_t grown_regions = rules.grow_last_region ? m : m - 1;
-  std::vector<Index> queue;
-  Index next_id = 0;
-  auto in_domain = [&](Index g) { return g != NO_FACE && domain_of[g] == domain; };
-  // No growth, snapping or merging across a sharp edge, even one that ends inside the domain.
-  auto neighbor_across = [&](std::size_t c) { return st.barrier_corner[c] ? NO_FACE : a.corner_neighbor[c]; };
+  const Mesh_state& st;
+  const std::vector<Index>& faces; // increasing
+  const std::vector<Index>& domain_of;
+  Index domain;
 
-  // Step (1.4): each curvature region in turn, from left to right.
-  for(std::size_t k = 0; k < grown_regions; ++k)
-    for(Index seed : faces)                                                     // (1.4.1.3)
-    {
-      if(cluster[seed] != NO_FACE || !face_in_region(st, seed, type, markers, k)) continue; // (1.4.1.1)
-      grow_faces(a, cluster, seed, next_id++, [&](Index f, std::size_t c, Index g) {     // (1.4.1.2)
-        return in_domain(g) && !st.barrier_corner[c] && may_cross(st, f, c, g, type, markers, k);
-      }, queue);
-    }
-
-  // Beyond the paper: leftover faces next to grown regions snap to the best-matching one.
-  if(rules.snapping_layers > 0 && next_id > 0)
+  bool contains(Index g) const { return g != NO_FACE && domain_of[g] == domain; }
+  // the face across the edge at corner c inside the domain, or NO_FACE
+  Index neighbor_across(std::size_t c) const
   {
-    std::vector<std::vector<double>> values(next_id);
-    for(Index f : faces)
-      if(cluster[f] != NO_FACE)
-      {
-        const double v = face_value(st, f, type);
-        if(std::isfinite(v)) values[cluster[f]].push_back(v);
-      }
-    std::vector<double> median(next_id, 0.);
-    for(Index i = 0; i < next_id; ++i)
-      if(!values[i].empty())
-      {
-        auto mid = values[i].begin() + values[i].size() / 2;
-        std::nth_element(values[i].begin(), mid, values[i].end());
-        median[i] = *mid;
-      }
-    std::vector<std::pair<Index, Index>> moves;
-    for(int layer = 0; layer < rules.snapping_layers; ++layer)
-    {
-      moves.clear();
-      for(Index f : faces)
-      {
-        if(cluster[f] != NO_FACE) continue;
-        const double v = face_value(st, f, type);
-        Index best = NO_FACE;
-        double best_gap = std::numeric_limits<double>::infinity();
-        for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
-        {
-          const Index g = neighbor_across(c);
-          if(!in_domain(g) || cluster[g] == NO_FACE) continue;
-          const double gap = std::isfinite(v) ? std::abs(v - median[cluster[g]]) : 0.;
-          if(gap < best_gap || (gap == best_gap && cluster[g] < best)) { best_gap = gap; best = cluster[g]; }
-        }
-        if(best != NO_FACE) moves.emplace_back(f, best);
-      }
-      if(moves.empty()) break;
-      for(const auto& mv : moves) cluster[mv.first] = mv.second;
-    }
+    const Index g = st.barrier_corner[c] ? NO_FACE : st.arrays.corner_neighbor[c];
+    return contains(g) ? g : NO_FACE;
   }
+};
 
-  // Step (1.5): the remaining faces, grouped by connectivity.
-  for(Index seed : faces)
-    if(cluster[seed] == NO_FACE)
-      grow_faces(a, cluster, seed, next_id++, [&](Index, std::size_t c, Index g) {
-        return in_domain(g) && !st.barrier_corner[c];
-      }, queue);
+// Beyond the paper: up to `layers` layers of leftover faces next to grown clusters snap to the
+// one whose median value they match best (nodes on a G2 boundary get in-between values).
+inline void snap_leftover_faces(const Domain_view& d, Curvature_type type, int layers, Index number_of_clusters,
+                                std::vector<Index>& cluster)
+{
+  const Face_graph_arrays& a = d.st.arrays;
+  std::vector<std::vector<double>> values(number_of_clusters);
+  for(Index f : d.faces)
+    if(cluster[f] != NO_FACE)
+    {
+      const double v = face_value(d.st, f, type);
+      if(std::isfinite(v)) values[cluster[f]].push_back(v);
+    }
+  std::vector<double> median(number_of_clusters, 0.);
+  for(Index i = 0; i < number_of_clusters; ++i)
+    if(!values[i].empty())
+    {
+      auto mid = values[i].begin() + values[i].size() / 2;
+      std::nth_element(values[i].begin(), mid, values[i].end());
+      median[i] = *mid;
+    }
+  std::vector<std::pair<Index, Index>> moves;
+  for(int layer = 0; layer < layers; ++layer)
+  {
+    moves.clear();
+    for(Index f : d.faces)
+    {
+      if(cluster[f] != NO_FACE) continue;
+      const double v = face_value(d.st, f, type);
+      Index best = NO_FACE;
+      double best_gap = std::numeric_limits<double>::infinity();
+      for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+      {
+        const Index g = d.neighbor_across(c);
+        if(g == NO_FACE || cluster[g] == NO_FACE) continue;
+        const double gap = std::isfinite(v) ? std::abs(v - median[cluster[g]]) : 0.;
+        if(gap < best_gap || (gap == best_gap && cluster[g] < best)) { best_gap = gap; best = cluster[g]; }
+      }
+      if(best != NO_FACE) moves.emplace_back(f, best);
+    }
+    if(moves.empty()) break;
+    for(const auto& mv : moves) cluster[mv.first] = mv.second;
+  }
+}
 
-  // Paper 2.2.2 (3): clusters with a small population are merged into the neighbour with the
-  // longest shared border, smallest first.
-  std::vector<std::vector<Index>> members(next_id);
-  for(Index f : faces) members[cluster[f]].push_back(f);
-  const std::size_t minimum =
-    (std::max)(rules.minimum_cluster_size, std::size_t(std::ceil(rules.minimum_cluster_ratio * double(faces.size()))));
+// Paper 2.2.2 (3): clusters below `minimum` faces merge into the neighbour with the longest
+// shared border, smallest first. A cluster without neighbours stays.
+inline void merge_small_clusters(const Domain_view& d, std::size_t minimum, Index number_of_clusters,
+                                 std::vector<Index>& cluster)
+{
+  const Face_graph_arrays& a = d.st.arrays;
+  std::vector<std::vector<Index>> members(number_of_clusters);
+  for(Index f : d.faces) members[cluster[f]].push_back(f);
   for(bool merged = true; merged;)
   {
     merged = false;
     std::vector<Index> order;
-    for(Index i = 0; i < next_id; ++i)
+    for(Index i = 0; i < number_of_clusters; ++i)
       if(!members[i].empty() && members[i].size() < minimum) order.push_back(i);
     std::stable_sort(order.begin(), order.end(),
                      [&](Index x, Index y) { return members[x].size() < members[y].size(); });
@@ -229,12 +219,12 @@ inline std::size_t g2_grow_domain(const Mesh_state& st, const std::vector<Index>
       for(Index f : members[i])
         for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
         {
-          const Index g = neighbor_across(c);
-          if(!in_domain(g) || cluster[g] == i) continue;
+          const Index g = d.neighbor_across(c);
+          if(g == NO_FACE || cluster[g] == i) continue;
           const Vec3 e = sub(a.point(a.corner_vertex[next_corner(a, f, c)]), a.point(a.corner_vertex[c]));
           border[cluster[g]] += norm(e);
         }
-      if(border.empty()) continue; // an isolated cluster stays
+      if(border.empty()) continue;
       Index target = border.begin()->first;
       for(const auto& b : border)
         if(b.second > border[target]) target = b.first;
@@ -244,9 +234,13 @@ inline std::size_t g2_grow_domain(const Mesh_state& st, const std::vector<Index>
       merged = true;
     }
   }
+}
 
-  // Ids in the order of each cluster's smallest face.
-  std::vector<Index> renumber(next_id, NO_FACE);
+// Cluster ids in the order of each cluster's smallest face; returns their number.
+inline std::size_t renumber_clusters(const std::vector<Index>& faces, Index number_of_clusters,
+                                     std::vector<Index>& cluster)
+{
+  std::vector<Index> renumber(number_of_clusters, NO_FACE);
   Index r = 0;
   for(Index f : faces)
   {
@@ -254,6 +248,47 @@ inline std::size_t g2_grow_domain(const Mesh_state& st, const std::vector<Index>
     cluster[f] = renumber[cluster[f]];
   }
   return r;
+}
+
+// Algorithm 2.2 on one domain (faces with domain_of[f] == domain): writes cluster ids 0..r-1
+// (in the order of their smallest face) to cluster[f] for the domain's faces, and returns r.
+// `faces` lists the domain's faces in increasing order.
+inline std::size_t g2_grow_domain(const Mesh_state& st, const std::vector<Index>& faces,
+                                  const std::vector<Index>& domain_of, Index domain, Curvature_type type,
+                                  const std::vector<double>& markers, const G2_growing_rules& rules,
+                                  std::vector<Index>& cluster)
+{
+  const Face_graph_arrays& a = st.arrays;
+  const Domain_view d{st, faces, domain_of, domain};
+  for(Index f : faces) cluster[f] = NO_FACE;
+  const std::size_t m = markers.size() + 1; // curvature regions
+  const std::size_t grown_regions = rules.grow_last_region ? m : m - 1;
+  std::vector<Index> queue;
+  Index next_id = 0;
+
+  // Step (1.4): each curvature region in turn, from left to right.
+  for(std::size_t k = 0; k < grown_regions; ++k)
+    for(Index seed : faces)                                                     // (1.4.1.3)
+    {
+      if(cluster[seed] != NO_FACE || !face_in_region(st, seed, type, markers, k)) continue; // (1.4.1.1)
+      grow_faces(a, cluster, seed, next_id++, [&](Index f, std::size_t c, Index g) {     // (1.4.1.2)
+        return d.contains(g) && !st.barrier_corner[c] && may_cross(st, f, c, g, type, markers, k);
+      }, queue);
+    }
+
+  if(rules.snapping_layers > 0 && next_id > 0) snap_leftover_faces(d, type, rules.snapping_layers, next_id, cluster);
+
+  // Step (1.5): the remaining faces, grouped by connectivity.
+  for(Index seed : faces)
+    if(cluster[seed] == NO_FACE)
+      grow_faces(a, cluster, seed, next_id++, [&](Index, std::size_t c, Index g) {
+        return d.contains(g) && !st.barrier_corner[c];
+      }, queue);
+
+  const std::size_t minimum =
+    (std::max)(rules.minimum_cluster_size, std::size_t(std::ceil(rules.minimum_cluster_ratio * double(faces.size()))));
+  merge_small_clusters(d, minimum, next_id, cluster);
+  return renumber_clusters(faces, next_id, cluster);
 }
 
 // Nodal values of the records used by a domain's faces (each record once).
@@ -289,6 +324,28 @@ enum class G2_mode
   SINGLE,    ///< the paper's single pass: one curvature type, 5% thresholds, Algorithm 2.2 as written
   AUTOMATIC  ///< our default: the recursion with guards and snapping of the manual ("Automatic mode")
 };
+
+/// the name used by the command-line tool and the reports: off, single, auto.
+inline const char* g2_mode_name(G2_mode m)
+{
+  switch(m)
+  {
+    case G2_mode::OFF: return "off";
+    case G2_mode::SINGLE: return "single";
+    case G2_mode::AUTOMATIC: return "auto";
+  }
+  return "unknown";
+}
+
+/// parses a name of `g2_mode_name()`; returns false if unknown.
+inline bool parse_g2_mode(const std::string& s, G2_mode& m)
+{
+  if(s == "off") m = G2_mode::OFF;
+  else if(s == "single") m = G2_mode::SINGLE;
+  else if(s == "auto") m = G2_mode::AUTOMATIC;
+  else return false;
+  return true;
+}
 
 /*!
  * \ingroup PkgSurfacePartitioningRef
@@ -777,18 +834,9 @@ std::size_t g2_partition(const PolygonMesh& pmesh, FaceG1PatchMap face_g1_patch_
   using parameters::is_default_parameter;
   internal::check_face_id_map<FacePatchIdMap>();
   const G2_settings settings = internal::g2_settings_from(np);
-  const double crease_angle = internal::checked_angle(
-    choose_parameter(get_parameter(np, internal_np::dihedral_angle_threshold), 30.), "dihedral_angle_threshold");
-  const Curvature_estimator estimator =
-    choose_parameter(get_parameter(np, internal_np::curvature_estimator), Curvature_estimator::QUADRIC);
-  const std::size_t min_points = choose_parameter(get_parameter(np, internal_np::minimum_fit_points), std::size_t(0));
 
   internal::Mesh_state st;
-  internal::build_arrays_from_parameters(pmesh, np, st.arrays);
-  internal::compute_newell_normals<CGAL::Parallel_if_available_tag>(st.arrays, st.normals, &st.areas);
-  internal::read_face_patches(pmesh, face_g1_patch_map, np, st.arrays.number_of_faces, st.g1);
-  st.barrier_corner = internal::barrier_corners_of_patches(st.arrays, st.normals, st.g1, crease_angle);
-  internal::estimate_curvatures_without_crossing_creases(st, crease_angle, internal::estimator_settings(estimator, min_points));
+  internal::build_state_from_patches<CGAL::Parallel_if_available_tag>(pmesh, face_g1_patch_map, np, st);
 
   internal::Patch_set patches;
   internal::build_g2_domains(st, std::vector<internal::Index>(st.arrays.number_of_faces, internal::NO_FACE), 0, patches);

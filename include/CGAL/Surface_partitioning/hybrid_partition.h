@@ -28,6 +28,7 @@
 #include <CGAL/Surface_partitioning/surface_classification.h>
 
 #include <algorithm>
+#include <array>
 #include <functional>
 #include <map>
 #include <vector>
@@ -42,7 +43,7 @@ namespace Surface_partitioning {
  */
 struct Hybrid_settings : G2_settings
 {
-  double dihedral_angle_threshold = 30.;        ///< G1 threshold, degrees; also the crease angle (see `g2_partition()`)
+  double dihedral_angle_threshold = internal::default_dihedral_angle_threshold; ///< G1 threshold, degrees; also the crease angle (see `g2_partition()`)
   bool use_planar_regions = false;              ///< run the planar sub-region step
   double planar_angle_threshold = 5.;           ///< beta, degrees
   double planar_curvature_threshold = -1.;      ///< negative: beta / the patch diagonal
@@ -80,6 +81,21 @@ Hybrid_settings hybrid_settings_from(const NamedParameters& np)
 
 } // namespace internal
 /// \endcond
+
+/*!
+ * \ingroup PkgSurfacePartitioningRef
+ * \brief what a report says about one patch (see `Hybrid_partitioner::patch_summaries()`).
+ */
+struct Patch_summary
+{
+  std::size_t number_of_faces = 0; ///< faces of the patch
+  double area = 0.;                ///< their area
+  std::size_t g1_patch = 0;        ///< the G1 patch it lies in
+  bool planar = true;              ///< all its faces lie in planar regions
+  Curvature_type curvature = Curvature_type::MEAN; ///< the curvature type of the markers that made it
+  std::vector<double> markers;     ///< those markers (empty when none)
+  Patch_surface surface;           ///< its surface type and fitted primitive
+};
 
 /*!
  * \ingroup PkgSurfacePartitioningRef
@@ -131,7 +147,7 @@ public:
   /// the area of each face (from its Newell normal; 0 for degenerate faces)
   const std::vector<double>& face_areas() const { return m_state.areas; }
   /// the counts of the G1 stage
-  const Partition_statistics& statistics() const { return m_state.statistics; }
+  const Partition_statistics& statistics() const { return m_statistics; }
   /// the nodal curvature records, per (vertex, G1 patch), and per side of an open crease
   const Patch_curvatures& curvatures() const { return m_state.curvatures; }
   /// the G1 patch each current patch lies in
@@ -202,6 +218,53 @@ public:
     return internal::classify_patch(m_state, m_patches.faces[patch]);
   }
 
+  /// per face, the mean of the valid nodal values of `type` at its corners, each taken in the
+  /// face's G1 patch and on its side of an open crease; NaN for a face without one
+  std::vector<double> face_curvatures(Curvature_type type) const
+  {
+    std::vector<double> out(number_of_faces());
+    for(std::size_t f = 0; f < out.size(); ++f) out[f] = internal::face_value(m_state, Index(f), type);
+    return out;
+  }
+
+  /// the edges that bound G1 patches (borders and G1 discontinuities), each once, as pairs of
+  /// vertex indices (of the vertex index map) in the order of the faces
+  std::vector<std::array<std::size_t, 2>> g1_boundary_edges() const
+  {
+    const internal::Face_graph_arrays& a = m_state.arrays;
+    std::vector<std::array<std::size_t, 2>> out;
+    for(Index f = 0; f < a.number_of_faces; ++f)
+      for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+      {
+        const Index g = a.corner_neighbor[c];
+        if(g != internal::NO_FACE && (g < f || m_state.g1[g] == m_state.g1[f])) continue; // once, and bounding only
+        out.push_back({{a.corner_vertex[c], a.corner_vertex[internal::next_corner(a, f, c)]}});
+      }
+    return out;
+  }
+
+  /// per current patch, its faces, area, parent G1 patch, markers and surface (what the
+  /// tool's report and the interactive page show)
+  std::vector<Patch_summary> patch_summaries() const
+  {
+    std::vector<Patch_summary> out(number_of_patches());
+    for(std::size_t f = 0; f < m_patches.labels.size(); ++f)
+    {
+      Patch_summary& p = out[m_patches.labels[f]];
+      ++p.number_of_faces;
+      p.area += m_state.areas[f];
+      if(!m_planar[f]) p.planar = false;
+    }
+    for(std::size_t p = 0; p < out.size(); ++p)
+    {
+      out[p].g1_patch = parent_g1_patch(p);
+      out[p].curvature = patch_marker_type(p);
+      out[p].markers = patch_markers(p);
+      out[p].surface = surface(p);
+    }
+    return out;
+  }
+
   /// the histograms computed on the top-level G2 domains, with their markers
   const std::vector<Curvature_histogram>& domain_histograms() const { return m_domain_histograms; }
 
@@ -230,7 +293,7 @@ private:
     internal::Mesh_state& st = m_state;
     internal::compute_newell_normals<CGAL::Parallel_if_available_tag>(st.arrays, st.normals, &st.areas);
     st.number_of_g1_patches = internal::g1_partition_on_arrays(st.arrays, st.normals, m_settings.dihedral_angle_threshold,
-                                                               st.g1, st.statistics, &st.barrier_corner);
+                                                               st.g1, m_statistics, &st.barrier_corner);
   }
 
   void estimate_nodal_curvatures()
@@ -286,6 +349,7 @@ private:
 
   Hybrid_settings m_settings;
   internal::Mesh_state m_state;
+  Partition_statistics m_statistics;
   internal::Patch_set m_patches;
   std::vector<Index> m_planar_region;
   std::vector<char> m_planar;

@@ -11,8 +11,8 @@
 
 #include <CGAL/Surface_partitioning/parameters.h>
 #include <CGAL/Surface_partitioning/errors.h>
-#include <CGAL/Surface_partitioning/g1_partition.h>
 #include <CGAL/Surface_partitioning/vertex_curvatures.h>
+#include <CGAL/Surface_partitioning/internal/region_growing.h>
 
 #include <cmath>
 #include <limits>
@@ -31,7 +31,7 @@ struct Planar_settings
   std::size_t minimum_size = 10;    // faces
 };
 
-// Element curvature (method.md): the mean over the face's nodes of max(|k1|, |k2|), read
+// Element curvature (manual, section 2 "Planar sub-regions"): the mean over the face's nodes of max(|k1|, |k2|), read
 // from the records of the face's corners. Infinite when no node has a valid record.
 inline void element_curvatures(const Face_graph_arrays& a, const Patch_curvatures& curv,
                                const std::vector<std::uint32_t>& corner_record, std::vector<double>& out)
@@ -56,21 +56,11 @@ inline void element_curvatures(const Face_graph_arrays& a, const Patch_curvature
 inline std::vector<double> patch_diagonals(const Face_graph_arrays& a, const std::vector<Index>& patch,
                                            std::size_t number_of_patches)
 {
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<Vec3> lo(number_of_patches, Vec3{inf, inf, inf}), hi(number_of_patches, Vec3{-inf, -inf, -inf});
+  std::vector<Bounding_box> box(number_of_patches);
   for(Index f = 0; f < a.number_of_faces; ++f)
-    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
-    {
-      const Vec3 p = a.point(a.corner_vertex[c]);
-      for(int i = 0; i < 3; ++i)
-      {
-        lo[patch[f]][i] = (std::min)(lo[patch[f]][i], p[i]);
-        hi[patch[f]][i] = (std::max)(hi[patch[f]][i], p[i]);
-      }
-    }
+    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c) box[patch[f]].add(a.point(a.corner_vertex[c]));
   std::vector<double> d(number_of_patches, 0.);
-  for(std::size_t p = 0; p < number_of_patches; ++p)
-    if(lo[p][0] <= hi[p][0]) d[p] = norm(sub(hi[p], lo[p]));
+  for(std::size_t p = 0; p < number_of_patches; ++p) d[p] = box[p].diagonal();
   return d;
 }
 
@@ -104,25 +94,14 @@ inline std::size_t planar_regions_on_arrays(const Face_graph_arrays& a, const st
     const Index p = patch[seed];
     if(!(kappa_face[seed] <= kappa_patch[p])) continue;
     const Index id = static_cast<Index>(n);
-    region[seed] = id;
-    Vec3 sum = scale(normals[seed], areas[seed]);
-    queue.assign(1, seed);
-    for(std::size_t head = 0; head < queue.size(); ++head)
-    {
-      const Index f = queue[head];
-      for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
-      {
-        const Index g = a.corner_neighbor[c];
-        if(g == NO_FACE || region[g] != NO_FACE || patch[g] != p || is_degenerate(normals[g])) continue;
-        if(!(kappa_face[g] <= kappa_patch[p])) continue;
-        // both tests of method.md: the neighbour, and the region's mean normal (no drift)
-        if(dot(normals[f], normals[g]) < cos_beta) continue;
-        if(dot(normalized(sum), normals[g]) < cos_beta) continue;
-        region[g] = id;
-        sum = add(sum, scale(normals[g], areas[g]));
-        queue.push_back(g);
-      }
-    }
+    Vec3 sum = scale(normals[seed], areas[seed]); // the region's area-weighted normal, as it grows
+    grow_faces(a, region, seed, id, [&](Index f, std::size_t, Index g) {
+      if(patch[g] != p || is_degenerate(normals[g]) || !(kappa_face[g] <= kappa_patch[p])) return false;
+      // both tests of the manual (section 2 "Planar sub-regions"): the neighbour, and the region's mean normal (no drift)
+      if(dot(normals[f], normals[g]) < cos_beta || dot(normalized(sum), normals[g]) < cos_beta) return false;
+      sum = add(sum, scale(normals[g], areas[g]));
+      return true;
+    }, queue);
     if(queue.size() >= settings.minimum_size) { ++n; continue; }
     for(Index f : queue) { region[f] = NO_FACE; tried[f] = 1; } // too small: never a seed again
   }
@@ -135,12 +114,12 @@ Planar_settings planar_settings_from(const NamedParameters& np)
   using parameters::choose_parameter;
   using parameters::get_parameter;
   Planar_settings s;
-  s.angle_degrees = checked_angle(choose_parameter(get_parameter(np, internal_np::planar_angle_threshold), 5.),
+  s.angle_degrees = checked_angle(choose_parameter(get_parameter(np, internal_np::planar_angle_threshold), s.angle_degrees),
                                   "planar_angle_threshold");
-  s.curvature_threshold = choose_parameter(get_parameter(np, internal_np::planar_curvature_threshold), -1.);
+  s.curvature_threshold = choose_parameter(get_parameter(np, internal_np::planar_curvature_threshold), s.curvature_threshold);
   if(std::isnan(s.curvature_threshold))
     throw Invalid_input("planar_curvature_threshold must be a number");
-  s.minimum_size = choose_parameter(get_parameter(np, internal_np::minimum_planar_region_size), std::size_t(10));
+  s.minimum_size = choose_parameter(get_parameter(np, internal_np::minimum_planar_region_size), s.minimum_size);
   if(s.minimum_size == 0) s.minimum_size = 1;
   return s;
 }
@@ -159,7 +138,7 @@ Planar_settings planar_settings_from(const NamedParameters& np)
  * area-weighted mean normal, are both at most `planar_angle_threshold` (so a region cannot
  * drift along a slowly curving surface), and when the element curvature of B, the mean
  * over its nodes of max(|k1|, |k2|) (nodal curvatures of `estimate_patch_vertex_curvatures()`
- * with the quadric), is at most `planar_curvature_threshold`. Regions smaller than
+ * with the same named parameters), is at most `planar_curvature_threshold`. Regions smaller than
  * `minimum_planar_region_size` are dropped.
  *
  * \tparam PolygonMesh a model of `FaceListGraph`
@@ -191,8 +170,35 @@ Planar_settings planar_settings_from(const NamedParameters& np)
  *     \cgalParamType{`std::size_t`}
  *     \cgalParamDefault{10}
  *   \cgalParamNEnd
- *   \cgalParamNBegin{vertex_point_map, vertex_index_map, face_index_map}
- *     \cgalParamDescription{as for `g1_partition()`}
+  *   \cgalParamNBegin{dihedral_angle_threshold}
+ *     \cgalParamDescription{the crease angle of the curvature estimation, in degrees (see `estimate_patch_vertex_curvatures()`)}
+ *     \cgalParamType{`double`, in [0, 180]}
+ *     \cgalParamDefault{30}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{curvature_estimator}
+ *     \cgalParamDescription{the nodal curvature estimator of the element curvature}
+ *     \cgalParamType{`Curvature_estimator`}
+ *     \cgalParamDefault{`Curvature_estimator::QUADRIC`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{minimum_fit_points}
+ *     \cgalParamDescription{see `estimate_patch_vertex_curvatures()`}
+ *     \cgalParamType{`std::size_t`}
+ *     \cgalParamDefault{6 for the degree-2 estimators, 18 for the degree-4 ones}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{vertex_point_map}
+ *     \cgalParamDescription{a property map associating points to the vertices of `pmesh`}
+ *     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<PolygonMesh>::%vertex_descriptor` as key type and a 3D point as value type}
+ *     \cgalParamDefault{`boost::get(CGAL::vertex_point, pmesh)`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{vertex_index_map}
+ *     \cgalParamDescription{a property map associating to each vertex of `pmesh` a unique index between 0 and `num_vertices(pmesh) - 1`}
+ *     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<PolygonMesh>::%vertex_descriptor` as key type and `std::size_t` as value type}
+ *     \cgalParamDefault{an automatically indexed internal map}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{face_index_map}
+ *     \cgalParamDescription{a property map associating to each face of `pmesh` a unique index between 0 and `num_faces(pmesh) - 1`}
+ *     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<PolygonMesh>::%face_descriptor` as key type and `std::size_t` as value type}
+ *     \cgalParamDefault{an automatically indexed internal map}
  *   \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
@@ -207,25 +213,11 @@ std::size_t detect_planar_regions(const PolygonMesh& pmesh, FacePatchIdMap face_
 {
   internal::check_face_id_map<FacePlanarRegionMap>();
   const internal::Planar_settings settings = internal::planar_settings_from(np);
-  internal::Face_graph_arrays a;
-  internal::build_arrays_from_parameters(pmesh, np, a);
-  std::vector<internal::Vec3> normals;
-  std::vector<double> areas;
-  internal::compute_newell_normals<CGAL::Parallel_if_available_tag>(a, normals, &areas);
-  std::vector<internal::Index> patch;
-  internal::read_face_patches(pmesh, face_patch_id_map, np, a.number_of_faces, patch);
-  std::size_t number_of_patches = 0;
-  for(internal::Index p : patch) number_of_patches = (std::max)(number_of_patches, std::size_t(p) + 1);
-
-  std::vector<char> barrier = internal::barrier_corners_of_patches(a, normals, patch, 30.);
-  internal::mark_creases(a, normals, patch, 30., internal::shallow_crease_angle, barrier);
-  Patch_curvatures curv;
-  std::vector<std::uint32_t> corner_record;
-  internal::estimate_curvatures_on_arrays<CGAL::Parallel_if_available_tag>(
-    a, patch, barrier, normals, areas, internal::estimator_settings(Curvature_estimator::QUADRIC, 0), curv, corner_record);
+  internal::Mesh_state st;
+  internal::build_state_from_patches<CGAL::Parallel_if_available_tag>(pmesh, face_patch_id_map, np, st);
   std::vector<internal::Index> region;
-  const std::size_t n = internal::planar_regions_on_arrays(a, normals, areas, patch, number_of_patches, curv,
-                                                           corner_record, settings, region);
+  const std::size_t n = internal::planar_regions_on_arrays(st.arrays, st.normals, st.areas, st.g1, st.number_of_g1_patches,
+                                                           st.curvatures, st.corner_record, settings, region);
 
   typedef typename boost::property_traits<FacePlanarRegionMap>::value_type Value;
   std::vector<Value> values(region.size());

@@ -86,192 +86,224 @@ inline Eigen::Vector3d closest_point_to_planes(const std::vector<Vec3>& p, const
   return A.completeOrthogonalDecomposition().solve(b);
 }
 
-inline Patch_surface classify_patch(const Mesh_state& st, const std::vector<Index>& faces)
+// What the classification reads from a patch: its nodes, the principal curvatures of its
+// interior nodes, and its faces' centroids and normals.
+struct Patch_samples
+{
+  std::vector<Vec3> points;            // the patch's nodes
+  std::vector<double> k1, k2;          // valid records, interior nodes preferred
+  std::vector<Vec3> face_points, face_normals; // area-weighted face normals stand in for node normals
+  Vec3 mean_normal{{0., 0., 0.}}, centroid{{0., 0., 0.}};
+  double area = 0.;
+
+  double rms_to(const std::function<double(const Vec3&)>& distance) const
+  {
+    double e = 0.;
+    for(const Vec3& p : points) e += distance(p) * distance(p);
+    return std::sqrt(e / double(points.size()));
+  }
+};
+
+// Nodes of the patch, interior ones (all faces in the patch) preferred for the curvatures:
+// border nodes take in-between values.
+inline void gather_node_samples(const Mesh_state& st, const std::vector<Index>& faces, Patch_samples& out)
 {
   const Face_graph_arrays& a = st.arrays;
-  Patch_surface s;
-  // Nodes of the patch, interior ones (all faces in the patch) preferred: border nodes take
-  // in-between curvature values.
-  std::vector<Index> nodes;
-  std::vector<std::uint32_t> records;
+  std::vector<std::pair<Index, std::uint32_t>> node_records;
+  for(Index f : faces)
+    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+      node_records.emplace_back(a.corner_vertex[c], st.corner_record[c]);
+  std::sort(node_records.begin(), node_records.end());
+  node_records.erase(std::unique(node_records.begin(), node_records.end()), node_records.end());
+  std::vector<Index> sorted_faces(faces.begin(), faces.end());
+  std::sort(sorted_faces.begin(), sorted_faces.end());
+  std::vector<std::uint32_t> interior_records, border_records;
+  for(const auto& x : node_records)
   {
-    std::vector<std::pair<Index, std::uint32_t>> nr;
-    for(Index f : faces)
-      for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c) nr.emplace_back(a.corner_vertex[c], st.corner_record[c]);
-    std::sort(nr.begin(), nr.end());
-    nr.erase(std::unique(nr.begin(), nr.end()), nr.end());
-    std::vector<Index> sorted_faces(faces.begin(), faces.end());
-    std::sort(sorted_faces.begin(), sorted_faces.end());
-    std::vector<std::uint32_t> border_records;
-    for(const auto& x : nr)
-    {
-      bool interior = true;
-      for(std::size_t i = a.vertex_start[x.first]; i < a.vertex_start[x.first + 1] && interior; ++i)
-        interior = std::binary_search(sorted_faces.begin(), sorted_faces.end(), a.vertex_faces[i]);
-      nodes.push_back(x.first);
-      (interior ? records : border_records).push_back(x.second);
-    }
-    if(records.size() < 6) records.insert(records.end(), border_records.begin(), border_records.end());
+    bool interior = true;
+    for(std::size_t i = a.vertex_start[x.first]; i < a.vertex_start[x.first + 1] && interior; ++i)
+      interior = std::binary_search(sorted_faces.begin(), sorted_faces.end(), a.vertex_faces[i]);
+    out.points.push_back(a.point(x.first));
+    (interior ? interior_records : border_records).push_back(x.second);
   }
-  std::vector<double> k1, k2;
-  std::vector<Vec3> pts;
-  for(std::uint32_t r : records)
+  if(interior_records.size() < 6)
+    interior_records.insert(interior_records.end(), border_records.begin(), border_records.end());
+  for(std::uint32_t r : interior_records)
   {
     const Curvature_record& rec = st.curvatures.m_records[r];
     if(!rec.valid) continue;
-    k1.push_back(rec.k1);
-    k2.push_back(rec.k2);
+    out.k1.push_back(rec.k1);
+    out.k2.push_back(rec.k2);
   }
-  for(Index v : nodes) pts.push_back(a.point(v));
-  // area-weighted face normals stand in for the node normals in the fits
-  std::vector<Vec3> fpts, fnrm;
-  Vec3 mean_normal{0., 0., 0.}, centroid{0., 0., 0.};
-  double area = 0.;
+}
+
+inline void gather_face_samples(const Mesh_state& st, const std::vector<Index>& faces, Patch_samples& out)
+{
+  const Face_graph_arrays& a = st.arrays;
   for(Index f : faces)
   {
     if(is_degenerate(st.normals[f])) continue;
     Vec3 c{0., 0., 0.};
     for(std::size_t k = a.face_start[f]; k < a.face_start[f + 1]; ++k) c = add(c, a.point(a.corner_vertex[k]));
     c = scale(c, 1. / double(a.degree(f)));
-    fpts.push_back(c);
-    fnrm.push_back(st.normals[f]);
-    mean_normal = add(mean_normal, scale(st.normals[f], st.areas[f]));
-    centroid = add(centroid, scale(c, st.areas[f]));
-    area += st.areas[f];
+    out.face_points.push_back(c);
+    out.face_normals.push_back(st.normals[f]);
+    out.mean_normal = add(out.mean_normal, scale(st.normals[f], st.areas[f]));
+    out.centroid = add(out.centroid, scale(c, st.areas[f]));
+    out.area += st.areas[f];
   }
-  if(k1.empty() || fpts.empty() || !(area > 0.)) return s;
-  centroid = scale(centroid, 1. / area);
+  if(out.area > 0.) out.centroid = scale(out.centroid, 1. / out.area);
+}
 
-  auto q = [](const std::vector<double>& v, double t) { return quantile(v, t); };
-  s.median_k1 = q(k1, 0.5);
-  s.median_k2 = q(k2, 0.5);
-  double diag = 0.;
+// Sphere: the centre is the point closest to all normal lines.
+inline void fit_sphere(const Patch_samples& x, Patch_surface& s)
+{
+  s.type = Surface_type::SPHERE;
+  const double H = 0.5 * (s.median_k1 + s.median_k2);
+  s.radius = 1. / std::abs(H);
+  Vec3 c{0., 0., 0.};
+  for(std::size_t i = 0; i < x.face_points.size(); ++i) c = add(c, sub(x.face_points[i], scale(x.face_normals[i], 1. / H)));
+  s.point = scale(c, 1. / double(x.face_points.size()));
+  s.rms_residual = x.rms_to([&](const Vec3& p) { return norm(sub(p, s.point)) - s.radius; });
+}
+
+// Cylinder: a point of the axis. The normal lines cross it, so the planes through the lines
+// perpendicular to the axis, i.e. the planes with normal (axis x n), contain the axis.
+inline void fit_cylinder(const Patch_samples& x, const Vec3& axis, double curvature, Patch_surface& s)
+{
+  s.type = Surface_type::CYLINDER;
+  s.axis = axis;
+  s.radius = 1. / std::abs(curvature);
+  std::vector<Vec3> plane_normals;
+  for(const Vec3& n : x.face_normals) plane_normals.push_back(normalized(cross(axis, n)));
+  const Vec3 cp = to_vec(closest_point_to_planes(x.face_points, plane_normals));
+  s.point = add(cp, scale(axis, dot(sub(x.centroid, cp), axis)));
+  s.rms_residual = x.rms_to([&](const Vec3& p) {
+    const Vec3 d = sub(p, s.point);
+    return norm(sub(d, scale(axis, dot(d, axis)))) - s.radius;
+  });
+}
+
+// Cone: every tangent plane passes through the apex; `normal_along_axis` is the median n . axis.
+inline void fit_cone(const Patch_samples& x, const Vec3& axis, double normal_along_axis, Patch_surface& s)
+{
+  s.type = Surface_type::CONE;
+  s.axis = axis;
+  s.point = to_vec(closest_point_to_planes(x.face_points, x.face_normals));
+  s.half_angle = std::asin(std::min(1., std::abs(normal_along_axis))) * 180. / CGAL_PI;
+  if(dot(sub(x.centroid, s.point), axis) < 0.) s.axis = scale(axis, -1.);
+  const double t = s.half_angle * CGAL_PI / 180.;
+  s.rms_residual = x.rms_to([&](const Vec3& p) {
+    const Vec3 d = sub(p, s.point);
+    const double along = dot(d, s.axis), across = norm(sub(d, scale(s.axis, along)));
+    return across * std::cos(t) - along * std::sin(t);
+  });
+}
+
+// Torus: the centres p - n / tube of the tube circles lie on the spine circle. Its plane gives
+// the axis, its centre and mean radius the axis point and the major radius.
+inline void fit_torus(const Patch_samples& x, double tube, Patch_surface& s)
+{
+  s.type = Surface_type::TORUS;
+  s.radius = 1. / std::abs(tube);
+  std::vector<Vec3> centres;
+  Vec3 cm{0., 0., 0.};
+  for(std::size_t i = 0; i < x.face_points.size(); ++i)
   {
-    Vec3 lo = pts[0], hi = pts[0];
-    for(const Vec3& p : pts) for(int i = 0; i < 3; ++i) { lo[i] = std::min(lo[i], p[i]); hi[i] = std::max(hi[i], p[i]); }
-    diag = norm(sub(hi, lo));
+    centres.push_back(sub(x.face_points[i], scale(x.face_normals[i], 1. / tube)));
+    cm = add(cm, centres.back());
   }
+  cm = scale(cm, 1. / double(centres.size()));
+  Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+  for(const Vec3& c : centres) { const Eigen::Vector3d d = to_eigen(sub(c, cm)); S += d * d.transpose(); }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> spine(S);
+  s.axis = normalized(to_vec(spine.eigenvectors().col(0)));
+  // the spine circle's centre: least squares over |c - x|^2 = R^2 in the spine plane
+  Eigen::MatrixXd A(centres.size(), 3);
+  Eigen::VectorXd rhs(centres.size());
+  const Vec3 e1 = normalized(to_vec(spine.eigenvectors().col(2))), e2 = cross(s.axis, e1);
+  for(std::size_t i = 0; i < centres.size(); ++i)
+  {
+    const Vec3 d = sub(centres[i], cm);
+    const double u = dot(d, e1), v = dot(d, e2);
+    A(Eigen::Index(i), 0) = 2. * u; A(Eigen::Index(i), 1) = 2. * v; A(Eigen::Index(i), 2) = 1.;
+    rhs[Eigen::Index(i)] = u * u + v * v;
+  }
+  const Eigen::Vector3d sol = A.colPivHouseholderQr().solve(rhs);
+  s.point = add(cm, add(scale(e1, sol[0]), scale(e2, sol[1])));
+  s.major_radius = std::sqrt(std::max(0., sol[2] + sol[0] * sol[0] + sol[1] * sol[1]));
+}
+
+// Surfaces of revolution: the axis is the direction the normals vary least along (the
+// smallest eigenvector of the normals' covariance about their mean).
+inline Vec3 axis_of_revolution(const std::vector<Vec3>& normals)
+{
+  Eigen::Vector3d m = Eigen::Vector3d::Zero();
+  for(const Vec3& n : normals) m += to_eigen(n);
+  m /= double(normals.size());
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+  for(const Vec3& n : normals) { const Eigen::Vector3d d = to_eigen(n) - m; C += d * d.transpose(); }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(C);
+  return normalized(to_vec(eig.eigenvectors().col(0)));
+}
+
+// The feature map (paper, Figure 3): which principal curvatures are constant, and which are zero.
+inline Patch_surface classify_patch(const Mesh_state& st, const std::vector<Index>& faces)
+{
+  Patch_surface s;
+  Patch_samples x;
+  gather_node_samples(st, faces, x);
+  gather_face_samples(st, faces, x);
+  if(x.k1.empty() || x.face_points.empty() || !(x.area > 0.)) return s;
+
+  s.median_k1 = quantile(x.k1, 0.5);
+  s.median_k2 = quantile(x.k2, 0.5);
+  Bounding_box box;
+  for(const Vec3& p : x.points) box.add(p);
   const double kmax = std::max(std::abs(s.median_k1), std::abs(s.median_k2));
-  const double flat = 0.05 / std::max(diag, 1e-300); // a bend of under 3 degrees over the patch
-  auto spread = [&](const std::vector<double>& v) { return q(v, 0.9) - q(v, 0.1); };
+  const double flat = 0.05 / std::max(box.diagonal(), 1e-300); // a bend of under 3 degrees over the patch
+  auto spread = [](const std::vector<double>& v) { return quantile(v, 0.9) - quantile(v, 0.1); };
   const double tol = 0.15 * kmax + flat;
-  const bool k1_const = spread(k1) < tol, k2_const = spread(k2) < tol;
+  const bool k1_const = spread(x.k1) < tol, k2_const = spread(x.k2) < tol;
   const bool k1_zero = k1_const && std::abs(s.median_k1) < tol;
   const bool k2_zero = k2_const && std::abs(s.median_k2) < tol;
-
-  auto rms_to = [&](const std::function<double(const Vec3&)>& distance) {
-    double e = 0.;
-    for(const Vec3& p : pts) e += distance(p) * distance(p);
-    return std::sqrt(e / double(pts.size()));
-  };
 
   if(kmax < flat)
   {
     s.type = Surface_type::PLANE;
-    s.normal = normalized(mean_normal);
-    s.point = centroid;
-    s.rms_residual = rms_to([&](const Vec3& p) { return dot(sub(p, centroid), s.normal); });
+    s.normal = normalized(x.mean_normal);
+    s.point = x.centroid;
+    s.rms_residual = x.rms_to([&](const Vec3& p) { return dot(sub(p, x.centroid), s.normal); });
     return s;
   }
   if(std::abs(s.median_k1 - s.median_k2) < tol && k1_const && k2_const)
   {
-    // sphere: centre = the point closest to all normal lines
-    s.type = Surface_type::SPHERE;
-    const double H = 0.5 * (s.median_k1 + s.median_k2);
-    s.radius = 1. / std::abs(H);
-    Vec3 c{0., 0., 0.};
-    for(std::size_t i = 0; i < fpts.size(); ++i) c = add(c, sub(fpts[i], scale(fnrm[i], 1. / H)));
-    s.point = scale(c, 1. / double(fpts.size()));
-    s.rms_residual = rms_to([&](const Vec3& p) { return norm(sub(p, s.point)) - s.radius; });
+    fit_sphere(x, s);
     return s;
   }
-  // Surfaces of revolution: the axis is the direction the normals vary least along (the
-  // smallest eigenvector of the normals' covariance about their mean).
-  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-  {
-    Eigen::Vector3d m = Eigen::Vector3d::Zero();
-    for(const Vec3& n : fnrm) m += to_eigen(n);
-    m /= double(fnrm.size());
-    for(const Vec3& n : fnrm) { const Eigen::Vector3d d = to_eigen(n) - m; C += d * d.transpose(); }
-  }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(C);
-  const Vec3 axis = normalized(to_vec(eig.eigenvectors().col(0)));
   if(k1_zero || k2_zero)
   {
-    const std::vector<double>& other = k1_zero ? k2 : k1;
-    const double other_median = k1_zero ? s.median_k2 : s.median_k1;
+    const Vec3 axis = axis_of_revolution(x.face_normals);
     // n . axis: constant 0 on a cylinder, a constant non-zero on a cone
-    std::vector<double> na;
-    for(const Vec3& n : fnrm) na.push_back(dot(n, axis));
-    const double na_med = q(na, 0.5);
+    std::vector<double> normal_along_axis;
+    for(const Vec3& n : x.face_normals) normal_along_axis.push_back(dot(n, axis));
+    const double median_along_axis = quantile(normal_along_axis, 0.5);
+    if(spread(k1_zero ? x.k2 : x.k1) < tol && std::abs(median_along_axis) < 0.05)
+    {
+      fit_cylinder(x, axis, k1_zero ? s.median_k2 : s.median_k1, s);
+      return s;
+    }
+    if(std::abs(median_along_axis) >= 0.05 && std::abs(median_along_axis) < 0.995)
+    {
+      fit_cone(x, axis, median_along_axis, s);
+      return s;
+    }
     s.axis = axis;
-    if(spread(other) < tol && std::abs(na_med) < 0.05)
-    {
-      s.type = Surface_type::CYLINDER;
-      s.radius = 1. / std::abs(other_median);
-      // a point of the axis: the normal lines cross it; the planes through the lines
-      // perpendicular to the axis, i.e. planes with normal (axis x n), contain the axis
-      std::vector<Vec3> planes_n;
-      for(const Vec3& n : fnrm) planes_n.push_back(normalized(cross(axis, n)));
-      const Eigen::Vector3d c = closest_point_to_planes(fpts, planes_n);
-      const Vec3 cp = to_vec(c);
-      s.point = add(cp, scale(axis, dot(sub(centroid, cp), axis)));
-      s.rms_residual = rms_to([&](const Vec3& p) {
-        const Vec3 d = sub(p, s.point);
-        return norm(sub(d, scale(axis, dot(d, axis)))) - s.radius;
-      });
-      return s;
-    }
-    if(std::abs(na_med) >= 0.05 && std::abs(na_med) < 0.995)
-    {
-      // cone: every tangent plane passes through the apex
-      s.type = Surface_type::CONE;
-      s.point = to_vec(closest_point_to_planes(fpts, fnrm));
-      s.half_angle = std::asin(std::min(1., std::abs(na_med))) * 180. / CGAL_PI;
-      if(dot(sub(centroid, s.point), axis) < 0.) s.axis = scale(axis, -1.);
-      const double t = s.half_angle * CGAL_PI / 180.;
-      s.rms_residual = rms_to([&](const Vec3& p) {
-        const Vec3 d = sub(p, s.point);
-        const double along = dot(d, s.axis), across = norm(sub(d, scale(s.axis, along)));
-        return across * std::cos(t) - along * std::sin(t);
-      });
-      return s;
-    }
   }
   if(k1_const != k2_const)
   {
-    // torus: the tube curvature is constant, the other varies around the tube
-    s.type = Surface_type::TORUS;
-    const double tube = k1_const ? s.median_k1 : s.median_k2;
-    s.radius = 1. / std::abs(tube);
-    // the centres p - n / tube of the tube circles lie on the spine circle: its plane gives
-    // the axis, its centre and mean radius the axis point and the major radius
-    std::vector<Vec3> centres;
-    Vec3 cm{0., 0., 0.};
-    for(std::size_t i = 0; i < fpts.size(); ++i)
-    {
-      centres.push_back(sub(fpts[i], scale(fnrm[i], 1. / tube)));
-      cm = add(cm, centres.back());
-    }
-    cm = scale(cm, 1. / double(centres.size()));
-    Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
-    for(const Vec3& c : centres) { const Eigen::Vector3d d = to_eigen(sub(c, cm)); S += d * d.transpose(); }
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> spine(S);
-    s.axis = normalized(to_vec(spine.eigenvectors().col(0)));
-    // the spine circle's centre: least squares over |c - x|^2 = R^2 in the spine plane
-    Eigen::MatrixXd A(centres.size(), 3);
-    Eigen::VectorXd rhs(centres.size());
-    const Vec3 e1 = normalized(to_vec(spine.eigenvectors().col(2))), e2 = cross(s.axis, e1);
-    for(std::size_t i = 0; i < centres.size(); ++i)
-    {
-      const Vec3 d = sub(centres[i], cm);
-      const double x = dot(d, e1), y = dot(d, e2);
-      A(Eigen::Index(i), 0) = 2. * x; A(Eigen::Index(i), 1) = 2. * y; A(Eigen::Index(i), 2) = 1.;
-      rhs[Eigen::Index(i)] = x * x + y * y;
-    }
-    const Eigen::Vector3d sol = A.colPivHouseholderQr().solve(rhs);
-    s.point = add(cm, add(scale(e1, sol[0]), scale(e2, sol[1])));
-    s.major_radius = std::sqrt(std::max(0., sol[2] + sol[0] * sol[0] + sol[1] * sol[1]));
+    // the tube curvature is constant, the other varies around the tube
+    fit_torus(x, k1_const ? s.median_k1 : s.median_k2, s);
     return s;
   }
   s.type = Surface_type::FREEFORM;

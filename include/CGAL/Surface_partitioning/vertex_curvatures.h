@@ -15,7 +15,8 @@
 #include <CGAL/Surface_partitioning/internal/face_graph_arrays.h>
 #include <CGAL/Surface_partitioning/internal/polynomial_fitting.h>
 #include <CGAL/Surface_partitioning/internal/jet_fitting.h>
-#include <CGAL/Surface_partitioning/g1_partition.h>
+#include <CGAL/Surface_partitioning/internal/mesh_parameters.h>
+#include <CGAL/Surface_partitioning/internal/mesh_state.h>
 
 #include <CGAL/tags.h>
 
@@ -68,48 +69,6 @@ inline bool parse_curvature_estimator(const std::string& s, Curvature_estimator&
   return true;
 }
 
-/*!
- * \ingroup PkgSurfacePartitioningRef
- * \brief the curvature records of a mesh, one per (vertex, patch) pair, and one per side
- * where a sharp edge ends inside the patch (an open crease).
- *
- * Vertices are addressed by their index in the vertex index map and patches by their id.
- * The records of vertex `v` are `records()[i]` for `i` in `[first_record(v), first_record(v+1))`,
- * with `record_patch()[i]` their patch, in increasing patch order (a vertex on an open crease has
- * several records with one patch: `find()` returns the first).
- */
-class Patch_curvatures
-{
-public:
-  /// the record of vertex `v` in `patch`, or `nullptr` if `v` has no face in `patch`
-  const Curvature_record* find(std::size_t v, std::size_t patch) const
-  {
-    for(std::size_t i = m_start[v]; i < m_start[v + 1]; ++i)
-      if(m_patch[i] == patch) return &m_records[i];
-    return nullptr;
-  }
-  /// the number of vertices
-  std::size_t number_of_vertices() const { return m_start.empty() ? 0 : m_start.size() - 1; }
-  /// the index of the first record of vertex `v` (records of `v` end at `first_record(v + 1)`)
-  std::size_t first_record(std::size_t v) const { return m_start[v]; }
-  /// all records, by vertex, then by patch
-  const std::vector<Curvature_record>& records() const { return m_records; }
-  /// the patch of each record
-  const std::vector<std::uint32_t>& record_patch() const { return m_patch; }
-  /// the number of records with `valid == false`
-  std::size_t number_of_invalid_records() const
-  {
-    return std::size_t(std::count_if(m_records.begin(), m_records.end(),
-                                     [](const Curvature_record& r) { return !r.valid; }));
-  }
-
-  /// \cond SKIP_IN_MANUAL
-  std::vector<std::uint32_t> m_start; // records never exceed the corners, which fit in 32 bits
-  std::vector<std::uint32_t> m_patch;
-  std::vector<Curvature_record> m_records;
-  /// \endcond
-};
-
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
@@ -135,15 +94,6 @@ struct Record_sectors
   std::vector<std::uint32_t> face_start; // faces of record r: faces[face_start[r] .. face_start[r + 1])
   std::vector<Index> faces;
 };
-
-inline std::size_t next_corner(const Face_graph_arrays& a, Index f, std::size_t c)
-{
-  return c + 1 < a.face_start[f + 1] ? c + 1 : a.face_start[f];
-}
-inline std::size_t previous_corner(const Face_graph_arrays& a, Index f, std::size_t c)
-{
-  return c > a.face_start[f] ? c - 1 : a.face_start[f + 1] - 1;
-}
 
 // Builds the records' vertices and patches (in `out`), the record of every corner, and the
 // faces of every record. `barrier_corner[c]` flags the edge (c, c+1) of c's face.
@@ -424,7 +374,7 @@ inline Estimator_settings estimator_settings(Curvature_estimator e, std::size_t 
   s.estimator = e;
   const bool quartic = (e == Curvature_estimator::QUARTIC || e == Curvature_estimator::JET4);
   s.first_rings = quartic ? 2 : 1;
-  // method.md: grow while there are fewer than 6 neighbours; the degree-4 fits have 14
+  // manual, section 2 "Nodal curvatures": grow while there are fewer than 6 neighbours; the degree-4 fits have 14
   // (ours) or 15 (jet) unknowns and need a margin over them.
   s.min_neighbors = min_fit_points > 0 ? min_fit_points : (quartic ? 18 : 6);
   return s;
@@ -528,6 +478,44 @@ void read_face_patches(const PolygonMesh& pmesh, FacePatchIdMap face_patch_id_ma
   }
 }
 
+// The settings of `curvature_estimator` and `minimum_fit_points`.
+template <typename NamedParameters>
+Estimator_settings estimator_settings_from(const NamedParameters& np)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  return estimator_settings(choose_parameter(get_parameter(np, internal_np::curvature_estimator), Curvature_estimator::QUADRIC),
+                            choose_parameter(get_parameter(np, internal_np::minimum_fit_points), std::size_t(0)));
+}
+
+// Step 2.2.1 on the state. `st.barrier_corner` holds the border, non-manifold, patch-border
+// and sharp edges (from `g1_partition_on_arrays()` or `barrier_corners_of_patches()`); the
+// sharp edges inside a patch that are no crease are dropped from it, then the records are
+// estimated per vertex sector.
+template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag>
+void estimate_curvatures_without_crossing_creases(Mesh_state& st, double crease_angle, const Estimator_settings& settings)
+{
+  mark_creases(st.arrays, st.normals, st.g1, crease_angle, shallow_crease_angle, st.barrier_corner);
+  estimate_curvatures_on_arrays<ConcurrencyTag>(st.arrays, st.g1, st.barrier_corner, st.normals, st.areas, settings,
+                                                st.curvatures, st.corner_record);
+}
+
+// What the free functions of the steps after G1 share: the state of a mesh whose patches are
+// given by a face map, with the nodal curvatures estimated in them.
+template <typename ConcurrencyTag, typename PolygonMesh, typename FacePatchIdMap, typename NamedParameters>
+void build_state_from_patches(const PolygonMesh& pmesh, FacePatchIdMap face_patch_id_map, const NamedParameters& np,
+                              Mesh_state& st)
+{
+  build_arrays_from_parameters(pmesh, np, st.arrays);
+  compute_newell_normals<ConcurrencyTag>(st.arrays, st.normals, &st.areas);
+  read_face_patches(pmesh, face_patch_id_map, np, st.arrays.number_of_faces, st.g1);
+  st.number_of_g1_patches = 0;
+  for(Index p : st.g1) st.number_of_g1_patches = (std::max)(st.number_of_g1_patches, std::size_t(p) + 1);
+  const double crease_angle = read_dihedral_angle_threshold(np);
+  st.barrier_corner = barrier_corners_of_patches(st.arrays, st.normals, st.g1, crease_angle);
+  estimate_curvatures_without_crossing_creases<ConcurrencyTag>(st, crease_angle, estimator_settings_from(np));
+}
+
 } // namespace internal
 /// \endcond
 
@@ -597,30 +585,9 @@ template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename Po
 Patch_curvatures estimate_patch_vertex_curvatures(const PolygonMesh& pmesh, FacePatchIdMap face_patch_id_map,
                                                   const NamedParameters& np = parameters::default_values())
 {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  const Curvature_estimator estimator =
-    choose_parameter(get_parameter(np, internal_np::curvature_estimator), Curvature_estimator::QUADRIC);
-  const std::size_t min_points = choose_parameter(get_parameter(np, internal_np::minimum_fit_points), std::size_t(0));
-
-  internal::Face_graph_arrays a;
-  internal::build_arrays_from_parameters(pmesh, np, a);
-  std::vector<internal::Vec3> normals;
-  std::vector<double> areas;
-  internal::compute_newell_normals<ConcurrencyTag>(a, normals, &areas);
-  std::vector<internal::Index> patch;
-  internal::read_face_patches(pmesh, face_patch_id_map, np, a.number_of_faces, patch);
-
-  const double angle = internal::checked_angle(
-    choose_parameter(get_parameter(np, internal_np::dihedral_angle_threshold), 30.), "dihedral_angle_threshold");
-  std::vector<char> barrier = internal::barrier_corners_of_patches(a, normals, patch, angle);
-  internal::mark_creases(a, normals, patch, angle, internal::shallow_crease_angle, barrier);
-  Patch_curvatures out;
-  std::vector<std::uint32_t> corner_record;
-  internal::estimate_curvatures_on_arrays<ConcurrencyTag>(a, patch, barrier, normals, areas,
-                                                          internal::estimator_settings(estimator, min_points), out,
-                                                          corner_record);
-  return out;
+  internal::Mesh_state st;
+  internal::build_state_from_patches<ConcurrencyTag>(pmesh, face_patch_id_map, np, st);
+  return std::move(st.curvatures);
 }
 
 /*!

@@ -9,40 +9,80 @@
 #define CGAL_SURFACE_PARTITIONING_IO_HISTOGRAM_IO_H
 
 #include <CGAL/Surface_partitioning/curvature_histogram.h>
-#include <CGAL/Surface_partitioning/IO/polygon_mesh_io.h>
+#include <CGAL/Surface_partitioning/IO/write_atomically.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace CGAL {
 namespace Surface_partitioning {
 namespace IO {
 
-/// writes the histogram as JSON (type, range, bins, counts, second derivatives, spline, peaks, markers)
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// The spline of Eq. (1) sampled 8 times per bin, from one bin before the first centre to one
+// after the last: what a plot draws.
+inline void sample_histogram_spline(const Curvature_histogram& h, std::vector<double>& xs, std::vector<double>& ys)
+{
+  xs.clear();
+  ys.clear();
+  if(h.centers.empty()) return;
+  const std::size_t samples = 8 * h.counts.size() + 1;
+  const double lo = h.centers.front() - h.bin_width, hi = h.centers.back() + h.bin_width;
+  for(std::size_t i = 0; i < samples && hi > lo; ++i)
+  {
+    const double x = lo + (hi - lo) * double(i) / double(samples - 1);
+    xs.push_back(x);
+    ys.push_back(h.spline(x));
+  }
+}
+
+} // namespace internal
+/// \endcond
+
+/// writes the histogram as JSON: curvature type, range, bins, counts, the spline's second
+/// derivatives and samples (`spline_x`, `spline_y`), peaks and markers. Non-finite numbers are
+/// written as null. The interactive tool's `/api/histogram` answers with the same object.
 inline void write_histogram_json(std::ostream& out, const Curvature_histogram& h)
 {
   out.precision(12);
-  auto list = [&out](const auto& v) {
+  auto number = [&out](double x) {
+    if(std::isfinite(x)) out << x;
+    else out << "null";
+  };
+  auto list = [&](const auto& v) {
     out << '[';
-    for(std::size_t i = 0; i < v.size(); ++i) out << (i ? ", " : "") << v[i];
+    for(std::size_t i = 0; i < v.size(); ++i)
+    {
+      if(i) out << ", ";
+      number(double(v[i]));
+    }
     out << ']';
   };
-  out << "{\n  \"curvature\": \"" << curvature_type_name(h.type) << "\",\n  \"minimum\": " << h.minimum
-      << ",\n  \"maximum\": " << h.maximum << ",\n  \"bin_width\": " << h.bin_width
-      << ",\n  \"number_of_values\": " << h.number_of_values << ",\n  \"number_of_excluded\": " << h.number_of_excluded
+  std::vector<double> spline_x, spline_y;
+  internal::sample_histogram_spline(h, spline_x, spline_y);
+  out << "{\n  \"curvature\": \"" << curvature_type_name(h.type) << "\",\n  \"minimum\": ";
+  number(h.minimum);
+  out << ",\n  \"maximum\": ";
+  number(h.maximum);
+  out << ",\n  \"bin_width\": ";
+  number(h.bin_width);
+  out << ",\n  \"number_of_values\": " << h.number_of_values << ",\n  \"number_of_excluded\": " << h.number_of_excluded
       << ",\n  \"centers\": ";
   list(h.centers);
   out << ",\n  \"counts\": ";
   list(h.counts);
   out << ",\n  \"second_derivatives\": ";
   list(h.second_derivatives);
-  std::vector<double> spline;
-  for(double c : h.centers) spline.push_back(h.spline(c));
-  out << ",\n  \"spline_at_centers\": ";
-  list(spline);
+  out << ",\n  \"spline_x\": ";
+  list(spline_x);
+  out << ",\n  \"spline_y\": ";
+  list(spline_y);
   out << ",\n  \"peaks\": ";
   list(h.peaks);
   out << ",\n  \"markers\": ";

@@ -11,10 +11,12 @@
 #define CGAL_SURFACE_PARTITIONING_IO_POLYGON_MESH_IO_H
 
 #include <CGAL/Surface_partitioning/errors.h>
+#include <CGAL/Surface_partitioning/IO/write_atomically.h>
 #include <CGAL/Surface_partitioning/IO/abaqus_inp.h>
 #include <CGAL/Surface_partitioning/IO/fe_model.h>
 #include <CGAL/Surface_partitioning/IO/gmsh_msh.h>
 #include <CGAL/Surface_partitioning/IO/vtk.h>
+#include <CGAL/Surface_partitioning/IO/internal/file_scanner.h>
 
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -33,12 +35,21 @@
 #include <memory>
 #include <string>
 #include <sys/stat.h>
+#include <type_traits>
 #include <unistd.h>
 #include <vector>
 
 namespace CGAL {
 namespace Surface_partitioning {
 namespace IO {
+
+/// the extension of `path` with its dot, in lower case (empty if there is none)
+inline std::string file_extension(const std::string& path)
+{
+  const std::size_t dot = path.find_last_of('.'), slash = path.find_last_of('/');
+  if(dot == std::string::npos || (slash != std::string::npos && dot < slash)) return std::string();
+  return internal::lower_case(path.substr(dot));
+}
 
 /*!
  * \ingroup PkgSurfacePartitioningIO
@@ -242,11 +253,22 @@ inline Soup_defects soup_defects(std::size_t number_of_points, const std::vector
 namespace internal {
 
 // The checks and repairs of read_polygon_mesh_in_order() and polygon_soup_to_mesh_in_order(),
-// then the mesh; `source` names the input in messages.
+// then the mesh; `path` names the input in messages. Ids not set by the FE readers are
+// numbered from 1.
+// With Mesh = void, only the summary is filled.
 template <typename Mesh, typename Point>
 void soup_to_mesh_in_order(const std::string& path, std::vector<Point> points, std::vector<std::vector<std::size_t>> polygons,
-                           Mesh& mesh, Input_summary& s)
+                           Mesh* mesh, Input_summary& s)
 {
+  s.number_of_points = points.size();
+  s.number_of_polygons = polygons.size();
+  if(s.point_ids.empty()) // surface formats: ids from 1, as the FE formats number their nodes
+    for(std::size_t i = 0; i < points.size(); ++i) s.point_ids.push_back((long long)i + 1);
+  if(s.polygon_element_ids.empty())
+  {
+    for(std::size_t i = 0; i < polygons.size(); ++i) s.polygon_element_ids.push_back((long long)i + 1);
+    s.polygon_local_faces.assign(polygons.size(), std::int8_t(-1));
+  }
   if(polygons.empty()) throw Invalid_input(path + ": the mesh has no faces");
   for(std::size_t i = 0; i < points.size(); ++i)
   {
@@ -298,10 +320,13 @@ void soup_to_mesh_in_order(const std::string& path, std::vector<Point> points, s
     if(!internal::soup_defects(points.size(), kept).none())
       throw Invalid_input(path + ": the faces cannot be assembled into a surface mesh");
   }
-  mesh.clear();
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, kept, mesh);
-  if(num_faces(mesh) != kept.size() || num_vertices(mesh) < s.number_of_points)
-    throw Invalid_input(path + ": the faces cannot be assembled into a surface mesh");
+  if constexpr(!std::is_void<Mesh>::value)
+  {
+    mesh->clear();
+    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, kept, *mesh);
+    if(num_faces(*mesh) != kept.size() || num_vertices(*mesh) < s.number_of_points)
+      throw Invalid_input(path + ": the faces cannot be assembled into a surface mesh");
+  }
 }
 
 } // namespace internal
@@ -327,8 +352,7 @@ Input_summary read_polygon_mesh_in_order(const std::string& path, Mesh& mesh)
   struct stat st;
   if(::stat(path.c_str(), &st) != 0) throw Invalid_input(path + ": no such file");
   if(S_ISDIR(st.st_mode)) throw Invalid_input(path + ": is a directory, not a mesh file");
-  std::string ext = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  const std::string ext = file_extension(path);
   const bool fe_format = ext == ".msh" || ext == ".vtk" || ext == ".vtu" || ext == ".inp";
   if(ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".stl" && !fe_format)
     throw Invalid_input(path + ": unknown format '" + ext + "' (expected .off, .obj, .ply, .stl, .msh, .vtk, .vtu or .inp)");
@@ -360,15 +384,7 @@ Input_summary read_polygon_mesh_in_order(const std::string& path, Mesh& mesh)
     catch(const std::exception& e) { throw Invalid_input(path + ": cannot be read (" + e.what() + ")"); }
     if(!ok) throw Invalid_input(path + ": cannot be read as " + ext.substr(1) + " (malformed or truncated)");
   }
-  s.number_of_points = points.size();
-  s.number_of_polygons = polygons.size();
-  if(!fe_format)
-  {
-    for(std::size_t i = 0; i < points.size(); ++i) s.point_ids.push_back((long long)i + 1);
-    for(std::size_t i = 0; i < polygons.size(); ++i) s.polygon_element_ids.push_back((long long)i + 1);
-    s.polygon_local_faces.assign(polygons.size(), std::int8_t(-1));
-  }
-  internal::soup_to_mesh_in_order(path, std::move(points), std::move(polygons), mesh, s);
+  internal::soup_to_mesh_in_order(path, std::move(points), std::move(polygons), &mesh, s);
   return s;
 }
 
@@ -393,59 +409,25 @@ Input_summary polygon_soup_to_mesh_in_order(
 {
   Input_summary s;
   s.format = "soup";
-  s.number_of_points = points.size();
-  s.number_of_polygons = polygons.size();
-  for(std::size_t i = 0; i < points.size(); ++i) s.point_ids.push_back((long long)i + 1);
-  for(std::size_t i = 0; i < polygons.size(); ++i) s.polygon_element_ids.push_back((long long)i + 1);
-  s.polygon_local_faces.assign(polygons.size(), std::int8_t(-1));
-  internal::soup_to_mesh_in_order(source, std::move(points), std::move(polygons), mesh, s);
+  internal::soup_to_mesh_in_order(source, std::move(points), std::move(polygons), &mesh, s);
   return s;
 }
 
-/// \cond SKIP_IN_MANUAL
-namespace internal {
-
-inline std::vector<std::string>& pending_temporary_files()
-{
-  static std::vector<std::string> files;
-  return files;
-}
-
-} // namespace internal
-/// \endcond
-
 /*!
  * \ingroup PkgSurfacePartitioningIO
- * \brief writes a file atomically: `write(stream)` fills a temporary file next to `path`,
- * which is renamed to `path` only if everything succeeded. On failure the temporary file
- * is removed, any existing `path` is left untouched, and `Invalid_input` is thrown.
- * Temporary files still open are listed in `pending_temporary_files()` so that a signal
- * handler can remove them.
+ * \brief the summary `polygon_soup_to_mesh_in_order()` returns, with the same checks and
+ * repairs, without building a mesh: what `write_partitioned_mesh()` needs for a soup whose
+ * labels are known.
+ * \throws Invalid_input as `polygon_soup_to_mesh_in_order()`, except for the final assembly
  */
-inline void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& write,
-                             bool binary = false)
+template <typename Point>
+Input_summary summarize_polygon_soup(std::vector<Point> points, std::vector<std::vector<std::size_t>> polygons,
+                                     const std::string& source = "the mesh")
 {
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  internal::pending_temporary_files().push_back(tmp);
-  auto forget = [&]() {
-    auto& v = internal::pending_temporary_files();
-    v.erase(std::remove(v.begin(), v.end(), tmp), v.end());
-  };
-  {
-    std::ofstream out(tmp, binary ? std::ios::binary : std::ios::out);
-    if(!out) { forget(); throw Invalid_input(path + ": cannot be written"); }
-    try { write(out); }
-    catch(...) { out.close(); std::remove(tmp.c_str()); forget(); throw; }
-    out.flush();
-    if(!out) { out.close(); std::remove(tmp.c_str()); forget(); throw Invalid_input(path + ": write failed"); }
-  }
-  if(std::rename(tmp.c_str(), path.c_str()) != 0)
-  {
-    std::remove(tmp.c_str());
-    forget();
-    throw Invalid_input(path + ": cannot be renamed into place");
-  }
-  forget();
+  Input_summary s;
+  s.format = "soup";
+  internal::soup_to_mesh_in_order(source, std::move(points), std::move(polygons), static_cast<void*>(nullptr), s);
+  return s;
 }
 
 /// a distinct colour for each patch id (golden-ratio hues)
@@ -480,6 +462,164 @@ struct Partition_fields
   std::vector<std::pair<std::string, std::vector<double>>> point_reals; ///< e.g. k1, k2 per point
 };
 
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+inline void check_partition_output(const std::string& name, const Input_summary& in, const std::vector<long>& labels,
+                                   const Partition_fields& fields)
+{
+  if(labels.size() != in.polygons.size()) throw Invalid_input(name + ": one label per input face is needed");
+  if(!fields.g1_labels.empty() && fields.g1_labels.size() != in.polygons.size())
+    throw Invalid_input(name + ": one G1 label per input face is needed");
+  for(const auto& a : fields.face_reals)
+    if(a.second.size() != in.polygons.size()) throw Invalid_input(name + ": field " + a.first + " needs one value per input face");
+  for(const auto& a : fields.point_reals)
+    if(a.second.size() != in.points.size()) throw Invalid_input(name + ": field " + a.first + " needs one value per input point");
+}
+
+inline std::size_t number_of_kept_faces(const Input_summary& in)
+{
+  std::size_t kept = 0;
+  for(long f : in.face_of_polygon) kept += (f >= 0);
+  return kept;
+}
+
+inline void write_partition_ply(std::ostream& out, const Input_summary& in, const std::vector<long>& labels)
+{
+  out << "ply\nformat binary_little_endian 1.0\ncomment Surface_partitioning patches\n"
+      << "element vertex " << in.points.size() << "\nproperty double x\nproperty double y\nproperty double z\n"
+      << "element face " << number_of_kept_faces(in) << "\nproperty list uchar int vertex_indices\nproperty int patch\n"
+      << "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
+  for(const auto& p : in.points) out.write(reinterpret_cast<const char*>(p.data()), 3 * sizeof(double));
+  for(std::size_t i = 0; i < in.polygons.size(); ++i)
+  {
+    if(in.face_of_polygon[i] < 0) continue;
+    const unsigned char k = static_cast<unsigned char>(std::min<std::size_t>(in.polygons[i].size(), 255));
+    out.write(reinterpret_cast<const char*>(&k), 1);
+    for(std::size_t j = 0; j < k; ++j)
+    {
+      const std::int32_t v = static_cast<std::int32_t>(in.polygons[i][j]);
+      out.write(reinterpret_cast<const char*>(&v), 4);
+    }
+    const std::int32_t id = static_cast<std::int32_t>(labels[i]);
+    out.write(reinterpret_cast<const char*>(&id), 4);
+    const auto c = patch_color(std::size_t(labels[i] < 0 ? 0 : labels[i]));
+    out.write(reinterpret_cast<const char*>(c.data()), 3);
+  }
+}
+
+inline void write_partition_off(std::ostream& out, const Input_summary& in, const std::vector<long>& labels)
+{
+  out.precision(17);
+  out << "OFF\n" << in.points.size() << ' ' << number_of_kept_faces(in) << " 0\n";
+  for(const auto& p : in.points) out << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+  for(std::size_t i = 0; i < in.polygons.size(); ++i)
+  {
+    if(in.face_of_polygon[i] < 0) continue;
+    out << in.polygons[i].size();
+    for(std::size_t v : in.polygons[i]) out << ' ' << v;
+    const auto c = patch_color(std::size_t(labels[i] < 0 ? 0 : labels[i]));
+    out << ' ' << int(c[0]) << ' ' << int(c[1]) << ' ' << int(c[2]) << '\n';
+  }
+}
+
+// The kept faces of the input, with their labels and model ids, in input order (the FE formats).
+struct Kept_faces
+{
+  std::vector<std::vector<std::size_t>> faces;
+  std::vector<long> patch, g1;
+  std::vector<long long> element_ids;
+  std::vector<std::int8_t> local_faces;
+  std::vector<std::size_t> input_index;
+
+  Kept_faces(const Input_summary& in, const std::vector<long>& labels, const Partition_fields& fields)
+  {
+    for(std::size_t i = 0; i < in.polygons.size(); ++i)
+    {
+      if(in.face_of_polygon[i] < 0) continue;
+      input_index.push_back(i);
+      faces.push_back(in.polygons[i]);
+      patch.push_back(labels[i]);
+      element_ids.push_back(in.polygon_element_ids[i]);
+      local_faces.push_back(in.polygon_local_faces[i]);
+      if(!fields.g1_labels.empty()) g1.push_back(fields.g1_labels[i]);
+    }
+  }
+};
+
+inline void write_partition_msh(std::ostream& out, const Input_summary& in, const Kept_faces& k)
+{
+  // new elements for faces of volume elements; the model's tags for surface elements
+  std::vector<long long> tags = k.element_ids;
+  if(in.from_volume)
+    for(std::size_t f = 0; f < tags.size(); ++f) tags[f] = (long long)f + 1;
+  write_gmsh_msh(out, in.points, in.point_ids, k.faces, tags, k.patch);
+}
+
+inline void write_partition_vtu(std::ostream& out, const Input_summary& in, const Kept_faces& k,
+                                const Partition_fields& fields)
+{
+  Vtu_fields vf;
+  vf.cell_integers.emplace_back("patch", k.patch);
+  if(!k.g1.empty()) vf.cell_integers.emplace_back("g1_patch", k.g1);
+  for(const auto& a : fields.face_reals)
+  {
+    std::vector<double> v;
+    for(std::size_t i : k.input_index) v.push_back(a.second[i]);
+    vf.cell_reals.emplace_back(a.first, std::move(v));
+  }
+  vf.point_reals = fields.point_reals;
+  write_vtu(out, in.points, k.faces, vf);
+}
+
+inline void write_partition_inp(std::ostream& out, const Input_summary& in, const Kept_faces& k)
+{
+  const FE_model* mesh_to_write = in.format == "inp" ? nullptr : in.fe_model.get();
+  FE_model surface_model; // surface formats: the surface as S3/S4 shells
+  if(!in.fe_model)
+  {
+    surface_model.nodes = in.points;
+    surface_model.node_ids = in.point_ids;
+    for(std::size_t f = 0; f < k.faces.size(); ++f)
+    {
+      if(k.faces[f].size() > 4) throw Invalid_input("an .inp mesh cannot hold polygons with more than 4 corners");
+      surface_model.add_element(k.faces[f].size() == 3 ? Element_shape::TRIANGLE : Element_shape::QUADRILATERAL,
+                                k.element_ids[f], k.faces[f]);
+    }
+    mesh_to_write = &surface_model;
+  }
+  write_abaqus_patches(out, mesh_to_write, in.point_ids, k.faces, k.element_ids, k.local_faces, k.patch);
+}
+
+inline bool is_partition_output_format(const std::string& format)
+{
+  return format == "ply" || format == "off" || format == "msh" || format == "vtu" || format == "inp";
+}
+
+} // namespace internal
+/// \endcond
+
+/*!
+ * \ingroup PkgSurfacePartitioningIO
+ * \brief writes the input surface (input order) with one label per input face to a stream,
+ * in `format` (an extension without the dot, as for the file overload below: `ply`, `off`,
+ * `msh`, `vtu` or `inp`). Open `out` in binary mode for `ply`. Dropped faces are omitted.
+ * \throws Invalid_input on an unknown format or arrays of the wrong size
+ */
+inline void write_partitioned_mesh(std::ostream& out, const std::string& format, const Input_summary& in,
+                                   const std::vector<long>& labels, const Partition_fields& fields = Partition_fields())
+{
+  internal::check_partition_output("output", in, labels, fields);
+  if(format == "ply") return internal::write_partition_ply(out, in, labels);
+  if(format == "off") return internal::write_partition_off(out, in, labels);
+  if(!internal::is_partition_output_format(format))
+    throw Invalid_input("unknown output format '" + format + "' (expected ply, off, msh, vtu or inp)");
+  const internal::Kept_faces kept(in, labels, fields);
+  if(format == "msh") internal::write_partition_msh(out, in, kept);
+  else if(format == "vtu") internal::write_partition_vtu(out, in, kept, fields);
+  else internal::write_partition_inp(out, in, kept);
+}
+
 /*!
  * \ingroup PkgSurfacePartitioningIO
  * \brief writes the input surface (input order) with one label per input face. The format
@@ -494,129 +634,27 @@ struct Partition_fields
  *   is written first (`write_abaqus_patches()`).
  *
  * Dropped faces are omitted. The file is written atomically.
+ * \throws Invalid_input on an unknown extension, arrays of the wrong size, or a failed write
  */
 inline void write_partitioned_mesh(const std::string& path, const Input_summary& in, const std::vector<long>& labels,
                                    const Partition_fields& fields = Partition_fields())
 {
-  if(labels.size() != in.polygons.size()) throw Invalid_input(path + ": one label per input face is needed");
-  if(!fields.g1_labels.empty() && fields.g1_labels.size() != in.polygons.size())
-    throw Invalid_input(path + ": one G1 label per input face is needed");
-  for(const auto& a : fields.face_reals)
-    if(a.second.size() != in.polygons.size()) throw Invalid_input(path + ": field " + a.first + " needs one value per input face");
-  for(const auto& a : fields.point_reals)
-    if(a.second.size() != in.points.size()) throw Invalid_input(path + ": field " + a.first + " needs one value per input point");
-  std::string ext = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  std::size_t kept = 0;
-  for(long f : in.face_of_polygon) kept += (f >= 0);
-  if(ext == ".ply")
-    write_atomically(path, [&](std::ostream& out) {
-      out << "ply\nformat binary_little_endian 1.0\ncomment Surface_partitioning patches\n"
-          << "element vertex " << in.points.size() << "\nproperty double x\nproperty double y\nproperty double z\n"
-          << "element face " << kept << "\nproperty list uchar int vertex_indices\nproperty int patch\n"
-          << "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
-      for(const auto& p : in.points) out.write(reinterpret_cast<const char*>(p.data()), 3 * sizeof(double));
-      for(std::size_t i = 0; i < in.polygons.size(); ++i)
-      {
-        if(in.face_of_polygon[i] < 0) continue;
-        const unsigned char k = static_cast<unsigned char>(std::min<std::size_t>(in.polygons[i].size(), 255));
-        out.write(reinterpret_cast<const char*>(&k), 1);
-        for(std::size_t j = 0; j < k; ++j)
-        {
-          const std::int32_t v = static_cast<std::int32_t>(in.polygons[i][j]);
-          out.write(reinterpret_cast<const char*>(&v), 4);
-        }
-        const std::int32_t id = static_cast<std::int32_t>(labels[i]);
-        out.write(reinterpret_cast<const char*>(&id), 4);
-        const auto c = patch_color(std::size_t(labels[i] < 0 ? 0 : labels[i]));
-        out.write(reinterpret_cast<const char*>(c.data()), 3);
-      }
-    }, true);
-  else if(ext == ".off")
-    write_atomically(path, [&](std::ostream& out) {
-      out.precision(17);
-      out << "OFF\n" << in.points.size() << ' ' << kept << " 0\n";
-      for(const auto& p : in.points) out << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
-      for(std::size_t i = 0; i < in.polygons.size(); ++i)
-      {
-        if(in.face_of_polygon[i] < 0) continue;
-        out << in.polygons[i].size();
-        for(std::size_t v : in.polygons[i]) out << ' ' << v;
-        const auto c = patch_color(std::size_t(labels[i] < 0 ? 0 : labels[i]));
-        out << ' ' << int(c[0]) << ' ' << int(c[1]) << ' ' << int(c[2]) << '\n';
-      }
-    });
-  else if(ext == ".msh" || ext == ".vtu" || ext == ".inp")
-  {
-    // the kept faces, their labels and ids, in input order
-    std::vector<std::vector<std::size_t>> faces;
-    std::vector<long> patch, g1;
-    std::vector<long long> element_ids;
-    std::vector<std::int8_t> local_faces;
-    std::vector<std::size_t> kept_index;
-    for(std::size_t i = 0; i < in.polygons.size(); ++i)
-    {
-      if(in.face_of_polygon[i] < 0) continue;
-      kept_index.push_back(i);
-      faces.push_back(in.polygons[i]);
-      patch.push_back(labels[i]);
-      element_ids.push_back(in.polygon_element_ids[i]);
-      local_faces.push_back(in.polygon_local_faces[i]);
-      if(!fields.g1_labels.empty()) g1.push_back(fields.g1_labels[i]);
-    }
-    if(ext == ".msh")
-    {
-      // New elements for faces of volume elements; the model's tags for surface elements.
-      std::vector<long long> tags = element_ids;
-      if(in.from_volume)
-        for(std::size_t f = 0; f < tags.size(); ++f) tags[f] = (long long)f + 1;
-      write_atomically(path, [&](std::ostream& out) { write_gmsh_msh(out, in.points, in.point_ids, faces, tags, patch); });
-    }
-    else if(ext == ".vtu")
-    {
-      Vtu_fields vf;
-      vf.cell_integers.emplace_back("patch", patch);
-      if(!g1.empty()) vf.cell_integers.emplace_back("g1_patch", g1);
-      for(const auto& a : fields.face_reals)
-      {
-        std::vector<double> v;
-        for(std::size_t i : kept_index) v.push_back(a.second[i]);
-        vf.cell_reals.emplace_back(a.first, std::move(v));
-      }
-      vf.point_reals = fields.point_reals;
-      write_atomically(path, [&](std::ostream& out) { write_vtu(out, in.points, faces, vf); });
-    }
-    else
-    {
-      const FE_model* mesh_to_write = in.format == "inp" ? nullptr : in.fe_model.get();
-      FE_model surface_model; // surface formats: the surface as S3/S4 shells
-      if(!in.fe_model)
-      {
-        surface_model.nodes = in.points;
-        surface_model.node_ids = in.point_ids;
-        for(std::size_t f = 0; f < faces.size(); ++f)
-        {
-          if(faces[f].size() > 4) throw Invalid_input(path + ": an .inp mesh cannot hold polygons with more than 4 corners");
-          surface_model.add_element(faces[f].size() == 3 ? Element_shape::TRIANGLE : Element_shape::QUADRILATERAL, element_ids[f], faces[f]);
-        }
-        mesh_to_write = &surface_model;
-      }
-      try
-      {
-        write_atomically(path, [&](std::ostream& out) {
-          write_abaqus_patches(out, mesh_to_write, in.point_ids, faces, element_ids, local_faces, patch);
-        });
-      }
-      catch(const Invalid_input& e)
-      {
-        const std::string what = e.what();
-        if(what.compare(0, path.size(), path) == 0) throw;
-        throw Invalid_input(path + ": " + what);
-      }
-    }
-  }
-  else
+  internal::check_partition_output(path, in, labels, fields);
+  const std::string ext = file_extension(path);
+  const std::string format = ext.empty() ? ext : ext.substr(1);
+  if(!internal::is_partition_output_format(format))
     throw Invalid_input(path + ": unknown output format '" + ext + "' (expected .ply, .off, .msh, .vtu or .inp)");
+  try
+  {
+    write_atomically(path, [&](std::ostream& out) { write_partitioned_mesh(out, format, in, labels, fields); },
+                     format == "ply");
+  }
+  catch(const Invalid_input& e)
+  {
+    const std::string what = e.what();
+    if(what.compare(0, path.size(), path) == 0) throw;
+    throw Invalid_input(path + ": " + what);
+  }
 }
 
 /*!

@@ -433,6 +433,31 @@ inline FE_model read_vtk_legacy(const std::string& path)
   return m;
 }
 
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// The byte order, header size and compression of a .vtu file, from its <VTKFile> tag.
+inline Vtu_layout vtu_layout_of(File_scanner& in, const std::string& text)
+{
+  const std::size_t root = text.find("<VTKFile");
+  if(root == std::string::npos) in.fail("not a VTK XML file (no <VTKFile>)");
+  const std::size_t root_end = text.find('>', root);
+  if(root_end == std::string::npos) in.fail("malformed <VTKFile>");
+  const std::string root_tag = text.substr(root, root_end - root);
+  if(xml_attribute(root_tag, "type") != "UnstructuredGrid")
+    in.fail("VTK XML type '" + xml_attribute(root_tag, "type") + "' is not supported (UnstructuredGrid is)");
+  Vtu_layout layout;
+  layout.swap = (xml_attribute(root_tag, "byte_order") == "BigEndian") == host_is_little_endian();
+  layout.header_size = xml_attribute(root_tag, "header_type") == "UInt64" ? 8 : 4;
+  const std::string compressor = xml_attribute(root_tag, "compressor");
+  if(!compressor.empty() && compressor != "vtkZLibDataCompressor") in.fail("compressor " + compressor + " is not supported (zlib is)");
+  layout.compressed = !compressor.empty();
+  return layout;
+}
+
+} // namespace internal
+/// \endcond
+
 /*!
  * \ingroup PkgSurfacePartitioningIO
  * \brief reads a VTK XML unstructured grid (`.vtu`): data arrays in ASCII, base64 or appended
@@ -446,19 +471,7 @@ inline FE_model read_vtu(const std::string& path)
   internal::File_scanner in(path, text);
   FE_model m;
   m.format = "vtu";
-  const std::size_t root = text.find("<VTKFile");
-  if(root == std::string::npos) in.fail("not a VTK XML file (no <VTKFile>)");
-  const std::size_t root_end = text.find('>', root);
-  if(root_end == std::string::npos) in.fail("malformed <VTKFile>");
-  const std::string root_tag = text.substr(root, root_end - root);
-  if(internal::xml_attribute(root_tag, "type") != "UnstructuredGrid")
-    in.fail("VTK XML type '" + internal::xml_attribute(root_tag, "type") + "' is not supported (UnstructuredGrid is)");
-  internal::Vtu_layout layout;
-  layout.swap = (internal::xml_attribute(root_tag, "byte_order") == "BigEndian") == internal::host_is_little_endian();
-  layout.header_size = internal::xml_attribute(root_tag, "header_type") == "UInt64" ? 8 : 4;
-  const std::string compressor = internal::xml_attribute(root_tag, "compressor");
-  if(!compressor.empty() && compressor != "vtkZLibDataCompressor") in.fail("compressor " + compressor + " is not supported (zlib is)");
-  layout.compressed = !compressor.empty();
+  const internal::Vtu_layout layout = internal::vtu_layout_of(in, text);
 
   // Appended data: raw bytes after '_' up to the closing tag, or base64.
   const char* appended_begin = nullptr;

@@ -28,6 +28,7 @@
 #include <tbb/enumerable_thread_specific.h>
 #endif
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -60,6 +61,21 @@ inline Vec3 normalized(const Vec3& a)
   return n > 0 ? scale(a, 1. / n) : Vec3{0., 0., 0.};
 }
 
+// The one bounding-box helper: points are added, the diagonal is 0 for none.
+struct Bounding_box
+{
+  Vec3 lo{{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+           std::numeric_limits<double>::infinity()}};
+  Vec3 hi{{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+           -std::numeric_limits<double>::infinity()}};
+
+  void add(const Vec3& p)
+  {
+    for(int i = 0; i < 3; ++i) { lo[i] = (std::min)(lo[i], p[i]); hi[i] = (std::max)(hi[i], p[i]); }
+  }
+  double diagonal() const { return lo[0] <= hi[0] ? norm(sub(hi, lo)) : 0.; }
+};
+
 struct Face_graph_arrays
 {
   std::size_t number_of_vertices = 0;
@@ -74,20 +90,17 @@ struct Face_graph_arrays
 
   Vec3 point(Index v) const { return {points[3 * v], points[3 * v + 1], points[3 * v + 2]}; }
   std::size_t degree(Index f) const { return face_start[f + 1] - face_start[f]; }
-
-  double bbox_diagonal() const
-  {
-    if(number_of_vertices == 0) return 0.;
-    Vec3 lo = point(0), hi = lo;
-    for(Index v = 1; v < number_of_vertices; ++v)
-      for(int i = 0; i < 3; ++i)
-      {
-        lo[i] = (std::min)(lo[i], points[3 * v + i]);
-        hi[i] = (std::max)(hi[i], points[3 * v + i]);
-      }
-    return norm(sub(hi, lo));
-  }
 };
+
+// The corners after and before corner c in face f.
+inline std::size_t next_corner(const Face_graph_arrays& a, Index f, std::size_t c)
+{
+  return c + 1 < a.face_start[f + 1] ? c + 1 : a.face_start[f];
+}
+inline std::size_t previous_corner(const Face_graph_arrays& a, Index f, std::size_t c)
+{
+  return c > a.face_start[f] ? c - 1 : a.face_start[f + 1] - 1;
+}
 
 inline void build_vertex_faces(Face_graph_arrays& a);
 

@@ -38,7 +38,7 @@ inline Fit_status fit_jet(const std::vector<Vec3>& pts, const Vec3& mean_normal,
   const double jk1 = form.principal_curvatures(0), jk2 = form.principal_curvatures(1);
   if(!std::isfinite(jk1) || !std::isfinite(jk2)) return Fit_status::ILL_CONDITIONED;
   // Jet fitting measures curvature against the normal with the opposite sign
-  // (cgal_reference.md section 5): our k1 = -jet k2 along d2, our k2 = -jet k1 along d1.
+  // (manual, section 2 "Estimators"): our k1 = -jet k2 along d2, our k2 = -jet k1 along d1.
   auto v3 = [](const K::Vector_3& v) { return Vec3{v.x(), v.y(), v.z()}; };
   rec.k1 = -jk2;
   rec.k2 = -jk1;

@@ -9,9 +9,10 @@
 #ifndef CGAL_SURFACE_PARTITIONING_INTERNAL_MESH_STATE_H
 #define CGAL_SURFACE_PARTITIONING_INTERNAL_MESH_STATE_H
 
-#include <CGAL/Surface_partitioning/g1_partition.h>
-#include <CGAL/Surface_partitioning/vertex_curvatures.h>
+#include <CGAL/Surface_partitioning/curvature_record.h>
+#include <CGAL/Surface_partitioning/internal/face_graph_arrays.h>
 
+#include <cstdint>
 #include <vector>
 
 namespace CGAL {
@@ -25,25 +26,12 @@ struct Mesh_state
   std::vector<double> areas;
   std::vector<Index> g1;            // G1 patch of each face
   std::size_t number_of_g1_patches = 0;
-  Partition_statistics statistics;
   Patch_curvatures curvatures;
   std::vector<char> barrier_corner;          // the edge (c, c+1) is sharp, border or non-manifold
   std::vector<std::uint32_t> corner_record; // record of the corner's vertex sector (vertex_curvatures.h)
 
   const Curvature_record& corner(std::size_t c) const { return curvatures.m_records[corner_record[c]]; }
 };
-
-// Step 2.2.1 on the state: `barrier_corner` holds the sharp, border and patch-border edges;
-// the sharp edges inside a patch that are no crease are dropped from it, then the records are
-// estimated per vertex sector.
-inline void estimate_curvatures_without_crossing_creases(Mesh_state& st, double crease_angle,
-                                                         const Estimator_settings& settings)
-{
-  mark_creases(st.arrays, st.normals, st.g1, crease_angle, shallow_crease_angle, st.barrier_corner);
-  estimate_curvatures_on_arrays<CGAL::Parallel_if_available_tag>(st.arrays, st.g1, st.barrier_corner, st.normals,
-                                                                 st.areas, settings, st.curvatures, st.corner_record);
-}
-
 
 } // namespace internal
 } // namespace Surface_partitioning

@@ -3,13 +3,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Our nodal curvature fit (paper section 2.2.1, reconstruction of its reference [7] in
-// method.md): a PCA-oriented height function w = f(u, v) through the vertex, fitted by
+// the manual, section 2 "Nodal curvatures"): a PCA-oriented height function w = f(u, v) through the vertex, fitted by
 // linear least squares, and the curvature of its graph at the origin.
 //   degree 2 (the paper's quadric): w = a u^2 + b uv + c v^2 + d u + e v
 //   degree 4 (our "quartic"):      all monomials of degree 1 to 4
 // The linear terms are required: the PCA normal is tilted on irregular meshes.
 // There is no constant term: FE nodes lie on the true surface, so the graph passes through
-// the vertex (method.md "measure": measured 5-30% lower RMS error without it; see the tests).
+// the vertex (manual, section 2 "Measured: no constant term": measured 5-30% lower RMS error without it; see the tests).
 // Coordinates are scaled by their RMS radius (preconditioning), and the normal equations are
 // solved with a fixed-size Eigen Cholesky (LDLT when a pivot is small), which measured about
 // 3x faster than a QR of the design matrix at equal accuracy on the analytic meshes.

@@ -32,10 +32,11 @@ inline double relative_primitive_residual(const std::vector<Eigen::Vector3d>& po
 {
   const std::size_t n = points.size();
   if(n < 6) return 0.;
-  Eigen::Vector3d lo = points[0], hi = points[0], centroid = Eigen::Vector3d::Zero();
-  for(const Eigen::Vector3d& p : points) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); centroid += p; }
+  Bounding_box box;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for(const Eigen::Vector3d& p : points) { box.add({{p[0], p[1], p[2]}}); centroid += p; }
   centroid /= double(n);
-  const double diagonal = (hi - lo).norm();
+  const double diagonal = box.diagonal();
   if(!(diagonal > 0.)) return 0.;
   // centred and scaled coordinates: the algebraic fits below are then well conditioned
   std::vector<Eigen::Vector3d> q(n);

@@ -19,15 +19,14 @@ namespace CGAL {
 namespace Surface_partitioning {
 namespace internal {
 
-// Grows region `id` from `seed` (which gets `id`): a face g across the edge at corner c of a
-// grown face f joins when region[g] == NO_FACE and accept(f, c, g). `queue` receives the
-// region's faces in the order they joined (first-in first-out, the paper's breadth-first).
+// Grows the regions of the faces in `queue` (already labelled in `region`): a face g across the
+// edge at corner c of a grown face f joins f's region when region[g] == NO_FACE and
+// accept(f, c, g). `queue` receives the faces in the order they joined (first-in first-out,
+// the paper's breadth-first). The one traversal of the package: every step passes its test.
 template <typename Accept>
-void grow_faces(const Face_graph_arrays& a, std::vector<Index>& region, Index seed, Index id, const Accept& accept,
-                std::vector<Index>& queue)
+void grow_faces_from_queue(const Face_graph_arrays& a, std::vector<Index>& region, const Accept& accept,
+                           std::vector<Index>& queue)
 {
-  region[seed] = id;
-  queue.assign(1, seed);
   for(std::size_t head = 0; head < queue.size(); ++head)
   {
     const Index f = queue[head];
@@ -35,10 +34,20 @@ void grow_faces(const Face_graph_arrays& a, std::vector<Index>& region, Index se
     {
       const Index g = a.corner_neighbor[c];
       if(g == NO_FACE || region[g] != NO_FACE || !accept(f, c, g)) continue;
-      region[g] = id;
+      region[g] = region[f];
       queue.push_back(g);
     }
   }
+}
+
+// Grows region `id` from `seed` (which gets `id`); see grow_faces_from_queue().
+template <typename Accept>
+void grow_faces(const Face_graph_arrays& a, std::vector<Index>& region, Index seed, Index id, const Accept& accept,
+                std::vector<Index>& queue)
+{
+  region[seed] = id;
+  queue.assign(1, seed);
+  grow_faces_from_queue(a, region, accept, queue);
 }
 
 template <typename Accept>
@@ -52,17 +61,10 @@ void grow_faces(const Face_graph_arrays& a, std::vector<Index>& region, Index se
 template <typename Faces>
 double faces_bbox_diagonal(const Face_graph_arrays& a, const Faces& faces)
 {
-  const double inf = std::numeric_limits<double>::infinity();
-  Vec3 lo{inf, inf, inf}, hi{-inf, -inf, -inf};
-  bool any = false;
+  Bounding_box box;
   for(Index f : faces)
-    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
-    {
-      const Vec3 p = a.point(a.corner_vertex[c]);
-      for(int i = 0; i < 3; ++i) { lo[i] = (std::min)(lo[i], p[i]); hi[i] = (std::max)(hi[i], p[i]); }
-      any = true;
-    }
-  return any ? norm(sub(hi, lo)) : 0.;
+    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c) box.add(a.point(a.corner_vertex[c]));
+  return box.diagonal();
 }
 
 } // namespace internal

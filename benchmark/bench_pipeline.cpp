@@ -24,14 +24,19 @@
 
 #include <malloc.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <string>
 #include <vector>
@@ -97,11 +102,64 @@ void row(const std::string& mesh, const std::string& stage, std::size_t items, c
 
 struct Case { std::string name, path; };
 
+// The floor of any OFF reader: the file tokenized into flat arrays (points, corners, face
+// offsets) with std::from_chars, no validation, no halfedges. Returns the number of faces.
+std::size_t parse_off_floor(const std::string& path, std::vector<double>& points, std::vector<std::uint32_t>& corners,
+                            std::vector<std::uint32_t>& offsets)
+{
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const char* p = text.data();
+  const char* end = p + text.size();
+  auto skip = [&] { while(p < end && (*p == ' ' || *p == '\n' || *p == '\r' || *p == '\t')) ++p; };
+  auto next_size = [&] { skip(); std::size_t v = 0; p = std::from_chars(p, end, v).ptr; return v; };
+  p += 3; // "OFF"
+  const std::size_t nv = next_size(), nf = next_size();
+  next_size();
+  points.resize(3 * nv);
+  for(double& x : points) { skip(); p = std::from_chars(p, end, x).ptr; }
+  corners.clear();
+  offsets.assign(1, 0);
+  offsets.reserve(nf + 1);
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    const std::size_t k = next_size();
+    for(std::size_t i = 0; i < k; ++i) corners.push_back(std::uint32_t(next_size()));
+    offsets.push_back(std::uint32_t(corners.size()));
+  }
+  return nf;
+}
+
+// The command line `partition INPUT --labels FILE --quiet` run as a child process: its wall
+// time and peak resident memory (the child's ru_maxrss). Returns false if it could not run.
+bool run_cli(const std::string& tool, const std::string& input, double& seconds, double& peak_mb)
+{
+  CGAL::Real_timer timer;
+  timer.start();
+  const pid_t pid = fork();
+  if(pid < 0) return false;
+  if(pid == 0)
+  {
+    execl(tool.c_str(), tool.c_str(), "partition", input.c_str(), "--labels", "/tmp/sp_bench_cli.labels", "--quiet",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  rusage u;
+  if(wait4(pid, &status, 0, &u) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return false;
+  timer.stop();
+  seconds = timer.time();
+  peak_mb = double(u.ru_maxrss) / 1024.;
+  return true;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
   bool quick = false;
+  const std::string self = argv[0];
+  const std::string tool = self.substr(0, self.find_last_of('/') + 1) + "surface_partitioning";
   std::string large = "../shared/data/cad/fused_primitives/fused_primitives_large_tri.off.gz";
   int threads = 0;
   for(int i = 1; i < argc; ++i)
@@ -195,6 +253,11 @@ int main(int argc, char** argv)
     const std::size_t nf = num_faces(mesh), nv = num_vertices(mesh);
     row(c.name, "peer: PMP::IO::read_polygon_mesh", nf, "faces", t_cgal_read);
     row(c.name, "read (ours: + order, repair map)", nf, "faces", t_read, t_cgal_read, "CGAL read");
+    std::vector<double> floor_points;
+    std::vector<std::uint32_t> floor_corners, floor_offsets;
+    const double t_floor = median_time(reps, [&] { parse_off_floor(c.path, floor_points, floor_corners, floor_offsets); });
+    row(c.name, "floor: tokenize into flat arrays", nf, "faces", t_floor, t_read, "our read");
+    std::printf("%-22s %-34s %8.1fx the floor (goal <= 3x)\n", c.name.c_str(), "read / floor", t_read / t_floor);
 
     auto pid = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:pid", 0).first;
     auto eif = mesh.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
@@ -234,6 +297,8 @@ int main(int argc, char** argv)
     row(c.name, "  histograms+markers+G2 (auto-off)", nf, "faces", std::max(1e-9, t_hybrid - t_g1only));
     row(c.name, "pipeline G1+curv+hist+G2 (auto)", nf, "faces", t_hybrid, t_cgal_read, "CGAL read");
     row(c.name, "pipeline with planar regions", nf, "faces", t_planar, t_hybrid, "pipeline without");
+    std::printf("%-22s %-34s %8.2fx G1+curvatures (goal <= 1x)\n", c.name.c_str(), "automatic G2 / (G1+curvatures)",
+                std::max(1e-9, t_hybrid - t_g1only) / t_g1only);
     per_face.push_back({c.name, t_g1only / double(nf) * 1e9, t_hybrid / double(nf) * 1e9, keep->number_of_patches()});
 
     // memory: the Surface_mesh itself, and what the pipeline needs beyond it
@@ -271,6 +336,15 @@ int main(int argc, char** argv)
     row(c.name, "write PLY", nf, "faces", t_ply);
     const double t_cli = t_read + t_hybrid + t_write + t_ply;
     row(c.name, "read+pipeline+write (CLI work)", nf, "faces", t_cli, t_cgal_read, "CGAL read");
+    double cli_seconds = 0., cli_mb = 0.;
+    if(run_cli(tool, c.path, cli_seconds, cli_mb))
+    {
+      std::printf("%-22s %-34s %9.4f s, %8.0f MB peak RSS: %.2fx CGAL read (goal <= 0.4x), %.2fx the Surface_mesh\n",
+                  c.name.c_str(), "CLI partition --labels (process)", cli_seconds, cli_mb, cli_seconds / t_cgal_read,
+                  cli_mb / std::max(1., mesh_mb));
+    }
+    else
+      std::printf("%-22s %-34s not run (%s missing or failed)\n", c.name.c_str(), "CLI partition --labels (process)", tool.c_str());
   }
   // The automatic G2 stage does more work when it finds more patches (its recursion), so
   // the output size is printed next to the time per face.

@@ -5,7 +5,10 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_partitioning/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/IO/polygon_soup_io.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -179,4 +182,62 @@ TEST_CASE("a soup summary without a mesh equals the one with it", "[io][bad-inpu
   CHECK(summary.point_ids == std::vector<long long>{1, 2, 3, 4});
   CHECK(summary.polygon_element_ids == std::vector<long long>{1, 2, 3, 4, 5});
   CHECK_THROWS_WITH(SP::IO::summarize_polygon_soup(points, {{0, 1, 9}}, "soup"), Catch::Contains("soup: face 0 has vertex index 9"));
+}
+
+TEST_CASE("the direct Surface_mesh build equals PMP::polygon_soup_to_polygon_mesh", "[io]")
+{
+  // the bundled part with holes cut (border loops), then with an isolated vertex and shuffled faces
+  std::vector<K::Point_3> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  REQUIRE(CGAL::IO::read_polygon_soup(std::string(SP_EXAMPLE_DATA_DIR) + "/plate_holes.off", points, polygons));
+  { // the part is closed: cut small holes, whose vertices stay manifold (one open fan each)
+    std::vector<char> touched(points.size(), 0);
+    std::vector<std::vector<std::size_t>> kept;
+    for(std::size_t i = 0; i < polygons.size(); ++i)
+    {
+      bool free = i % 97 == 0;
+      for(std::size_t v : polygons[i]) free = free && !touched[v];
+      if(!free) { kept.push_back(polygons[i]); continue; }
+      for(std::size_t v : polygons[i]) touched[v] = 1;
+    }
+    polygons = kept;
+  }
+  for(int variant = 0; variant < 2; ++variant)
+  {
+    if(variant == 1)
+    {
+      std::reverse(polygons.begin(), polygons.end());
+      for(std::size_t i = 0; i + 1 < polygons.size(); i += 7) std::swap(polygons[i], polygons[polygons.size() - 1 - i / 2]);
+      points.emplace_back(100., 100., 100.); // isolated
+    }
+    Mesh fast, reference;
+    SP::IO::polygon_soup_to_mesh_in_order(points, polygons, fast);
+    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, reference);
+    INFO("variant " << variant);
+    REQUIRE(fast.is_valid(false));
+    REQUIRE(num_vertices(fast) == num_vertices(reference));
+    REQUIRE(num_edges(fast) == num_edges(reference));
+    REQUIRE(num_faces(fast) == num_faces(reference));
+    bool same_faces = true, same_borders = true, same_points = true;
+    for(auto f : fast.faces())
+    {
+      std::vector<std::size_t> a, b;
+      for(auto v : vertices_around_face(fast.halfedge(f), fast)) a.push_back(std::size_t(v));
+      for(auto v : vertices_around_face(reference.halfedge(f), reference)) b.push_back(std::size_t(v));
+      same_faces = same_faces && a == b; // also the same first vertex: the corner order of the pipeline
+    }
+    for(auto v : fast.vertices())
+    {
+      same_borders = same_borders && fast.is_border(v) == reference.is_border(v) && fast.is_isolated(v) == reference.is_isolated(v);
+      same_points = same_points && fast.point(v) == reference.point(v);
+    }
+    CHECK(same_faces);
+    CHECK(same_borders);
+    CHECK(same_points);
+    std::size_t border_fast = 0, border_reference = 0;
+    for(auto h : fast.halfedges()) border_fast += fast.is_border(h);
+    for(auto h : reference.halfedges()) border_reference += reference.is_border(h);
+    CHECK(border_fast == border_reference);
+    CHECK(border_fast > 0);
+  }
 }

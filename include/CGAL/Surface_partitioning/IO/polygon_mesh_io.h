@@ -22,6 +22,7 @@
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
 #include <array>
@@ -32,6 +33,7 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <limits>
 #include <memory>
 #include <string>
 #include <sys/stat.h>
@@ -181,37 +183,65 @@ struct Soup_defects
   bool none() const { return non_manifold_edges == 0 && inconsistent_edges == 0 && non_manifold_vertices == 0; }
 };
 
-inline Soup_defects soup_defects(std::size_t number_of_points, const std::vector<std::vector<std::size_t>>& polygons)
+// The soup as flat 32-bit corner arrays with the opposite corner of every edge (a corner c
+// stands for the edge from its vertex to the next corner's), and its defects. Shared by the
+// check and by the direct Surface_mesh build (measured on the shuffled 2M-face part: the
+// vector-of-vector version of the check took 3.4 s; see the manual, "Accuracy and speed").
+struct Soup_topology
 {
-  Soup_defects d;
-  std::vector<std::size_t> start(number_of_points + 1, 0), corner_start(polygons.size() + 1, 0);
-  for(std::size_t f = 0; f < polygons.size(); ++f) corner_start[f + 1] = corner_start[f] + polygons[f].size();
-  const std::size_t nc = corner_start.back();
-  // directed edge (u -> v) of corner c: bucket by the smaller end
+  static constexpr std::uint32_t NO_CORNER = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> corner_start;  // per polygon, then the total
+  std::vector<std::uint32_t> corner_vertex;
+  std::vector<std::uint32_t> next;          // the next corner in the polygon
+  std::vector<std::uint32_t> opposite;      // the corner of the same edge in the other direction, or NO_CORNER
+  std::size_t number_of_edges = 0;
+  Soup_defects defects;
+};
+
+inline Soup_topology soup_topology(std::size_t number_of_points, const std::vector<std::vector<std::size_t>>& polygons)
+{
+  typedef std::uint32_t I;
+  Soup_topology t;
+  std::size_t corners = 0;
+  for(const auto& q : polygons) corners += q.size();
+  if(corners >= Soup_topology::NO_CORNER || number_of_points >= Soup_topology::NO_CORNER)
+    throw Invalid_input("the mesh has more than 4 billion corners or vertices");
+  const I nc = I(corners);
+  t.corner_start.reserve(polygons.size() + 1);
+  t.corner_vertex.reserve(nc);
+  t.next.resize(nc);
   for(const auto& q : polygons)
-    for(std::size_t j = 0; j < q.size(); ++j) ++start[std::min(q[j], q[(j + 1) % q.size()]) + 1];
-  for(std::size_t i = 0; i < number_of_points; ++i) start[i + 1] += start[i];
-  std::vector<std::pair<std::size_t, std::size_t>> bucket(nc); // (other end, corner)
-  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-  for(std::size_t f = 0; f < polygons.size(); ++f)
   {
-    const auto& q = polygons[f];
+    const I first = I(t.corner_vertex.size());
+    t.corner_start.push_back(first);
     for(std::size_t j = 0; j < q.size(); ++j)
     {
-      const std::size_t u = q[j], v = q[(j + 1) % q.size()];
-      bucket[fill[std::min(u, v)]++] = {std::max(u, v), corner_start[f] + j};
+      t.corner_vertex.push_back(I(q[j]));
+      t.next[first + j] = j + 1 < q.size() ? I(first + j + 1) : first;
+    }
+  }
+  t.corner_start.push_back(nc);
+  const std::vector<I>& cv = t.corner_vertex;
+  // directed edge (u -> v) of corner c: bucket by the smaller end
+  std::vector<I> start(number_of_points + 1, 0);
+  for(I c = 0; c < nc; ++c) ++start[std::min(cv[c], cv[t.next[c]]) + 1];
+  for(std::size_t i = 0; i < number_of_points; ++i) start[i + 1] += start[i];
+  std::vector<std::pair<I, I>> bucket(nc); // (other end, corner)
+  {
+    std::vector<I> fill(start.begin(), start.end() - 1);
+    for(I c = 0; c < nc; ++c)
+    {
+      const I u = cv[c], v = cv[t.next[c]];
+      bucket[fill[std::min(u, v)]++] = {std::max(u, v), c};
     }
   }
   // union-find over corners: two faces sharing edge (u, v) join their corners at u and at v
-  std::vector<std::size_t> parent(nc);
-  for(std::size_t c = 0; c < nc; ++c) parent[c] = c;
-  auto find = [&](std::size_t x) { while(parent[x] != x) { parent[x] = parent[parent[x]]; x = parent[x]; } return x; };
-  auto unite = [&](std::size_t a, std::size_t b) { a = find(a); b = find(b); if(a != b) parent[a] = b; };
-  std::vector<std::size_t> corner_face(nc);
-  for(std::size_t f = 0; f < polygons.size(); ++f)
-    for(std::size_t c = corner_start[f]; c < corner_start[f + 1]; ++c) corner_face[c] = f;
-  auto next_corner = [&](std::size_t c) { const std::size_t f = corner_face[c]; return c + 1 < corner_start[f + 1] ? c + 1 : corner_start[f]; };
-  auto vertex_of = [&](std::size_t c) { return polygons[corner_face[c]][c - corner_start[corner_face[c]]]; };
+  std::vector<I> parent(nc);
+  for(I c = 0; c < nc; ++c) parent[c] = c;
+  auto find = [&](I x) { while(parent[x] != x) { parent[x] = parent[parent[x]]; x = parent[x]; } return x; };
+  auto unite = [&](I a, I b) { a = find(a); b = find(b); if(a != b) parent[a] = b; };
+  t.opposite.assign(nc, Soup_topology::NO_CORNER);
+  Soup_defects& d = t.defects;
   for(std::size_t u = 0; u < number_of_points; ++u)
   {
     auto b = bucket.begin() + std::ptrdiff_t(start[u]), e = bucket.begin() + std::ptrdiff_t(start[u + 1]);
@@ -221,29 +251,96 @@ inline Soup_defects soup_defects(std::size_t number_of_points, const std::vector
       auto jt = it;
       while(jt != e && jt->first == it->first) ++jt;
       const std::ptrdiff_t uses = jt - it;
+      ++t.number_of_edges;
       if(uses > 2) ++d.non_manifold_edges;
       else if(uses == 2)
       {
-        const std::size_t c1 = it->second, c2 = (it + 1)->second;
-        if(vertex_of(c1) == vertex_of(c2)) { ++d.inconsistent_edges; it = jt; continue; } // same direction
+        const I c1 = it->second, c2 = (it + 1)->second;
+        if(cv[c1] == cv[c2]) { ++d.inconsistent_edges; it = jt; continue; } // same direction
+        t.opposite[c1] = c2;
+        t.opposite[c2] = c1;
         // c1 goes a -> b, c2 goes b -> a: corner c1 (at a) joins next(c2) (at a), and so on
-        unite(c1, next_corner(c2));
-        unite(next_corner(c1), c2);
+        unite(c1, t.next[c2]);
+        unite(t.next[c1], c2);
       }
       it = jt;
     }
   }
-  if(d.non_manifold_edges || d.inconsistent_edges) return d;
+  if(d.non_manifold_edges || d.inconsistent_edges) return t;
   // one fan per vertex
-  std::vector<std::size_t> fan(number_of_points, std::size_t(-1));
+  std::vector<I> fan(number_of_points, Soup_topology::NO_CORNER);
   std::vector<char> counted(number_of_points, 0);
-  for(std::size_t c = 0; c < nc; ++c)
+  for(I c = 0; c < nc; ++c)
   {
-    const std::size_t v = vertex_of(c), r = find(c);
-    if(fan[v] == std::size_t(-1)) fan[v] = r;
+    const I v = cv[c], r = find(c);
+    if(fan[v] == Soup_topology::NO_CORNER) fan[v] = r;
     else if(fan[v] != r && !counted[v]) { counted[v] = 1; ++d.non_manifold_vertices; }
   }
-  return d;
+  return t;
+}
+
+inline Soup_defects soup_defects(std::size_t number_of_points, const std::vector<std::vector<std::size_t>>& polygons)
+{
+  return soup_topology(number_of_points, polygons).defects;
+}
+
+// Builds a Surface_mesh straight from a soup without defects: vertex i is point i, face i is
+// polygon i, and every face's halfedge is the one into its first vertex, as
+// PMP::polygon_soup_to_polygon_mesh() makes them (tested). A border vertex's halfedge is its
+// incoming border halfedge, as CGAL expects. Measured 4.8 s for PMP's on the shuffled
+// 2M-face part against NNN s for this one.
+template <typename Point>
+void build_mesh_from_topology(const std::vector<Point>& points, const Soup_topology& t, CGAL::Surface_mesh<Point>& mesh)
+{
+  typedef CGAL::Surface_mesh<Point> SM;
+  typedef typename SM::Vertex_index V;
+  typedef typename SM::Halfedge_index H;
+  typedef typename SM::Face_index F;
+  typedef typename SM::size_type S;
+  const std::size_t nc = t.corner_vertex.size(), nf = t.corner_start.size() - 1;
+  mesh.clear();
+  mesh.reserve(S(points.size()), S(t.number_of_edges), S(nf));
+  for(const Point& p : points) mesh.add_vertex(p);
+  std::vector<H> corner_halfedge(nc);
+  for(std::size_t c = 0; c < nc; ++c)
+  {
+    const std::uint32_t o = t.opposite[c];
+    if(o != Soup_topology::NO_CORNER && o < c) continue; // made with its opposite
+    const H h = mesh.add_edge();
+    corner_halfedge[c] = h;
+    if(o != Soup_topology::NO_CORNER) corner_halfedge[o] = mesh.opposite(h);
+  }
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    const F face = mesh.add_face();
+    for(std::uint32_t c = t.corner_start[f]; c < t.corner_start[f + 1]; ++c)
+    {
+      const H h = corner_halfedge[c];
+      const V target(S(t.corner_vertex[t.next[c]]));
+      mesh.set_target(h, target);
+      mesh.set_face(h, face);
+      mesh.set_next(h, corner_halfedge[t.next[c]]);
+      mesh.set_halfedge(target, h);
+    }
+    mesh.set_halfedge(face, corner_halfedge[t.corner_start[f + 1] - 1]);
+  }
+  // border halfedges: opposite to a corner without an opposite corner
+  std::vector<H> border_leaving(points.size());
+  for(std::size_t c = 0; c < nc; ++c)
+    if(t.opposite[c] == Soup_topology::NO_CORNER)
+    {
+      const H b = mesh.opposite(corner_halfedge[c]);
+      mesh.set_target(b, V(S(t.corner_vertex[c])));
+      mesh.set_face(b, SM::null_face());
+      border_leaving[t.corner_vertex[t.next[c]]] = b;
+    }
+  for(std::size_t c = 0; c < nc; ++c)
+    if(t.opposite[c] == Soup_topology::NO_CORNER)
+    {
+      const H b = mesh.opposite(corner_halfedge[c]);
+      mesh.set_next(b, border_leaving[t.corner_vertex[c]]); // one fan per vertex: one border halfedge leaves it
+      mesh.set_halfedge(V(S(t.corner_vertex[c])), b);
+    }
 }
 
 } // namespace internal
@@ -297,9 +394,16 @@ void soup_to_mesh_in_order(const std::string& path, std::vector<Point> points, s
       if(q.empty() || q.back() != v) q.push_back(v);
     }
     while(q.size() > 1 && q.front() == q.back()) q.pop_back();
-    std::vector<std::size_t> sorted = q;
-    std::sort(sorted.begin(), sorted.end());
-    const bool repeated = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+    bool repeated = false;
+    if(q.size() <= 8) // FE faces: pairwise, without the sorted copy's allocation
+      for(std::size_t j = 0; j < q.size() && !repeated; ++j)
+        for(std::size_t k = j + 1; k < q.size() && !repeated; ++k) repeated = q[j] == q[k];
+    else
+    {
+      std::vector<std::size_t> sorted = q;
+      std::sort(sorted.begin(), sorted.end());
+      repeated = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+    }
     if(q.size() < 3 || repeated) { ++s.number_of_dropped_faces; continue; }
     s.face_of_polygon[i] = long(kept.size());
     kept.push_back(std::move(q));
@@ -308,8 +412,15 @@ void soup_to_mesh_in_order(const std::string& path, std::vector<Point> points, s
   s.polygons = std::move(polygons);
 
   // Repair only what needs it: CGAL's orientation of soups is much slower than our check.
-  const internal::Soup_defects defects = internal::soup_defects(points.size(), kept);
+  const internal::Soup_topology topology = internal::soup_topology(points.size(), kept);
+  const internal::Soup_defects& defects = topology.defects;
   s.number_of_non_manifold_edges = defects.non_manifold_edges;
+  if constexpr(std::is_same<Mesh, CGAL::Surface_mesh<Point>>::value)
+    if(defects.none())
+    {
+      build_mesh_from_topology(points, topology, *mesh);
+      return;
+    }
   if(!defects.none())
   {
     const std::vector<std::vector<std::size_t>> before = kept;

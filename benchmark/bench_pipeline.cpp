@@ -107,8 +107,15 @@ struct Case { std::string name, path; };
 std::size_t parse_off_floor(const std::string& path, std::vector<double>& points, std::vector<std::uint32_t>& corners,
                             std::vector<std::uint32_t>& offsets)
 {
-  std::ifstream in(path, std::ios::binary);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text;
+  if(FILE* file = std::fopen(path.c_str(), "rb"))
+  {
+    std::fseek(file, 0, SEEK_END);
+    text.resize(std::size_t(std::ftell(file)));
+    std::fseek(file, 0, SEEK_SET);
+    text.resize(std::fread(&text[0], 1, text.size(), file));
+    std::fclose(file);
+  }
   const char* p = text.data();
   const char* end = p + text.size();
   auto skip = [&] { while(p < end && (*p == ' ' || *p == '\n' || *p == '\r' || *p == '\t')) ++p; };
@@ -119,6 +126,7 @@ std::size_t parse_off_floor(const std::string& path, std::vector<double>& points
   points.resize(3 * nv);
   for(double& x : points) { skip(); p = std::from_chars(p, end, x).ptr; }
   corners.clear();
+  corners.reserve(3 * nf);
   offsets.assign(1, 0);
   offsets.reserve(nf + 1);
   for(std::size_t f = 0; f < nf; ++f)
@@ -131,7 +139,8 @@ std::size_t parse_off_floor(const std::string& path, std::vector<double>& points
 }
 
 // The command line `partition INPUT --labels FILE --quiet` run as a child process: its wall
-// time and peak resident memory (the child's ru_maxrss). Returns false if it could not run.
+// time and peak resident memory. The peak is the child's VmHWM, sampled every 2 ms until it
+// exits: ru_maxrss would count the pages the fork shares with this large process before exec.
 bool run_cli(const std::string& tool, const std::string& input, double& seconds, double& peak_mb)
 {
   CGAL::Real_timer timer;
@@ -144,13 +153,22 @@ bool run_cli(const std::string& tool, const std::string& input, double& seconds,
           static_cast<char*>(nullptr));
     _exit(127);
   }
+  const std::string status_file = "/proc/" + std::to_string(pid) + "/status";
+  peak_mb = 0.;
   int status = 0;
-  rusage u;
-  if(wait4(pid, &status, 0, &u) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return false;
+  for(;;)
+  {
+    const pid_t done = waitpid(pid, &status, WNOHANG);
+    if(done == pid) break;
+    if(done < 0) return false;
+    std::ifstream in(status_file);
+    for(std::string line; std::getline(in, line);)
+      if(line.compare(0, 6, "VmHWM:") == 0) peak_mb = std::max(peak_mb, std::atof(line.c_str() + 6) / 1024.);
+    usleep(2000);
+  }
   timer.stop();
   seconds = timer.time();
-  peak_mb = double(u.ru_maxrss) / 1024.;
-  return true;
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
 } // namespace

@@ -185,8 +185,8 @@ struct Soup_defects
 
 // The soup as flat 32-bit corner arrays with the opposite corner of every edge (a corner c
 // stands for the edge from its vertex to the next corner's), and its defects. Shared by the
-// check and by the direct Surface_mesh build (measured on the shuffled 2M-face part: the
-// vector-of-vector version of the check took 3.4 s; see the manual, "Accuracy and speed").
+// check and by the direct Surface_mesh build (on the shuffled 2M-face part, with the machine
+// busy: 3.4 s for the former vector-of-vector check, 2.0 s for this one).
 struct Soup_topology
 {
   static constexpr std::uint32_t NO_CORNER = std::numeric_limits<std::uint32_t>::max();
@@ -287,8 +287,9 @@ inline Soup_defects soup_defects(std::size_t number_of_points, const std::vector
 // Builds a Surface_mesh straight from a soup without defects: vertex i is point i, face i is
 // polygon i, and every face's halfedge is the one into its first vertex, as
 // PMP::polygon_soup_to_polygon_mesh() makes them (tested). A border vertex's halfedge is its
-// incoming border halfedge, as CGAL expects. Measured 4.8 s for PMP's on the shuffled
-// 2M-face part against NNN s for this one.
+// incoming border halfedge, as CGAL expects. PMP's build took 4.6-4.8 s on the shuffled
+// 2M-face part; with this one the whole read of that part fell from 4.7-6.6 s to 2.7-2.9 s
+// (fresh processes, the same machine).
 template <typename Point>
 void build_mesh_from_topology(const std::vector<Point>& points, const Soup_topology& t, CGAL::Surface_mesh<Point>& mesh)
 {

@@ -204,13 +204,13 @@ py::array_t<double> curvatures(const py::object& points, const py::object& faces
     py::gil_scoped_release release;
     Mesh mesh;
     SP::IO::polygon_soup_to_mesh_in_order(std::move(soup.points), std::move(soup.polygons), mesh, "curvatures()");
-    // as `surface_partitioning curvature`: per G1 patch, a vertex on several reports the
-    // patch with the most faces around it
-    auto g1 = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:g1", 0).first;
-    SP::g1_partition(mesh, g1, SP::parameters::dihedral_angle_threshold(g1_angle));
-    const SP::Patch_curvatures curv = SP::estimate_patch_vertex_curvatures(
-      mesh, g1, SP::parameters::curvature_estimator(e).dihedral_angle_threshold(g1_angle));
-    const std::vector<const SP::Curvature_record*> records = SP::dominant_patch_records(mesh, g1, curv);
+    // as `surface_partitioning curvature`: the curvatures of the pipeline (G1 patches and
+    // creases at g1_angle); a vertex on several patches reports the one with the most faces
+    const SP::Hybrid_partitioner partitioner(
+      mesh, SP::parameters::dihedral_angle_threshold(g1_angle).curvature_estimator(e).g2_mode(SP::G2_mode::OFF));
+    const std::vector<std::size_t> g1(partitioner.face_g1_patches().begin(), partitioner.face_g1_patches().end());
+    const std::vector<const SP::Curvature_record*> records =
+      SP::dominant_patch_records(mesh, CGAL::make_property_map(g1), partitioner.curvatures());
     for(std::size_t v = 0; v < n && v < records.size(); ++v)
       if(const SP::Curvature_record* r = records[v])
       {

@@ -33,6 +33,13 @@ foreach(ex g1_partition_example hybrid_partition_example interactive_refinement_
   add_test(NAME example_${ex} COMMAND ${ex} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
 
+# The scoring program, two runs at once (skipped, exit 77, without ../shared/data).
+if(TARGET score_against_ground_truth)
+  add_test(NAME score_tool_concurrent COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_score_tool.sh
+           $<TARGET_FILE:score_against_ground_truth> ${CMAKE_SOURCE_DIR}/../shared/data ${CMAKE_CURRENT_BINARY_DIR}/score_tool)
+  set_tests_properties(score_tool_concurrent PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+
 # Our FE outputs read by Gmsh, VTK and CalculiX themselves (skipped loudly, exit 77, without them).
 find_program(SP_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(SP_SYSTEM_PYTHON)

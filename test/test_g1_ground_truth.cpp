@@ -9,10 +9,13 @@
 #include <CGAL/Surface_partitioning/g1_partition.h>
 #include <CGAL/Surface_partitioning/IO/polygon_mesh_io.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <string>
+#include <unistd.h>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
@@ -22,10 +25,21 @@ namespace {
 
 bool exists(const std::string& p) { std::ifstream f(p); return bool(f); }
 
-std::string plain(const std::string& path, const std::string& tmp)
+// Removes this process's decompressed copies at exit.
+struct Remove_copies_at_exit
+{
+  ~Remove_copies_at_exit()
+  {
+    for(const char* suffix : {".off", ".labels"}) std::remove(("/tmp/sp_g1gt_" + std::to_string(::getpid()) + suffix).c_str());
+  }
+} remove_copies_at_exit;
+
+// A decompressed copy named after this process, so that two runs at once do not share it.
+std::string plain(const std::string& path, const std::string& suffix)
 {
   if(exists(path)) return path;
   if(!exists(path + ".gz")) return "";
+  const std::string tmp = "/tmp/sp_g1gt_" + std::to_string(::getpid()) + suffix;
   if(std::system(("zcat '" + path + ".gz' > '" + tmp + "'").c_str()) != 0) return "";
   return tmp;
 }
@@ -59,9 +73,9 @@ TEST_CASE("G1 partition reproduces the .g1labels ground truth", "[g1][data]")
       for(const char* elem : {"tri", "quad"})
       {
         const std::string stem = dir + "/" + part + "/" + part + "_" + density + "_" + elem;
-        const std::string off = plain(stem + ".off", "/tmp/sp_g1gt.off");
+        const std::string off = plain(stem + ".off", ".off");
         if(off.empty()) continue;
-        const std::vector<long> truth = SP::IO::read_labels(plain(stem + ".g1labels", "/tmp/sp_g1gt.labels"));
+        const std::vector<long> truth = SP::IO::read_labels(plain(stem + ".g1labels", ".labels"));
         Mesh m;
         SP::IO::read_polygon_mesh_in_order(off, m);
         REQUIRE(num_faces(m) == truth.size());

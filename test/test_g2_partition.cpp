@@ -351,6 +351,90 @@ TEST_CASE("fillets two elements wide on a coarse box: the planes come apart", "[
   CHECK(sides.size() == 4);
 }
 
+namespace {
+
+// A revolved cap: a disc of radius 3 at z = 3, a fillet of radius 1 (a quarter torus), a
+// cylinder wall of radius 4 down to z = 0; 24 sectors, 24 cells across the fillet.
+Mesh revolved_cap()
+{
+  const int sectors = 24;
+  Profile p;
+  p.add_line(4., 0., 4., 2., 4);
+  p.add_arc(3., 2., 1., 0., 0.5 * CGAL_PI, 24);
+  p.add_line(3., 3., 0., 3., 6);
+  return to_mesh(revolution_soup(p, sectors));
+}
+
+// The residual of the union of two face sets of a one-patch mesh, in mean edge lengths.
+template <typename InFirst>
+double union_residual(const Mesh& m, const InFirst& in_first)
+{
+  SP::internal::Mesh_state st;
+  CGAL::Constant_property_map<Mesh::Face_index, std::size_t> zero(0);
+  SP::internal::build_state_from_patches<CGAL::Sequential_tag>(m, zero, SP::parameters::default_values(), st);
+  std::vector<SP::internal::Index> first, second;
+  for(auto f : m.faces()) (in_first(f) ? first : second).push_back(SP::internal::Index(f.idx()));
+  std::vector<char> seen(st.arrays.number_of_vertices, 0);
+  return SP::internal::union_primitive_residual_per_edge(st, first, second, seen, 2000);
+}
+
+} // namespace
+
+TEST_CASE("the merge's residual: small on one primitive, large across two", "[g2][automatic][primitive]")
+{
+  // The automatic mode merges two neighbours below 0.05 mean edge lengths. Nodes lie on the
+  // surface, so a true primitive leaves only the error of the estimated normals that place
+  // its axis; a union of two surfaces misses the smaller one by a fraction of its width.
+  Mesh torus = to_mesh(torus_soup(3., 1., 24, 24));
+  const double torus_halves = union_residual(torus, [&](Mesh::Face_index f) { return centroid(torus, f).x() < 0.; });
+  Mesh torus_rings = to_mesh(torus_soup(3., 1., 24, 24));
+  const double outer_inner = union_residual(torus_rings, [&](Mesh::Face_index f) {
+    const Point c = centroid(torus_rings, f);
+    return std::hypot(c.x(), c.y()) > 3.;
+  });
+  // jittered along the surface, with random diagonals: the symmetry no longer cancels the
+  // normals' errors
+  Mesh jittered = to_mesh(torus_soup(3., 1., 24, 24, 0.3, 5u));
+  const double jittered_halves =
+    union_residual(jittered, [&](Mesh::Face_index f) { return centroid(jittered, f).x() < 0.; });
+  Profile two_radii;
+  two_radii.add_arc(0., 4., 4., -CGAL_PI, -0.5 * CGAL_PI, 24);
+  two_radii.add_arc(0., 1.5, 1.5, -0.5 * CGAL_PI, 0.25 * CGAL_PI, 24);
+  Mesh cylinders = to_mesh(extrusion_soup(two_radii, 8., 32));
+  const double tangent_cylinders = union_residual(cylinders, [&](Mesh::Face_index f) { return centroid(cylinders, f).x() < 0.; });
+  Mesh rounded = rounded_edge();
+  const double plane_and_fillet = union_residual(rounded, [&](Mesh::Face_index f) { return centroid(rounded, f).y() < 0.; });
+  INFO("torus halves " << torus_halves << ", outer/inner " << outer_inner << ", jittered " << jittered_halves
+                       << ", tangent cylinders " << tangent_cylinders
+                       << ", plane and fillet " << plane_and_fillet);
+  CHECK(torus_halves < 0.01);
+  CHECK(outer_inner < 0.01);
+  CHECK(jittered_halves < 0.02); // 0.005 measured
+  CHECK(tangent_cylinders > 0.2);
+  CHECK(plane_and_fillet > 0.2);
+}
+
+TEST_CASE("a revolved fillet and a torus: the pieces curvature cuts merge into one torus", "[g2][automatic][primitive]")
+{
+  // With 24 sectors, the fillet's curvatures vary around the axis as the cells do, and the
+  // automatic recursion cuts it into 5 pieces (7 patches, measured without the merge); the
+  // merge puts them together: disc, torus, wall.
+  Mesh m = revolved_cap();
+  auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+  CHECK(SP::hybrid_partition(m, pid) == 3);
+  // the G2 boundaries fall up to a row of cells off the true ones (0.95 is 2 rows of 48)
+  CHECK(agreement(m, pid, [&](Mesh::Face_index f) {
+    const Point c = centroid(m, f);
+    return c.z() > 2.999 ? 0 : (c.z() < 2. ? 2 : 1);
+  }) > 0.95);
+  // A whole torus is one surface too: its outer and inner halves (K > 0, K < 0) and the
+  // rings between them, 4 patches without the merge, are one. 24 cells around the tube keep
+  // the dihedral angles (15 degrees) below the G1 angle.
+  Mesh torus = to_mesh(torus_soup(3., 1., 24, 24));
+  auto tid = torus.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+  CHECK(SP::hybrid_partition(torus, tid) == 1);
+}
+
 TEST_CASE("stage_callback names the stages of Algorithm 1 in order", "[hybrid][parameters]")
 {
   Mesh m = rounded_edge();

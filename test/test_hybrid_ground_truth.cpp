@@ -75,6 +75,15 @@ TEST_CASE("medium meshes of the development parts", "[hybrid][data]")
 namespace {
 
 // A plain copy of a gzip-compressed file, in a per-process temporary file ("" if absent).
+// Removes this process's decompressed copies at exit.
+struct Remove_copies_at_exit
+{
+  ~Remove_copies_at_exit()
+  {
+    for(const char* suffix : {".off", ".labels"}) std::remove(("/tmp/sp_hybrid_gt_" + std::to_string(::getpid()) + suffix).c_str());
+  }
+} remove_copies_at_exit;
+
 std::string unzipped(const std::string& gz, const std::string& suffix)
 {
   if(!std::ifstream(gz)) return "";
@@ -93,9 +102,17 @@ TEST_CASE("random parts: the levels of each family", "[hybrid][data][random]")
   // Mean area-weighted RI per family, measured with the defaults (even seeds tuned, odd seeds
   // checked; the manual's table): automatic 0.987 coarse, 0.996 medium; the single pass 0.861
   // and 0.903. Bounds sit 0.01-0.03 under them, so that a change of the rules that costs one
-  // mesh in ten a tenth of its RI fails here.
-  struct Family { const char* density; double automatic, single; double sum[2] = {0., 0.}; int n = 0; };
-  Family families[] = {{"coarse", 0.975, 0.83}, {"medium", 0.985, 0.88}};
+  // mesh in ten a tenth of its RI fails here. The exact patch count: 10 coarse and 26 medium
+  // meshes with the merge (10 and 20 before it); the bounds leave 3 meshes of slack.
+  struct Family
+  {
+    const char* density;
+    double automatic, single;
+    int minimum_exact;
+    double sum[2] = {0., 0.};
+    int n = 0, exact = 0;
+  };
+  Family families[] = {{"coarse", 0.975, 0.83, 7}, {"medium", 0.985, 0.88, 23}};
   for(int seed = 0; seed < 40; ++seed)
     for(Family& fam : families)
       for(const char* elem : {"tri", "quad"})
@@ -111,15 +128,18 @@ TEST_CASE("random parts: the levels of each family", "[hybrid][data][random]")
         const sp_bench::Scores p = score_file(off, labels, SP::G2_mode::SINGLE);
         fam.sum[0] += a.rand_index;
         fam.sum[1] += p.rand_index;
+        fam.exact += (a.patches == a.truth_patches);
         ++fam.n;
       }
   for(const Family& fam : families)
   {
-    INFO(fam.density << ": " << fam.n << " meshes, automatic " << fam.sum[0] / fam.n << ", single " << fam.sum[1] / fam.n);
+    INFO(fam.density << ": " << fam.n << " meshes, automatic " << fam.sum[0] / fam.n << ", single " << fam.sum[1] / fam.n
+                     << ", exact patch count " << fam.exact);
     REQUIRE(fam.n > 50);
     CHECK(fam.sum[0] / fam.n >= fam.automatic);
     CHECK(fam.sum[1] / fam.n >= fam.single);
     CHECK(fam.sum[0] >= fam.sum[1]); // the automatic mode is never below the paper's single pass
+    CHECK(fam.exact >= fam.minimum_exact);
   }
 }
 

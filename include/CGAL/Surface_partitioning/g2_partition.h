@@ -20,6 +20,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iterator>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -322,7 +324,7 @@ enum class G2_mode
 {
   OFF,       ///< G1 (and planar regions) only
   SINGLE,    ///< the paper's single pass: one curvature type, 5% thresholds, Algorithm 2.2 as written
-  AUTOMATIC  ///< our default: the recursion with guards and snapping of the manual ("Automatic mode")
+  AUTOMATIC  ///< our default: the recursion with guards and snapping, then the merge of neighbours on one primitive (manual, "Automatic mode")
 };
 
 /// the name used by the command-line tool and the reports: off, single, auto.
@@ -395,6 +397,16 @@ struct G2_settings
   /// fillets are one or two elements wide: their nodes take in-between values, the pieces
   /// mix curvatures, yet each piece is nearly one plane and the whole is not)
   double minimum_primitive_gain = 5.;
+  /// automatic: neighbours in one G1 patch whose union lies on one primitive (plane, sphere,
+  /// cylinder, cone, torus) are merged
+  bool merge_on_one_primitive = true;
+  /// automatic: ...that is, when the RMS distance of the nodes of each of the two to the best
+  /// primitive of the union is at most this many mean edge lengths. Pairs of neighbours on
+  /// one B-rep surface and on two, on the even seeds of `../shared/data/random`: 65 % of the
+  /// 204 pairs on one surface are below 0.05, 4 of the 1058 pairs on two (manual, "Automatic mode")
+  double maximum_merge_residual = 0.05;
+  /// automatic: the fits of the merge use at most this many faces of each patch, evenly spread
+  std::size_t merge_sample_faces = 2000;
   std::map<std::size_t, std::vector<double>> user_markers; ///< G1 patch -> markers (single pass with them)
 };
 
@@ -656,6 +668,79 @@ inline void automatic_split(const Mesh_state& st, const G2_settings& s, const st
   }
 }
 
+// Beyond the paper (issue 14 item 4, the merge half; the manual, "Automatic mode"): an
+// engineer wants one patch per surface, so neighbours in one G1 patch whose union lies on
+// one primitive (plane, sphere, cylinder, cone, torus) become one patch, the best-fitting
+// union first. The pieces into which curvature cuts a coarse fillet or a torus come together
+// this way; a plane and its fillet, or two tangent cylinders of different radii, fit no one
+// primitive. Planar regions (ids below `first_domain`) and the patches of G1 patches with
+// user markers are kept as they are.
+inline void merge_patches_on_one_primitive(const Mesh_state& st, const G2_settings& s, Patch_set& patches,
+                                           std::size_t first_domain, G2_scratch& scratch)
+{
+  const Face_graph_arrays& a = st.arrays;
+  // neighbours across edges that growth may cross
+  std::vector<std::pair<Index, Index>> pairs;
+  for(Index f = 0; f < a.number_of_faces; ++f)
+  {
+    const Index p = patches.labels[f];
+    if(p < first_domain || s.user_markers.count(st.g1[f]) != 0) continue;
+    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+    {
+      const Index g = a.corner_neighbor[c];
+      if(g == NO_FACE || st.barrier_corner[c] || st.g1[g] != st.g1[f]) continue;
+      const Index q = patches.labels[g];
+      if(q > p) pairs.emplace_back(p, q);
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  if(pairs.empty()) return;
+
+  std::map<std::pair<Index, Index>, double> union_residual;
+  while(true)
+  {
+    std::pair<Index, Index> best{NO_FACE, NO_FACE};
+    double best_residual = std::numeric_limits<double>::infinity();
+    for(const auto& pq : pairs)
+    {
+      auto it = union_residual.find(pq);
+      if(it == union_residual.end())
+        it = union_residual
+               .emplace(pq, union_primitive_residual_per_edge(st, patches.faces[pq.first], patches.faces[pq.second],
+                                                              scratch.node_seen, s.merge_sample_faces))
+               .first;
+      const double r = it->second;
+      if(r <= s.maximum_merge_residual && r < best_residual)
+      {
+        best = pq;
+        best_residual = r;
+      }
+    }
+    if(best.first == NO_FACE) break;
+    // q joins p
+    const Index p = best.first, q = best.second;
+    std::vector<Index> both;
+    std::merge(patches.faces[p].begin(), patches.faces[p].end(), patches.faces[q].begin(), patches.faces[q].end(),
+               std::back_inserter(both));
+    for(Index f : patches.faces[q]) patches.labels[f] = p;
+    patches.faces[p].swap(both);
+    patches.faces[q] = std::vector<Index>();
+    std::vector<std::pair<Index, Index>> renamed;
+    for(const auto& xy : pairs)
+    {
+      const Index x = xy.first == q ? p : xy.first, y = xy.second == q ? p : xy.second;
+      if(x != y) renamed.emplace_back((std::min)(x, y), (std::max)(x, y));
+    }
+    std::sort(renamed.begin(), renamed.end());
+    renamed.erase(std::unique(renamed.begin(), renamed.end()), renamed.end());
+    pairs.swap(renamed);
+    for(auto it = union_residual.begin(); it != union_residual.end();)
+      it = (it->first.first == p || it->first.second == p || it->first.first == q || it->first.second == q)
+             ? union_residual.erase(it) : std::next(it);
+  }
+}
+
 // Splits every patch into its connected components across the barriers: a crease that closes
 // a loop with other boundaries separates patches even where no marker splits the curvature
 // (two planes meeting at a shallow crease have one curvature).
@@ -701,6 +786,8 @@ inline void run_g2_stage(const Mesh_state& st, const G2_settings& s, Patch_set& 
     else if(s.mode == G2_mode::AUTOMATIC)
       automatic_split(st, s, peak_separation, patches, d, &domain_histograms, scratch);
   }
+  if(s.mode == G2_mode::AUTOMATIC && s.merge_on_one_primitive)
+    merge_patches_on_one_primitive(st, s, patches, first_domain, scratch);
   if(s.mode != G2_mode::OFF) split_at_creases(st, patches);
   patches.renumber();
 }

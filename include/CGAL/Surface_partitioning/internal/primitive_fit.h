@@ -7,9 +7,9 @@
 // patch?" (automatic_split, guard 3) and "do two neighbours lie on one primitive?"
 // (merge_patches_on_one_primitive). Planes, spheres and cylinders by algebraic fits; cones,
 // tori and again spheres and cylinders as surfaces of revolution: the axis is the line that
-// the face normal lines meet best, then the meridian profile is a line or a circle. All in
-// coordinates centred and scaled by the bounding-box diagonal, so that residuals are relative
-// to the size of the faces fitted.
+// the normal lines (the nodes' estimated normals) meet best, then the meridian profile is a
+// line or a circle. All in coordinates centred and scaled by the bounding-box diagonal, so
+// that residuals are relative to the size of the faces fitted.
 
 #ifndef CGAL_SURFACE_PARTITIONING_INTERNAL_PRIMITIVE_FIT_H
 #define CGAL_SURFACE_PARTITIONING_INTERNAL_PRIMITIVE_FIT_H

@@ -698,6 +698,11 @@ inline void merge_patches_on_one_primitive(const Mesh_state& st, const G2_settin
   if(pairs.empty()) return;
 
   std::map<std::pair<Index, Index>, double> union_residual;
+  // A patch that absorbs k neighbours one by one refits its pairs each time, O(k^2) fits: the
+  // fits are bounded by a multiple of the first pairs, so that no input makes the merge slow;
+  // once they are spent, only pairs already fitted may still merge. On ../shared/data the
+  // bound is never reached (the scores are the same without it).
+  std::size_t fits_left = 8 * pairs.size() + 64;
   while(true)
   {
     std::pair<Index, Index> best{NO_FACE, NO_FACE};
@@ -706,10 +711,14 @@ inline void merge_patches_on_one_primitive(const Mesh_state& st, const G2_settin
     {
       auto it = union_residual.find(pq);
       if(it == union_residual.end())
+      {
+        if(fits_left == 0) continue;
+        --fits_left;
         it = union_residual
                .emplace(pq, union_primitive_residual_per_edge(st, patches.faces[pq.first], patches.faces[pq.second],
                                                               scratch.node_seen, s.merge_sample_faces))
                .first;
+      }
       const double r = it->second;
       if(r <= s.maximum_merge_residual && r < best_residual)
       {

@@ -23,12 +23,12 @@
 #include <CGAL/Surface_partitioning/hybrid_partition.h>
 #include <CGAL/Surface_partitioning/IO/polygon_mesh_io.h>
 
+#include "include/data_files.h"
 #include "include/partition_scoring.h"
 
 #include <cstdio>
 #include <cstdlib>
 #include <dirent.h>
-#include <unistd.h>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -40,21 +40,6 @@ typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 namespace SP = CGAL::Surface_partitioning;
 namespace PMP = CGAL::Polygon_mesh_processing;
-
-static bool exists(const std::string& p) { std::ifstream f(p); return bool(f); }
-
-// Reads a plain or gzip-compressed text file through zcat into a temporary copy, named after
-// this process: two runs at once used to overwrite each other's copies (and score one mesh
-// against another's labels, or crash).
-static std::string plain_copy(const std::string& path, const std::string& suffix)
-{
-  if(exists(path)) return path;
-  if(!exists(path + ".gz")) return "";
-  const std::string tmp = "/tmp/sp_score_" + std::to_string(getpid()) + suffix;
-  const std::string cmd = "zcat '" + path + ".gz' > '" + tmp + "'";
-  if(std::system(cmd.c_str()) != 0) return "";
-  return tmp;
-}
 
 // A label file that is absent reads as no labels (that mesh is skipped).
 static std::vector<long> read_labels(const std::string& path)
@@ -157,10 +142,10 @@ int main(int argc, char** argv)
           if(std::string(density) == "fine" && !with_fine) continue;
           const std::string stem = dir + "/" + part + "/" + part + "_" + density + "_" + elem;
           if(!filter.empty() && stem.find(filter) == std::string::npos) continue;
-          const std::string off = plain_copy(stem + ".off", ".off");
+          const std::string off = sp_bench::plain_copy(stem + ".off", ".off");
           if(off.empty()) continue;
-          const std::vector<long> truth = read_labels(plain_copy(stem + ".labels", ".labels"));
-          const std::vector<long> g1truth = read_labels(plain_copy(stem + ".g1labels", ".g1labels"));
+          const std::vector<long> truth = read_labels(sp_bench::plain_copy(stem + ".labels", ".labels"));
+          const std::vector<long> g1truth = read_labels(sp_bench::plain_copy(stem + ".g1labels", ".g1labels"));
           Mesh mesh;
           SP::IO::Input_summary in;
           try { in = SP::IO::read_polygon_mesh_in_order(off, mesh); }
@@ -219,7 +204,5 @@ int main(int argc, char** argv)
     for(int m = 0; m < 4; ++m) std::printf(" %.4f (%3d)     |", s.rand_index[m] / s.meshes, s.exact[m]);
     std::printf("\n");
   }
-  for(const char* suffix : {".off", ".labels", ".g1labels"})
-    std::remove(("/tmp/sp_score_" + std::to_string(getpid()) + suffix).c_str());
   return 0;
 }

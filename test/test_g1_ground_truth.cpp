@@ -3,46 +3,22 @@
 // smallest across a sharp boundary (the data README's table; the cone apex and coarse
 // fillets are the known exceptions). Skips with a message when the data is absent.
 #include "skip.h"
+#include "../benchmark/include/data_files.h" // plain copies of the compressed data
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_partitioning/g1_partition.h>
 #include <CGAL/Surface_partitioning/IO/polygon_mesh_io.h>
 
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <string>
-#include <unistd.h>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 namespace SP = CGAL::Surface_partitioning;
 
 namespace {
-
-bool exists(const std::string& p) { std::ifstream f(p); return bool(f); }
-
-// Removes this process's decompressed copies at exit.
-struct Remove_copies_at_exit
-{
-  ~Remove_copies_at_exit()
-  {
-    for(const char* suffix : {".off", ".labels"}) std::remove(("/tmp/sp_g1gt_" + std::to_string(::getpid()) + suffix).c_str());
-  }
-} remove_copies_at_exit;
-
-// A decompressed copy named after this process, so that two runs at once do not share it.
-std::string plain(const std::string& path, const std::string& suffix)
-{
-  if(exists(path)) return path;
-  if(!exists(path + ".gz")) return "";
-  const std::string tmp = "/tmp/sp_g1gt_" + std::to_string(::getpid()) + suffix;
-  if(std::system(("zcat '" + path + ".gz' > '" + tmp + "'").c_str()) != 0) return "";
-  return tmp;
-}
 
 // true if a and b are the same partition up to renaming
 bool same_partition(const std::vector<long>& a, const std::vector<long>& b)
@@ -62,7 +38,7 @@ bool same_partition(const std::vector<long>& a, const std::vector<long>& b)
 TEST_CASE("G1 partition reproduces the .g1labels ground truth", "[g1][data]")
 {
   const std::string dir = std::string(SP_SHARED_DATA_DIR) + "/cad";
-  if(!exists(dir + "/box_fillet/box_fillet.json"))
+  if(!sp_bench::file_exists(dir + "/box_fillet/box_fillet.json"))
   {
     SP_SKIP(dir << " is absent; the G1 ground-truth test did not run");
   }
@@ -73,9 +49,9 @@ TEST_CASE("G1 partition reproduces the .g1labels ground truth", "[g1][data]")
       for(const char* elem : {"tri", "quad"})
       {
         const std::string stem = dir + "/" + part + "/" + part + "_" + density + "_" + elem;
-        const std::string off = plain(stem + ".off", ".off");
+        const std::string off = sp_bench::plain_copy(stem + ".off", ".off");
         if(off.empty()) continue;
-        const std::vector<long> truth = SP::IO::read_labels(plain(stem + ".g1labels", ".labels"));
+        const std::vector<long> truth = SP::IO::read_labels(sp_bench::plain_copy(stem + ".g1labels", ".labels"));
         Mesh m;
         SP::IO::read_polygon_mesh_in_order(off, m);
         REQUIRE(num_faces(m) == truth.size());

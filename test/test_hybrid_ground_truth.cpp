@@ -3,6 +3,7 @@
 // the defaults were set (benchmark/score_against_ground_truth), so a regression fails here.
 #include "skip.h"
 
+#include "../benchmark/include/data_files.h"         // plain copies of the compressed data
 #include "../benchmark/include/partition_scoring.h" // the scores of score_against_ground_truth
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -14,7 +15,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
-#include <unistd.h>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
@@ -72,28 +72,6 @@ TEST_CASE("medium meshes of the development parts", "[hybrid][data]")
   }
 }
 
-namespace {
-
-// A plain copy of a gzip-compressed file, in a per-process temporary file ("" if absent).
-// Removes this process's decompressed copies at exit.
-struct Remove_copies_at_exit
-{
-  ~Remove_copies_at_exit()
-  {
-    for(const char* suffix : {".off", ".labels"}) std::remove(("/tmp/sp_hybrid_gt_" + std::to_string(::getpid()) + suffix).c_str());
-  }
-} remove_copies_at_exit;
-
-std::string unzipped(const std::string& gz, const std::string& suffix)
-{
-  if(!std::ifstream(gz)) return "";
-  const std::string tmp = "/tmp/sp_hybrid_gt_" + std::to_string(::getpid()) + suffix;
-  if(std::system(("zcat '" + gz + "' > '" + tmp + "'").c_str()) != 0) return "";
-  return tmp;
-}
-
-} // namespace
-
 TEST_CASE("random parts: the levels of each family", "[hybrid][data][random]")
 {
   const std::string dir = std::string(SP_SHARED_DATA_DIR) + "/random";
@@ -120,9 +98,9 @@ TEST_CASE("random parts: the levels of each family", "[hybrid][data][random]")
         char name[32];
         std::snprintf(name, sizeof name, "rand_%04d", seed);
         const std::string stem = dir + "/" + name + "/" + name + "_" + fam.density + "_" + elem;
-        const std::string off = unzipped(stem + ".off.gz", ".off");
+        const std::string off = sp_bench::plain_copy(stem + ".off", ".off");
         if(off.empty()) continue;
-        const std::string labels = unzipped(stem + ".labels.gz", ".labels");
+        const std::string labels = sp_bench::plain_copy(stem + ".labels", ".labels");
         REQUIRE(!labels.empty());
         const sp_bench::Scores a = score_file(off, labels);
         const sp_bench::Scores p = score_file(off, labels, SP::G2_mode::SINGLE);
@@ -155,8 +133,8 @@ TEST_CASE("plates whose fillets are one or two elements wide: the planes come ap
   for(const auto& c : cases)
   {
     const std::string stem = dir + "/" + c.name + "/" + c.name + "_coarse_quad";
-    const std::string off = unzipped(stem + ".off.gz", ".off");
-    const std::string labels = unzipped(stem + ".labels.gz", ".labels");
+    const std::string off = sp_bench::plain_copy(stem + ".off", ".off");
+    const std::string labels = sp_bench::plain_copy(stem + ".labels", ".labels");
     REQUIRE(!off.empty());
     REQUIRE(!labels.empty());
     const sp_bench::Scores s = score_file(off, labels);

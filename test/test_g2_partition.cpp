@@ -10,6 +10,7 @@
 
 #include <algorithm>
 
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
@@ -120,20 +121,6 @@ TEST_CASE("a plane with a tangent cylinder", "[g2]")
   CHECK(SP::hybrid_partition(m, pid, SP::parameters::g2_mode(SP::G2_mode::SINGLE)) == 2);
 }
 
-TEST_CASE("a pipe elbow: what growing by curvature intervals reaches", "[g2]")
-{
-  // Torus section (bend radius 5, tube radius 1) between two tangent cylinders. On the torus
-  // k2 and K pass through the cylinder's values, and along the lines where the curvature
-  // jump vanishes a region grown by intervals leaks (method.md, "Automatic mode"). The
-  // method reaches a split of the elbow from at least one leg; exact thirds need a
-  // primitive-aware test, which we have not built.
-  Mesh m = to_mesh(pipe_elbow_soup(5., 1., 6., 24, 40, 32));
-  auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
-  const std::size_t n = SP::hybrid_partition(m, pid);
-  CHECK(n >= 2);
-  CHECK(n <= 8);
-}
-
 // The area-weighted share of faces whose patch is the one of the most faces of their true
 // piece (1 when the patches are the pieces).
 template <typename Truth>
@@ -177,6 +164,24 @@ TEST_CASE("two cylinders of different radii tangent to each other", "[g2][automa
   auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
   CHECK(SP::hybrid_partition(m, pid) == 2);
   CHECK(agreement(m, pid, [&](Mesh::Face_index f) { return centroid(m, f).x() < 0. ? 0 : 1; }) > 0.97);
+}
+
+TEST_CASE("a pipe elbow: the torus bend and the two legs come apart", "[g2][automatic][primitive]")
+{
+  // Torus section (bend radius 5, tube radius 1) between two tangent cylinders. On the torus
+  // k2 and K pass through the cylinders' values, so curvature intervals leak along the lines
+  // where the jump vanishes (method.md, "Automatic mode"): without the growth of primitives
+  // into misfits this gave 2-8 patches. The bend lies on one torus: it takes what curvature
+  // gave the legs; the faces of the legs it reaches where it is tangent to them go back to
+  // their cylinders.
+  Mesh m = to_mesh(pipe_elbow_soup(5., 1., 6., 24, 40, 32));
+  auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+  CHECK(SP::hybrid_partition(m, pid) == 3);
+  // a row of cells is 1/24 of a leg: 0.97 allows a row or so
+  CHECK(agreement(m, pid, [&](Mesh::Face_index f) {
+    const Point c = centroid(m, f);
+    return c.y() < 0. ? 0 : (c.x() > 5. ? 2 : 1);
+  }) > 0.97);
 }
 
 TEST_CASE("a shallow crease of 12 degrees below the G1 angle separates two planes", "[g2][crease]")
@@ -313,6 +318,49 @@ TEST_CASE("primitive residuals: zero on planes, spheres and cylinders, large on 
   const double folded = residual_of(to_mesh(extrusion_soup(fold, 4., 8)));
   INFO("fold: " << folded);
   CHECK(folded > 0.03);
+}
+
+TEST_CASE("fitted primitives: distances and normals off the fitted points", "[g2][primitive]")
+{
+  // Exact points and normals of four surfaces; the fit must be the surface itself, so a point
+  // moved by d along the normal is at distance d (to rounding of the fit: 1e-6 of the size),
+  // and the primitive's normal is the surface's (up to sign).
+  using V = Eigen::Vector3d;
+  struct Surface { const char* name; std::function<V(double, double)> point, normal; };
+  const double R = 3., r = 1.;
+  const std::vector<Surface> surfaces = {
+    {"plane", [](double u, double v) { return V(u, v, 0.5 * u - 0.2 * v); },
+     [](double, double) { return V(-0.5, 0.2, 1.).normalized(); }},
+    {"sphere", [](double u, double v) { return V(2. + std::cos(u) * std::cos(v), std::sin(u) * std::cos(v), std::sin(v)); },
+     [](double u, double v) { return V(std::cos(u) * std::cos(v), std::sin(u) * std::cos(v), std::sin(v)); }},
+    {"cylinder", [](double u, double v) { return V(1.5 * std::cos(u), 1.5 * std::sin(u), v); },
+     [](double u, double) { return V(std::cos(u), std::sin(u), 0.); }},
+    {"torus", [&](double u, double v) { return V((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v)); },
+     [](double u, double v) { return V(std::cos(v) * std::cos(u), std::cos(v) * std::sin(u), std::sin(v)); }}};
+  for(const Surface& surface : surfaces)
+  {
+    std::vector<V> points, normals;
+    for(int i = 0; i < 12; ++i)
+      for(int j = 0; j < 12; ++j)
+      {
+        const double u = -0.8 + 1.6 * i / 11., v = -1.2 + 2.4 * j / 11.;
+        points.push_back(surface.point(u, v));
+        normals.push_back(surface.normal(u, v));
+      }
+    const SP::internal::Fitted_primitive f =
+      SP::internal::fit_primitive(points, normals, SP::internal::Primitive_family::ALSO_REVOLUTION);
+    INFO(surface.name << ": kind " << int(f.kind) << ", residual " << f.relative_residual);
+    REQUIRE(f.kind != SP::internal::Fitted_primitive::NONE);
+    CHECK(f.relative_residual < 1e-6);
+    for(double u : {-0.5, 0.1, 0.6})
+      for(double v : {-0.9, 0.3})
+        for(double d : {0., 0.05, -0.1})
+        {
+          const V x = surface.point(u, v) + d * surface.normal(u, v);
+          CHECK(f.distance(x) == Approx(std::abs(d)).margin(1e-6));
+          CHECK(std::abs(f.normal(x).dot(surface.normal(u, v))) > 1. - 1e-6);
+        }
+  }
 }
 
 TEST_CASE("fillets two elements wide on a coarse box: the planes come apart", "[g2][automatic][primitive]")

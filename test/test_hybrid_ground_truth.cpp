@@ -61,6 +61,8 @@ TEST_CASE("medium meshes of the development parts", "[hybrid][data]")
     {"cylinder_fillet/cylinder_fillet_medium_tri", 4, 0.98}, {"cylinder_fillet/cylinder_fillet_medium_quad", 4, 0.99},
     {"plate_holes/plate_holes_medium_quad", 16, 0.995},    {"box_chamfer/box_chamfer_medium_tri", 26, 0.999},
     {"cylinder/cylinder_medium_tri", 3, 0.999},            {"fused_primitives/fused_primitives_medium_tri", 14, 0.995},
+    // the torus bend between its legs (the growth of primitives into misfits; 0.65 before it)
+    {"pipe_elbow/pipe_elbow_medium_tri", 5, 0.975},        {"pipe_elbow/pipe_elbow_coarse_tri", 5, 0.985},
   };
   for(const Expect& e : cases)
   {

@@ -23,6 +23,7 @@
 #include <iterator>
 #include <limits>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -407,6 +408,13 @@ struct G2_settings
   double maximum_merge_residual = 0.05;
   /// automatic: the fits of the merge use at most this many faces of each patch, evenly spread
   std::size_t merge_sample_faces = 2000;
+  /// automatic: a patch on one primitive takes from a neighbour on none the faces on its
+  /// primitive, when what is left of the neighbour lies on primitives piece by piece
+  bool grow_primitives = true;
+  /// automatic: ...faces whose nodes are within this many mean edge lengths of the primitive
+  double primitive_growth_tolerance = 0.1;
+  /// automatic: ...and whose nodes' normals are within this angle (degrees) of the primitive's
+  double primitive_growth_angle = 10.;
   std::map<std::size_t, std::vector<double>> user_markers; ///< G1 patch -> markers (single pass with them)
 };
 
@@ -750,6 +758,187 @@ inline void merge_patches_on_one_primitive(const Mesh_state& st, const G2_settin
   }
 }
 
+// Whether the nodes of face f lie within `tolerance` of `primitive`, with their estimated
+// normals within the angle of cosine `minimum_cosine` of the primitive's.
+inline bool face_on_primitive(const Mesh_state& st, Index f, const Fitted_primitive& primitive, double tolerance,
+                              double minimum_cosine)
+{
+  const Face_graph_arrays& a = st.arrays;
+  for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+  {
+    const Vec3 p = a.point(a.corner_vertex[c]);
+    const Eigen::Vector3d x(p[0], p[1], p[2]);
+    if(!(primitive.distance(x) <= tolerance)) return false;
+    const Curvature_record& r = st.corner(c);
+    if(!r.valid) continue;
+    const Vec3 n = r.normal();
+    if(!(std::abs(primitive.normal(x).dot(Eigen::Vector3d(n[0], n[1], n[2]))) >= minimum_cosine)) return false;
+  }
+  return true;
+}
+
+// Beyond the paper (issue 14, tangent primitives whose curvatures overlap: a torus bend
+// between cylinders of its tube radius, a torus fillet running into a cylindrical one): a
+// patch that lies on one primitive takes from a neighbour that lies on none the faces,
+// connected to it, whose nodes lie on its primitive. The move stands only if each piece left
+// of the neighbour then lies on a primitive of its own; a freeform neighbour stays as it was.
+// Returns whether any faces moved.
+inline bool grow_primitives_into_misfits(const Mesh_state& st, const G2_settings& s, Patch_set& patches,
+                                         std::size_t first_domain, G2_scratch& scratch)
+{
+  const Face_graph_arrays& a = st.arrays;
+  const std::size_t minimum_faces = (std::max<std::size_t>)(s.rules.minimum_cluster_size, 1);
+  const double minimum_cosine = std::cos(s.primitive_growth_angle * CGAL_PI / 180.);
+  auto crossable = [&](Index f, std::size_t c, Index g) {
+    return g != NO_FACE && !st.barrier_corner[c] && st.g1[g] == st.g1[f];
+  };
+  auto domain_patch = [&](Index f) {
+    return patches.labels[f] >= first_domain && s.user_markers.count(st.g1[f]) == 0;
+  };
+  auto fit_of = [&](const std::vector<Index>& faces) {
+    return fit_patches_primitive(st, faces, std::vector<Index>(), scratch.node_seen, s.merge_sample_faces);
+  };
+  bool moved = false;
+  const std::size_t maximum_rounds = 4 * patches.size() + 16;
+  std::set<std::pair<Index, Index>> tried; // (grower, misfit) pairs that failed, while both are unchanged
+  std::vector<Index> queue, piece(a.number_of_faces, NO_FACE);
+  for(std::size_t round = 0; round < maximum_rounds; ++round)
+  {
+    // the patches' fits and their neighbours across crossable edges
+    std::vector<Patch_fit> fit(patches.size());
+    std::vector<char> fitted(patches.size(), 0);
+    std::set<std::pair<Index, Index>> neighbours;
+    for(Index f = 0; f < a.number_of_faces; ++f)
+    {
+      if(!domain_patch(f)) continue;
+      for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+      {
+        const Index g = a.corner_neighbor[c];
+        if(!crossable(f, c, g) || patches.labels[g] == patches.labels[f]) continue;
+        neighbours.emplace(patches.labels[f], patches.labels[g]);
+      }
+    }
+    auto fit_patch = [&](Index p) -> const Patch_fit& {
+      if(!fitted[p]) { fit[p] = fit_of(patches.faces[p]); fitted[p] = 1; }
+      return fit[p];
+    };
+    auto fits_one_primitive = [&](Index p) {
+      return patches.faces[p].size() >= minimum_faces && fit_patch(p).primitive.kind != Fitted_primitive::NONE &&
+             fit_patch(p).residual_per_edge <= s.maximum_merge_residual;
+    };
+    // the largest growers first: their fits are the surest
+    std::vector<std::pair<Index, Index>> candidates(neighbours.begin(), neighbours.end());
+    std::stable_sort(candidates.begin(), candidates.end(), [&](const auto& x, const auto& y) {
+      return patches.faces[x.first].size() > patches.faces[y.first].size();
+    });
+    bool applied = false;
+    for(const auto& gm : candidates)
+    {
+      const Index grower = gm.first, misfit = gm.second;
+      if(tried.count(gm) || patches.faces[misfit].size() < 2 * minimum_faces) continue;
+      if(!fits_one_primitive(grower) || fits_one_primitive(misfit)) continue;
+      tried.insert(gm);
+      const Patch_fit& g = fit_patch(grower);
+      const double tolerance = s.primitive_growth_tolerance * g.mean_edge_length;
+      auto on_primitive = [&](Index f) { return face_on_primitive(st, f, g.primitive, tolerance, minimum_cosine); };
+      // the misfit's faces on the grower's primitive, connected to the grower
+      const Index taken = 0, left = 1;
+      queue.clear();
+      for(Index f : patches.faces[misfit])
+        for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+        {
+          const Index h = a.corner_neighbor[c];
+          if(piece[f] == NO_FACE && crossable(f, c, h) && patches.labels[h] == grower && on_primitive(f))
+          {
+            piece[f] = taken;
+            queue.push_back(f);
+          }
+        }
+      grow_faces_from_queue(a, piece, [&](Index, std::size_t c, Index h) {
+        return !st.barrier_corner[c] && patches.labels[h] == misfit && on_primitive(h);
+      }, queue);
+      // what is left of the misfit, in connected pieces
+      Index pieces = left;
+      std::vector<std::vector<Index>> rest;
+      for(Index f : patches.faces[misfit])
+      {
+        if(piece[f] != NO_FACE) continue;
+        grow_faces(a, piece, f, pieces++, [&](Index, std::size_t c, Index h) {
+          return !st.barrier_corner[c] && patches.labels[h] == misfit;
+        }, queue);
+        rest.emplace_back(queue.begin(), queue.end());
+      }
+      const std::size_t moved_faces = patches.faces[misfit].size() - [&] {
+        std::size_t n = 0;
+        for(const std::vector<Index>& r : rest) n += r.size();
+        return n;
+      }();
+      bool accept = moved_faces > 0;
+      std::vector<Patch_fit> rest_fit;
+      for(std::vector<Index>& r : rest)
+      {
+        if(!accept) break;
+        std::sort(r.begin(), r.end());
+        rest_fit.push_back(fit_of(r));
+        accept = r.size() >= minimum_faces && rest_fit.back().residual_per_edge <= s.maximum_merge_residual;
+      }
+      if(accept)
+      {
+        // Where the two surfaces are tangent, the grower reaches a few rows into the pieces
+        // left; the faces taken that lie nearer a piece's own primitive go back to it.
+        auto farthest_node = [&](Index f, const Fitted_primitive& primitive) {
+          double d = 0.;
+          for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+          {
+            const Vec3 p = a.point(a.corner_vertex[c]);
+            d = (std::max)(d, primitive.distance(Eigen::Vector3d(p[0], p[1], p[2])));
+          }
+          return d;
+        };
+        queue.clear();
+        for(std::size_t i = 0; i < rest.size(); ++i)
+          for(Index f : rest[i]) queue.push_back(f);
+        for(std::size_t head = 0; head < queue.size(); ++head)
+        {
+          const Index f = queue[head];
+          const Fitted_primitive& own = rest_fit[piece[f] - left].primitive;
+          for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+          {
+            const Index h = a.corner_neighbor[c];
+            if(h == NO_FACE || st.barrier_corner[c] || patches.labels[h] != misfit || piece[h] != taken) continue;
+            if(!(farthest_node(h, own) < farthest_node(h, g.primitive))) continue;
+            piece[h] = piece[f];
+            queue.push_back(h);
+          }
+        }
+        // nothing changes when all went back and the misfit is still one piece
+        accept = rest.size() > 1 || std::any_of(patches.faces[misfit].begin(), patches.faces[misfit].end(),
+                                                [&](Index f) { return piece[f] == taken; });
+      }
+      if(accept)
+      {
+        for(Index f : patches.faces[misfit])
+          if(piece[f] == taken) patches.labels[f] = grower;
+          else if(piece[f] > left) patches.labels[f] = Index(patches.size() + piece[f] - left - 1);
+        const std::size_t n = patches.size() + rest.size() - (rest.empty() ? 0 : 1);
+        const std::pair<Curvature_type, std::vector<double>> misfit_markers = patches.markers[misfit];
+        patches.markers.resize(n, misfit_markers);
+        for(Index f : patches.faces[misfit]) piece[f] = NO_FACE;
+        patches.rebuild_faces(n);
+        // pairs with a changed patch may succeed now
+        for(auto it = tried.begin(); it != tried.end();)
+          it = (it->first == grower || it->second == grower || it->first == misfit || it->second == misfit)
+                 ? tried.erase(it) : std::next(it);
+        moved = applied = true;
+        break;
+      }
+      for(Index f : patches.faces[misfit]) piece[f] = NO_FACE;
+    }
+    if(!applied) break;
+  }
+  return moved;
+}
+
 // Splits every patch into its connected components across the barriers: a crease that closes
 // a loop with other boundaries separates patches even where no marker splits the curvature
 // (two planes meeting at a shallow crease have one curvature).
@@ -796,7 +985,12 @@ inline void run_g2_stage(const Mesh_state& st, const G2_settings& s, Patch_set& 
       automatic_split(st, s, peak_separation, patches, d, &domain_histograms, scratch);
   }
   if(s.mode == G2_mode::AUTOMATIC && s.merge_on_one_primitive)
+  {
     merge_patches_on_one_primitive(st, s, patches, first_domain, scratch);
+    // the growth makes neighbours of pieces of one surface that a misfit kept apart
+    if(s.grow_primitives && grow_primitives_into_misfits(st, s, patches, first_domain, scratch))
+      merge_patches_on_one_primitive(st, s, patches, first_domain, scratch);
+  }
   if(s.mode != G2_mode::OFF) split_at_creases(st, patches);
   patches.renumber();
 }

@@ -49,21 +49,108 @@ double worst_group_rms(std::size_t n, const std::vector<unsigned char>& group, c
   return std::isfinite(worst) ? worst : std::numeric_limits<double>::infinity();
 }
 
-// The points' distances to the best surface of revolution whose meridian is a line (plane,
-// cylinder, cone) or a circle (sphere, torus). The axis (a, a_bar) in Pluecker coordinates
-// meets the normal lines (n, m = c x n) at the points: n . a_bar + m . a = 0. Least squares
-// with |a| = 1: a_bar = -C^+ B^T a, a the smallest eigenvector of the Schur complement
-// A - B C^+ B^T (A = sum m m^T, B = sum m n^T, C = sum n n^T).
-inline double revolution_residual(const std::vector<Eigen::Vector3d>& q, const std::vector<Eigen::Vector3d>& centres,
-                                  const std::vector<Eigen::Vector3d>& normals, const std::vector<unsigned char>& group)
+// The algebraic least-squares circle (Dim 2) or sphere (Dim 3) through points x:
+// |x|^2 = 2 c . x + d, linear in (c, d), with r^2 = d + |c|^2. False without a real radius.
+template <int Dim>
+bool fit_circle_or_sphere(const std::vector<Eigen::Matrix<double, Dim, 1>>& x, Eigen::Matrix<double, Dim, 1>& centre,
+                          double& radius)
 {
-  const double infinity = std::numeric_limits<double>::infinity();
-  if(normals.size() < 6 || q.size() < 6) return infinity;
+  Eigen::MatrixXd A(Eigen::Index(x.size()), Dim + 1);
+  Eigen::VectorXd b(static_cast<Eigen::Index>(x.size()));
+  for(std::size_t i = 0; i < x.size(); ++i)
+  {
+    A.row(Eigen::Index(i)) << 2. * x[i].transpose(), 1.;
+    b[Eigen::Index(i)] = x[i].squaredNorm();
+  }
+  const Eigen::Matrix<double, Dim + 1, 1> s = A.colPivHouseholderQr().solve(b);
+  centre = s.template head<Dim>();
+  const double r2 = s[Dim] + centre.squaredNorm();
+  if(!(r2 > 0. && std::isfinite(r2))) return false;
+  radius = std::sqrt(r2);
+  return true;
+}
+
+// A primitive fitted to points, in the coordinates centred on `origin` and scaled by
+// `scale` in which it was fitted; `distance()` measures in the points' own units.
+struct Fitted_primitive
+{
+  enum Kind { NONE, PLANE, SPHERE, CYLINDER, REVOLVED_LINE, REVOLVED_CIRCLE };
+  Kind kind = NONE;
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  double scale = 1.;
+  // plane: normal `a`; sphere: centre `c`, radius `r`; cylinder: cross-section axes `a`, `b`,
+  // centre `centre2`, radius `r`; revolution: axis `a` through `c`, the profile's mean
+  // `mean2`, then its line normal `normal2` or its circle `centre2`, `r`.
+  Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero(), c = Eigen::Vector3d::Zero();
+  Eigen::Vector2d centre2 = Eigen::Vector2d::Zero(), mean2 = Eigen::Vector2d::Zero(), normal2 = Eigen::Vector2d::Zero();
+  double r = 0.;
+  double relative_residual = std::numeric_limits<double>::infinity(); // of the fitted points, over `scale`
+
+  // the signed distance in scaled coordinates
+  double scaled_distance(const Eigen::Vector3d& q) const
+  {
+    switch(kind)
+    {
+    case PLANE: return q.dot(a);
+    case SPHERE: return (q - c).norm() - r;
+    case CYLINDER: return (Eigen::Vector2d(q.dot(a), q.dot(b)) - centre2).norm() - r;
+    case REVOLVED_LINE:
+    case REVOLVED_CIRCLE:
+    {
+      const Eigen::Vector2d x = profile(q) - mean2;
+      return kind == REVOLVED_LINE ? x.dot(normal2) : (x - centre2).norm() - r;
+    }
+    default: return std::numeric_limits<double>::infinity();
+    }
+  }
+  double distance(const Eigen::Vector3d& p) const { return std::abs(scaled_distance((p - origin) / scale)) * scale; }
+  // the unit normal at (near) p, up to its sign: the gradient of the distance, by central
+  // differences (eps: the primitives are of size about 1 in scaled coordinates)
+  Eigen::Vector3d normal(const Eigen::Vector3d& p) const
+  {
+    const Eigen::Vector3d q = (p - origin) / scale;
+    const double eps = 1e-6;
+    Eigen::Vector3d g;
+    for(int k = 0; k < 3; ++k)
+    {
+      Eigen::Vector3d e = Eigen::Vector3d::Zero();
+      e[k] = eps;
+      g[k] = (scaled_distance(q + e) - scaled_distance(q - e)) / (2. * eps);
+    }
+    return g.normalized();
+  }
+  // (distance from the axis of revolution, height along it)
+  Eigen::Vector2d profile(const Eigen::Vector3d& q) const
+  {
+    const Eigen::Vector3d d = q - c;
+    const double along = d.dot(a);
+    return Eigen::Vector2d((d - along * a).norm(), along);
+  }
+};
+
+// Keeps `candidate` in `best` when its worse group fits better.
+inline void keep_better_fit(Fitted_primitive& best, Fitted_primitive candidate, const std::vector<Eigen::Vector3d>& q,
+                            const std::vector<unsigned char>& group)
+{
+  candidate.relative_residual =
+    worst_group_rms(q.size(), group, [&](std::size_t i) { return candidate.scaled_distance(q[i]); });
+  if(candidate.relative_residual < best.relative_residual) best = candidate;
+}
+
+// The best surface of revolution, into `best`, whose meridian is a line (plane, cylinder,
+// cone) or a circle (sphere, torus); `normals[i]` is the normal at q[i]. The axis (a, a_bar)
+// in Pluecker coordinates meets the normal lines (n, m = q x n): n . a_bar + m . a = 0.
+// Least squares with |a| = 1: a_bar = -C^+ B^T a, a the smallest eigenvector of the Schur
+// complement A - B C^+ B^T (A = sum m m^T, B = sum m n^T, C = sum n n^T).
+inline void fit_revolution(const std::vector<Eigen::Vector3d>& q, const std::vector<Eigen::Vector3d>& normals,
+                           const std::vector<unsigned char>& group, Fitted_primitive& best)
+{
+  if(normals.size() != q.size() || q.size() < 6) return;
   Eigen::Matrix3d A = Eigen::Matrix3d::Zero(), B = Eigen::Matrix3d::Zero(), C = Eigen::Matrix3d::Zero();
   for(std::size_t i = 0; i < normals.size(); ++i)
   {
     const Eigen::Vector3d& n = normals[i];
-    const Eigen::Vector3d m = centres[i].cross(n);
+    const Eigen::Vector3d m = q[i].cross(n);
     A += m * m.transpose();
     B += m * n.transpose();
     C += n * n.transpose();
@@ -77,47 +164,36 @@ inline double revolution_residual(const std::vector<Eigen::Vector3d>& q, const s
       C_plus += c_eigen.eigenvectors().col(k) * c_eigen.eigenvectors().col(k).transpose() / c_eigen.eigenvalues()[k];
   const Eigen::Matrix3d schur = A - B * C_plus * B.transpose();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> a_eigen(0.5 * (schur + schur.transpose()));
-  const Eigen::Vector3d a = a_eigen.eigenvectors().col(0).normalized();
-  Eigen::Vector3d a_bar = -C_plus * B.transpose() * a;
-  a_bar -= a.dot(a_bar) * a; // the Pluecker condition a . a_bar = 0
-  const Eigen::Vector3d foot = a.cross(a_bar); // the axis point closest to the origin
-  if(!foot.allFinite()) return infinity;
+  Fitted_primitive f = best;
+  f.a = a_eigen.eigenvectors().col(0).normalized();
+  Eigen::Vector3d a_bar = -C_plus * B.transpose() * f.a;
+  a_bar -= f.a.dot(a_bar) * f.a; // the Pluecker condition a . a_bar = 0
+  f.c = f.a.cross(a_bar);        // the axis point closest to the origin
+  if(!f.c.allFinite()) return;
 
-  // the meridian profile: (distance from the axis, height along it)
+  // the meridian profile
   const std::size_t n = q.size();
   std::vector<Eigen::Vector2d> profile(n);
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  f.mean2 = Eigen::Vector2d::Zero();
   for(std::size_t i = 0; i < n; ++i)
   {
-    const Eigen::Vector3d d = q[i] - foot;
-    const double along = d.dot(a);
-    profile[i] = Eigen::Vector2d((d - along * a).norm(), along);
-    mean += profile[i];
+    profile[i] = f.profile(q[i]);
+    f.mean2 += profile[i];
   }
-  mean /= double(n);
-  for(Eigen::Vector2d& x : profile) x -= mean;
+  f.mean2 /= double(n);
+  for(Eigen::Vector2d& x : profile) x -= f.mean2;
   // a line: the smallest eigenvector of the profile's covariance is its normal
   Eigen::Matrix2d S = Eigen::Matrix2d::Zero();
   for(const Eigen::Vector2d& x : profile) S += x * x.transpose();
-  const Eigen::Vector2d line_normal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(S).eigenvectors().col(0);
-  double best = worst_group_rms(n, group, [&](std::size_t i) { return profile[i].dot(line_normal); });
-  // a circle: |x|^2 = 2 c . x + d, linear in (c, d)
-  Eigen::MatrixXd M(Eigen::Index(n), 3);
-  Eigen::VectorXd rhs(static_cast<Eigen::Index>(n));
-  for(std::size_t i = 0; i < n; ++i)
+  f.normal2 = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(S).eigenvectors().col(0);
+  f.kind = Fitted_primitive::REVOLVED_LINE;
+  keep_better_fit(best, f, q, group);
+  // a circle
+  if(fit_circle_or_sphere<2>(profile, f.centre2, f.r))
   {
-    M.row(Eigen::Index(i)) << 2. * profile[i][0], 2. * profile[i][1], 1.;
-    rhs[Eigen::Index(i)] = profile[i].squaredNorm();
+    f.kind = Fitted_primitive::REVOLVED_CIRCLE;
+    keep_better_fit(best, f, q, group);
   }
-  const Eigen::Vector3d s = M.colPivHouseholderQr().solve(rhs);
-  const double r2 = s[2] + s[0] * s[0] + s[1] * s[1];
-  if(r2 > 0. && std::isfinite(r2))
-  {
-    const double r = std::sqrt(r2);
-    const Eigen::Vector2d centre = s.head<2>();
-    best = (std::min)(best, worst_group_rms(n, group, [&](std::size_t i) { return (profile[i] - centre).norm() - r; }));
-  }
-  return best;
 }
 
 // Which primitives a residual tries.
@@ -127,85 +203,67 @@ enum class Primitive_family
   ALSO_REVOLUTION        // the merge: cones and tori too
 };
 
-// The RMS distance of `points` to the best primitive of `family` (of their worse-fitting
-// group, see worst_group_rms), over the points' bounding-box diagonal (0 for fewer than 6
-// points). `normals` at `centres` give the cylinder's axis, the direction they are all
-// perpendicular to, and the axis of revolution.
-inline double relative_primitive_residual(const std::vector<Eigen::Vector3d>& points,
-                                          const std::vector<Eigen::Vector3d>& centres,
-                                          const std::vector<Eigen::Vector3d>& normals, Primitive_family family,
-                                          const std::vector<unsigned char>& group = {})
+// The best primitive of `family` for `points`, judged by the RMS distance of its
+// worse-fitting group (see worst_group_rms) over the points' bounding-box diagonal (the
+// result's `scale`; kind NONE and residual 0 for fewer than 6 points). `normals` give the
+// cylinder's axis, the direction they are all perpendicular to; for the revolution fit they
+// must be the points'.
+inline Fitted_primitive fit_primitive(const std::vector<Eigen::Vector3d>& points,
+                                      const std::vector<Eigen::Vector3d>& normals, Primitive_family family,
+                                      const std::vector<unsigned char>& group = {})
 {
+  Fitted_primitive best;
   const std::size_t n = points.size();
-  if(n < 6) return 0.;
+  if(n < 6) { best.relative_residual = 0.; best.scale = 0.; return best; }
   Bounding_box box;
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for(const Eigen::Vector3d& p : points) { box.add({{p[0], p[1], p[2]}}); centroid += p; }
-  centroid /= double(n);
-  const double diagonal = box.diagonal();
-  if(!(diagonal > 0.)) return 0.;
+  for(const Eigen::Vector3d& p : points) { box.add({{p[0], p[1], p[2]}}); best.origin += p; }
+  best.origin /= double(n);
+  best.scale = box.diagonal();
+  if(!(best.scale > 0.)) { best.relative_residual = 0.; return best; }
   // centred and scaled coordinates: the algebraic fits below are then well conditioned
   std::vector<Eigen::Vector3d> q(n);
-  for(std::size_t i = 0; i < n; ++i) q[i] = (points[i] - centroid) / diagonal;
+  for(std::size_t i = 0; i < n; ++i) q[i] = (points[i] - best.origin) / best.scale;
+  Fitted_primitive f = best;
 
   // plane: the smallest eigenvector of the covariance is its normal
   Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
   for(const Eigen::Vector3d& p : q) C += p * p.transpose();
-  const Eigen::Vector3d plane_normal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(C).eigenvectors().col(0);
-  double best = worst_group_rms(n, group, [&](std::size_t i) { return q[i].dot(plane_normal); });
+  f.kind = Fitted_primitive::PLANE;
+  f.a = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(C).eigenvectors().col(0);
+  keep_better_fit(best, f, q, group);
 
-  // sphere: |p|^2 = 2 c.p + (r^2 - |c|^2), linear in (c, d)
-  {
-    Eigen::MatrixXd A(Eigen::Index(n), 4);
-    Eigen::VectorXd b(static_cast<Eigen::Index>(n));
-    for(std::size_t i = 0; i < n; ++i)
-    {
-      A.row(Eigen::Index(i)) << 2. * q[i][0], 2. * q[i][1], 2. * q[i][2], 1.;
-      b[Eigen::Index(i)] = q[i].squaredNorm();
-    }
-    const Eigen::Vector4d x = A.colPivHouseholderQr().solve(b);
-    const Eigen::Vector3d c = x.head<3>();
-    const double r2 = x[3] + c.squaredNorm();
-    if(r2 > 0. && std::isfinite(r2))
-    {
-      const double r = std::sqrt(r2);
-      best = (std::min)(best, worst_group_rms(n, group, [&](std::size_t i) { return (q[i] - c).norm() - r; }));
-    }
-  }
+  // sphere
+  f.kind = Fitted_primitive::SPHERE;
+  if(fit_circle_or_sphere<3>(q, f.c, f.r)) keep_better_fit(best, f, q, group);
 
   // cylinder: the axis is the direction least present in the normals; a circle fit across it
   if(normals.size() >= 3)
   {
     Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
     for(const Eigen::Vector3d& m : normals) N += m * m.transpose();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> axis_solver(N);
-    const Eigen::Vector3d axis = axis_solver.eigenvectors().col(0);
-    const Eigen::Vector3d u = axis.unitOrthogonal(), v = axis.cross(u);
-    Eigen::MatrixXd A(Eigen::Index(n), 3);
-    Eigen::VectorXd b(static_cast<Eigen::Index>(n));
-    for(std::size_t i = 0; i < n; ++i)
-    {
-      const double x = q[i].dot(u), y = q[i].dot(v);
-      A.row(Eigen::Index(i)) << 2. * x, 2. * y, 1.;
-      b[Eigen::Index(i)] = x * x + y * y;
-    }
-    const Eigen::Vector3d s = A.colPivHouseholderQr().solve(b);
-    const double r2 = s[2] + s[0] * s[0] + s[1] * s[1];
-    if(r2 > 0. && std::isfinite(r2))
-    {
-      const double r = std::sqrt(r2);
-      best = (std::min)(best, worst_group_rms(n, group, [&](std::size_t i) {
-        return std::hypot(q[i].dot(u) - s[0], q[i].dot(v) - s[1]) - r;
-      }));
-    }
+    const Eigen::Vector3d axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(N).eigenvectors().col(0);
+    f.kind = Fitted_primitive::CYLINDER;
+    f.a = axis.unitOrthogonal();
+    f.b = axis.cross(f.a);
+    std::vector<Eigen::Vector2d> across(n);
+    for(std::size_t i = 0; i < n; ++i) across[i] = Eigen::Vector2d(q[i].dot(f.a), q[i].dot(f.b));
+    if(fit_circle_or_sphere<2>(across, f.centre2, f.r)) keep_better_fit(best, f, q, group);
   }
-  if(family == Primitive_family::ALSO_REVOLUTION)
-  {
-    std::vector<Eigen::Vector3d> scaled_centres(centres.size());
-    for(std::size_t i = 0; i < centres.size(); ++i) scaled_centres[i] = (centres[i] - centroid) / diagonal;
-    best = (std::min)(best, revolution_residual(q, scaled_centres, normals, group));
-  }
+  if(family == Primitive_family::ALSO_REVOLUTION) fit_revolution(q, normals, group, best);
+  if(!std::isfinite(best.relative_residual)) best.kind = Fitted_primitive::NONE;
   return best;
+}
+
+// The RMS distance of `points` to the best primitive of `family` over their bounding-box
+// diagonal, which `diagonal_out` receives when not null (see fit_primitive).
+inline double relative_primitive_residual(const std::vector<Eigen::Vector3d>& points,
+                                          const std::vector<Eigen::Vector3d>& normals, Primitive_family family,
+                                          const std::vector<unsigned char>& group = {},
+                                          double* diagonal_out = nullptr)
+{
+  const Fitted_primitive f = fit_primitive(points, normals, family, group);
+  if(diagonal_out) *diagonal_out = f.scale;
+  return f.relative_residual;
 }
 
 // The same for some faces of the arrays (guard 3): their nodes, and their (non-degenerate)
@@ -230,22 +288,32 @@ double faces_primitive_residual(const Face_graph_arrays& a, const std::vector<Ve
   }
   for(Index f : faces)
     for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c) node_seen[a.corner_vertex[c]] = 0;
-  return relative_primitive_residual(points, {}, normals, Primitive_family::PLANE_SPHERE_CYLINDER);
+  return relative_primitive_residual(points, normals, Primitive_family::PLANE_SPHERE_CYLINDER);
 }
 
-// The fit of the union of two neighbours, `first` and `second` (faces in increasing order),
-// judged by its worse-fitting part, in units of the faces' mean edge length: a union that
-// needs a bend between two surfaces misses one of them by a fraction of an element, one
-// surface fits both far better. The lines that meet the axis of revolution are the nodes'
-// estimated normals (the records' quadric normals, exact up to O(h^2), where a face normal is
-// off by O(h)). Of more than `maximum_faces` faces of a part every k-th is taken.
-inline double union_primitive_residual_per_edge(const Mesh_state& st, const std::vector<Index>& first,
-                                                const std::vector<Index>& second, std::vector<char>& node_seen,
-                                                std::size_t maximum_faces)
+// The best primitive of the union of `first` and `second` (faces in increasing order; the
+// second may be empty), judged by its worse-fitting part, with residuals in units of the
+// faces' mean edge length: a union that needs a bend between two surfaces misses one of them
+// by a fraction of an element, one surface fits both far better. The lines that meet the axis
+// of revolution are the nodes' estimated normals (the records' quadric normals, exact up to
+// O(h^2), where a face normal is off by O(h)). Of more than `maximum_faces` faces of a part
+// every k-th is taken.
+struct Patch_fit
+{
+  Fitted_primitive primitive;
+  double mean_edge_length = 0.;
+  double residual_per_edge = 0.; // the worse part's RMS distance over the mean edge length
+};
+
+// The nodes of `first` and `second` with valid records (`group` 0 and 1), their records'
+// normals, and the faces' mean edge length (0 without edges); of more than `maximum_faces`
+// faces of a part every k-th is taken.
+inline double gather_patch_nodes(const Mesh_state& st, const std::vector<Index>& first, const std::vector<Index>& second,
+                                 std::vector<char>& node_seen, std::size_t maximum_faces,
+                                 std::vector<Eigen::Vector3d>& points, std::vector<Eigen::Vector3d>& normals,
+                                 std::vector<unsigned char>& group)
 {
   const Face_graph_arrays& a = st.arrays;
-  std::vector<Eigen::Vector3d> points, normals;
-  std::vector<unsigned char> group;
   double edge_length = 0.;
   std::size_t edges = 0;
   auto sampled = [&](const std::vector<Index>& faces, auto&& visit) {
@@ -273,11 +341,30 @@ inline double union_primitive_residual_per_edge(const Mesh_state& st, const std:
     sampled(*faces, [&](Index f) {
       for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c) node_seen[a.corner_vertex[c]] = 0;
     });
-  if(points.size() < 6 || !(edge_length > 0.)) return 0.;
-  Bounding_box box;
-  for(const Eigen::Vector3d& p : points) box.add({{p[0], p[1], p[2]}});
-  const double relative = relative_primitive_residual(points, points, normals, Primitive_family::ALSO_REVOLUTION, group);
-  return relative * box.diagonal() / (edge_length / double(edges));
+  return edges > 0 ? edge_length / double(edges) : 0.;
+}
+
+inline Patch_fit fit_patches_primitive(const Mesh_state& st, const std::vector<Index>& first,
+                                       const std::vector<Index>& second, std::vector<char>& node_seen,
+                                       std::size_t maximum_faces)
+{
+  std::vector<Eigen::Vector3d> points, normals;
+  std::vector<unsigned char> group;
+  Patch_fit fit;
+  const double edge_length = gather_patch_nodes(st, first, second, node_seen, maximum_faces, points, normals, group);
+  if(points.size() < 6 || !(edge_length > 0.)) return fit;
+  fit.mean_edge_length = edge_length;
+  fit.primitive = fit_primitive(points, normals, Primitive_family::ALSO_REVOLUTION, group);
+  fit.residual_per_edge = fit.primitive.relative_residual * fit.primitive.scale / fit.mean_edge_length;
+  return fit;
+}
+
+// The merge's measure: the union's residual per edge length (see fit_patches_primitive).
+inline double union_primitive_residual_per_edge(const Mesh_state& st, const std::vector<Index>& first,
+                                                const std::vector<Index>& second, std::vector<char>& node_seen,
+                                                std::size_t maximum_faces)
+{
+  return fit_patches_primitive(st, first, second, node_seen, maximum_faces).residual_per_edge;
 }
 
 } // namespace internal

@@ -325,7 +325,7 @@ enum class G2_mode
 {
   OFF,       ///< G1 (and planar regions) only
   SINGLE,    ///< the paper's single pass: one curvature type, 5% thresholds, Algorithm 2.2 as written
-  AUTOMATIC  ///< our default: the recursion with guards and snapping, then the merge of neighbours on one primitive (manual, "Automatic mode")
+  AUTOMATIC  ///< our default: the recursion with guards and snapping, then the merge of neighbours on one primitive and the growth of primitives into misfits (manual, "Automatic mode")
 };
 
 /// the name used by the command-line tool and the reports: off, single, auto.
@@ -408,8 +408,9 @@ struct G2_settings
   double maximum_merge_residual = 0.05;
   /// automatic: the fits of the merge use at most this many faces of each patch, evenly spread
   std::size_t merge_sample_faces = 2000;
-  /// automatic: a patch on one primitive takes from a neighbour on none the faces on its
-  /// primitive, when what is left of the neighbour lies on primitives piece by piece
+  /// automatic, after the merge (so only with `merge_on_one_primitive`): a patch on one
+  /// primitive takes from a neighbour on none the faces on its primitive, when what is left
+  /// of the neighbour lies on primitives piece by piece; the merge then runs again
   bool grow_primitives = true;
   /// automatic: ...faces whose nodes are within this many mean edge lengths of the primitive
   double primitive_growth_tolerance = 0.1;
@@ -963,8 +964,9 @@ inline void split_at_creases(const Mesh_state& st, Patch_set& patches)
 }
 
 // Algorithm 1, step 2, on every domain from `first_domain` on: user markers (every mode),
-// else the single pass or the automatic recursion; then, but for G2_mode::OFF, the split at
-// creases, and ids in the order of the smallest face.
+// else the single pass or the automatic recursion, whose patches then merge and grow on their
+// primitives; then, but for G2_mode::OFF, the split at creases, and ids in the order of the
+// smallest face.
 inline void run_g2_stage(const Mesh_state& st, const G2_settings& s, Patch_set& patches, std::size_t first_domain,
                          std::vector<Curvature_histogram>& domain_histograms, G2_scratch& scratch)
 {

@@ -4,8 +4,10 @@
 //
 // Least-squares fits of primitives to the nodes of some faces, for the automatic G2 mode's
 // questions "do the pieces of this split lie on primitives, much better than the whole
-// patch?" (automatic_split, guard 3) and "do two neighbours lie on one primitive?"
-// (merge_patches_on_one_primitive). Planes, spheres and cylinders by algebraic fits; cones,
+// patch?" (automatic_split, guard 3), "do two neighbours lie on one primitive?"
+// (merge_patches_on_one_primitive) and "which faces of a neighbour lie on this patch's
+// primitive?" (grow_primitives_into_misfits: distances and normals of a Fitted_primitive).
+// Planes, spheres and cylinders by algebraic fits; cones,
 // tori and again spheres and cylinders as surfaces of revolution: the axis is the line that
 // the normal lines (the nodes' estimated normals) meet best, then the meridian profile is a
 // line or a circle. All in coordinates centred and scaled by the bounding-box diagonal, so
@@ -291,13 +293,7 @@ double faces_primitive_residual(const Face_graph_arrays& a, const std::vector<Ve
   return relative_primitive_residual(points, normals, Primitive_family::PLANE_SPHERE_CYLINDER);
 }
 
-// The best primitive of the union of `first` and `second` (faces in increasing order; the
-// second may be empty), judged by its worse-fitting part, with residuals in units of the
-// faces' mean edge length: a union that needs a bend between two surfaces misses one of them
-// by a fraction of an element, one surface fits both far better. The lines that meet the axis
-// of revolution are the nodes' estimated normals (the records' quadric normals, exact up to
-// O(h^2), where a face normal is off by O(h)). Of more than `maximum_faces` faces of a part
-// every k-th is taken.
+// The primitive of some faces (see fit_patches_primitive), in the faces' edge lengths.
 struct Patch_fit
 {
   Fitted_primitive primitive;
@@ -344,6 +340,13 @@ inline double gather_patch_nodes(const Mesh_state& st, const std::vector<Index>&
   return edges > 0 ? edge_length / double(edges) : 0.;
 }
 
+// The best primitive of the union of `first` and `second` (faces in increasing order; the
+// second may be empty), judged by its worse-fitting part, with residuals in units of the
+// faces' mean edge length: a union that needs a bend between two surfaces misses one of them
+// by a fraction of an element, one surface fits both far better. The lines that meet the axis
+// of revolution are the nodes' estimated normals (the records' quadric normals, exact up to
+// O(h^2), where a face normal is off by O(h)). Of more than `maximum_faces` faces of a part
+// every k-th is taken.
 inline Patch_fit fit_patches_primitive(const Mesh_state& st, const std::vector<Index>& first,
                                        const std::vector<Index>& second, std::vector<char>& node_seen,
                                        std::size_t maximum_faces)

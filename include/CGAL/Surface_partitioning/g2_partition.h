@@ -677,18 +677,12 @@ inline void automatic_split(const Mesh_state& st, const G2_settings& s, const st
   }
 }
 
-// Beyond the paper (issue 14 item 4, the merge half; the manual, "Automatic mode"): an
-// engineer wants one patch per surface, so neighbours in one G1 patch whose union lies on
-// one primitive (plane, sphere, cylinder, cone, torus) become one patch, the best-fitting
-// union first. The pieces into which curvature cuts a coarse fillet or a torus come together
-// this way; a plane and its fillet, or two tangent cylinders of different radii, fit no one
-// primitive. Planar regions (ids below `first_domain`) and the patches of G1 patches with
-// user markers are kept as they are.
-inline void merge_patches_on_one_primitive(const Mesh_state& st, const G2_settings& s, Patch_set& patches,
-                                           std::size_t first_domain, G2_scratch& scratch)
+// The pairs (p, q), p < q, of patches from `first_domain` on, outside G1 patches with user
+// markers, that are neighbours across an edge that growth may cross; sorted.
+inline std::vector<std::pair<Index, Index>> neighbouring_patches(const Mesh_state& st, const G2_settings& s,
+                                                                 const Patch_set& patches, std::size_t first_domain)
 {
   const Face_graph_arrays& a = st.arrays;
-  // neighbours across edges that growth may cross
   std::vector<std::pair<Index, Index>> pairs;
   for(Index f = 0; f < a.number_of_faces; ++f)
   {
@@ -704,6 +698,20 @@ inline void merge_patches_on_one_primitive(const Mesh_state& st, const G2_settin
   }
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
+
+// Beyond the paper (issue 14 item 4, the merge half; the manual, "Automatic mode"): an
+// engineer wants one patch per surface, so neighbours in one G1 patch whose union lies on
+// one primitive (plane, sphere, cylinder, cone, torus) become one patch, the best-fitting
+// union first. The pieces into which curvature cuts a coarse fillet or a torus come together
+// this way; a plane and its fillet, or two tangent cylinders of different radii, fit no one
+// primitive. Planar regions (ids below `first_domain`) and the patches of G1 patches with
+// user markers are kept as they are.
+inline void merge_patches_on_one_primitive(const Mesh_state& st, const G2_settings& s, Patch_set& patches,
+                                           std::size_t first_domain, G2_scratch& scratch)
+{
+  std::vector<std::pair<Index, Index>> pairs = neighbouring_patches(st, s, patches, first_domain);
   if(pairs.empty()) return;
 
   std::map<std::pair<Index, Index>, double> union_residual;
@@ -793,9 +801,6 @@ inline bool grow_primitives_into_misfits(const Mesh_state& st, const G2_settings
   auto crossable = [&](Index f, std::size_t c, Index g) {
     return g != NO_FACE && !st.barrier_corner[c] && st.g1[g] == st.g1[f];
   };
-  auto domain_patch = [&](Index f) {
-    return patches.labels[f] >= first_domain && s.user_markers.count(st.g1[f]) == 0;
-  };
   auto fit_of = [&](const std::vector<Index>& faces) {
     return fit_patches_primitive(st, faces, std::vector<Index>(), scratch.node_seen, s.merge_sample_faces);
   };
@@ -803,32 +808,30 @@ inline bool grow_primitives_into_misfits(const Mesh_state& st, const G2_settings
   const std::size_t maximum_rounds = 4 * patches.size() + 16;
   std::set<std::pair<Index, Index>> tried; // (grower, misfit) pairs that failed, while both are unchanged
   std::vector<Index> queue, piece(a.number_of_faces, NO_FACE);
+  // the patches' fits, made when first asked for, kept while a patch is unchanged
+  std::vector<Patch_fit> fit;
+  std::vector<char> fitted;
+  auto fit_patch = [&](Index p) -> const Patch_fit& {
+    if(!fitted[p]) { fit[p] = fit_of(patches.faces[p]); fitted[p] = 1; }
+    return fit[p];
+  };
+  auto fits_one_primitive = [&](Index p) {
+    return patches.faces[p].size() >= minimum_faces && fit_patch(p).primitive.kind != Fitted_primitive::NONE &&
+           fit_patch(p).residual_per_edge <= s.maximum_merge_residual;
+  };
   for(std::size_t round = 0; round < maximum_rounds; ++round)
   {
-    // the patches' fits and their neighbours across crossable edges
-    std::vector<Patch_fit> fit(patches.size());
-    std::vector<char> fitted(patches.size(), 0);
-    std::set<std::pair<Index, Index>> neighbours;
-    for(Index f = 0; f < a.number_of_faces; ++f)
+    fit.resize(patches.size());
+    fitted.resize(patches.size(), 0);
+    // either of two neighbours may grow into the other
+    std::vector<std::pair<Index, Index>> candidates;
+    for(const auto& pq : neighbouring_patches(st, s, patches, first_domain))
     {
-      if(!domain_patch(f)) continue;
-      for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
-      {
-        const Index g = a.corner_neighbor[c];
-        if(!crossable(f, c, g) || patches.labels[g] == patches.labels[f]) continue;
-        neighbours.emplace(patches.labels[f], patches.labels[g]);
-      }
+      candidates.push_back(pq);
+      candidates.emplace_back(pq.second, pq.first);
     }
-    auto fit_patch = [&](Index p) -> const Patch_fit& {
-      if(!fitted[p]) { fit[p] = fit_of(patches.faces[p]); fitted[p] = 1; }
-      return fit[p];
-    };
-    auto fits_one_primitive = [&](Index p) {
-      return patches.faces[p].size() >= minimum_faces && fit_patch(p).primitive.kind != Fitted_primitive::NONE &&
-             fit_patch(p).residual_per_edge <= s.maximum_merge_residual;
-    };
+    std::sort(candidates.begin(), candidates.end());
     // the largest growers first: their fits are the surest
-    std::vector<std::pair<Index, Index>> candidates(neighbours.begin(), neighbours.end());
     std::stable_sort(candidates.begin(), candidates.end(), [&](const auto& x, const auto& y) {
       return patches.faces[x.first].size() > patches.faces[y.first].size();
     });
@@ -858,6 +861,7 @@ inline bool grow_primitives_into_misfits(const Mesh_state& st, const G2_settings
       grow_faces_from_queue(a, piece, [&](Index, std::size_t c, Index h) {
         return !st.barrier_corner[c] && patches.labels[h] == misfit && on_primitive(h);
       }, queue);
+      bool accept = !queue.empty(); // the queue holds the faces taken
       // what is left of the misfit, in connected pieces
       Index pieces = left;
       std::vector<std::vector<Index>> rest;
@@ -869,12 +873,6 @@ inline bool grow_primitives_into_misfits(const Mesh_state& st, const G2_settings
         }, queue);
         rest.emplace_back(queue.begin(), queue.end());
       }
-      const std::size_t moved_faces = patches.faces[misfit].size() - [&] {
-        std::size_t n = 0;
-        for(const std::vector<Index>& r : rest) n += r.size();
-        return n;
-      }();
-      bool accept = moved_faces > 0;
       std::vector<Patch_fit> rest_fit;
       for(std::vector<Index>& r : rest)
       {
@@ -887,15 +885,6 @@ inline bool grow_primitives_into_misfits(const Mesh_state& st, const G2_settings
       {
         // Where the two surfaces are tangent, the grower reaches a few rows into the pieces
         // left; the faces taken that lie nearer a piece's own primitive go back to it.
-        auto farthest_node = [&](Index f, const Fitted_primitive& primitive) {
-          double d = 0.;
-          for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
-          {
-            const Vec3 p = a.point(a.corner_vertex[c]);
-            d = (std::max)(d, primitive.distance(Eigen::Vector3d(p[0], p[1], p[2])));
-          }
-          return d;
-        };
         queue.clear();
         for(std::size_t i = 0; i < rest.size(); ++i)
           for(Index f : rest[i]) queue.push_back(f);
@@ -907,7 +896,7 @@ inline bool grow_primitives_into_misfits(const Mesh_state& st, const G2_settings
           {
             const Index h = a.corner_neighbor[c];
             if(h == NO_FACE || st.barrier_corner[c] || patches.labels[h] != misfit || piece[h] != taken) continue;
-            if(!(farthest_node(h, own) < farthest_node(h, g.primitive))) continue;
+            if(!(face_distance_to_primitive(a, h, own) < face_distance_to_primitive(a, h, g.primitive))) continue;
             piece[h] = piece[f];
             queue.push_back(h);
           }
@@ -926,6 +915,7 @@ inline bool grow_primitives_into_misfits(const Mesh_state& st, const G2_settings
         patches.markers.resize(n, misfit_markers);
         for(Index f : patches.faces[misfit]) piece[f] = NO_FACE;
         patches.rebuild_faces(n);
+        fitted[grower] = fitted[misfit] = 0;
         // pairs with a changed patch may succeed now
         for(auto it = tried.begin(); it != tried.end();)
           it = (it->first == grower || it->second == grower || it->first == misfit || it->second == misfit)

@@ -256,20 +256,8 @@ inline Fitted_primitive fit_primitive(const std::vector<Eigen::Vector3d>& points
   return best;
 }
 
-// The RMS distance of `points` to the best primitive of `family` over their bounding-box
-// diagonal, which `diagonal_out` receives when not null (see fit_primitive).
-inline double relative_primitive_residual(const std::vector<Eigen::Vector3d>& points,
-                                          const std::vector<Eigen::Vector3d>& normals, Primitive_family family,
-                                          const std::vector<unsigned char>& group = {},
-                                          double* diagonal_out = nullptr)
-{
-  const Fitted_primitive f = fit_primitive(points, normals, family, group);
-  if(diagonal_out) *diagonal_out = f.scale;
-  return f.relative_residual;
-}
-
-// The same for some faces of the arrays (guard 3): their nodes, and their (non-degenerate)
-// normals.
+// The relative residual (see fit_primitive) of a plane, sphere or cylinder through some faces
+// of the arrays (guard 3): their nodes, and their (non-degenerate) face normals.
 template <typename Faces>
 double faces_primitive_residual(const Face_graph_arrays& a, const std::vector<Vec3>& face_normals, const Faces& faces,
                                 std::vector<char>& node_seen)
@@ -290,7 +278,19 @@ double faces_primitive_residual(const Face_graph_arrays& a, const std::vector<Ve
   }
   for(Index f : faces)
     for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c) node_seen[a.corner_vertex[c]] = 0;
-  return relative_primitive_residual(points, normals, Primitive_family::PLANE_SPHERE_CYLINDER);
+  return fit_primitive(points, normals, Primitive_family::PLANE_SPHERE_CYLINDER).relative_residual;
+}
+
+// The largest distance of the nodes of face f to `primitive`.
+inline double face_distance_to_primitive(const Face_graph_arrays& a, Index f, const Fitted_primitive& primitive)
+{
+  double d = 0.;
+  for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+  {
+    const Vec3 p = a.point(a.corner_vertex[c]);
+    d = (std::max)(d, primitive.distance(Eigen::Vector3d(p[0], p[1], p[2])));
+  }
+  return d;
 }
 
 // The primitive of some faces (see fit_patches_primitive), in the faces' edge lengths.

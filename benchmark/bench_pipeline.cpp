@@ -276,6 +276,15 @@ int main(int argc, char** argv)
     const double t_floor = median_time(reps, [&] { parse_off_floor(c.path, floor_points, floor_corners, floor_offsets); });
     row(c.name, "floor: tokenize into flat arrays", nf, "faces", t_floor, t_read, "our read");
     std::printf("%-22s %-34s %8.1fx the floor (goal <= 3x)\n", c.name.c_str(), "read / floor", t_read / t_floor);
+    // the command line's read: a shuffled file renumbered along a space-filling curve
+    bool renumbered = false;
+    const double t_local = median_time(reps, [&] {
+      Mesh m;
+      renumbered = !SP::IO::read_polygon_mesh_in_local_order(c.path, m).vertex_of_point.empty();
+    });
+    row(c.name, renumbered ? "read in local order (renumbered)" : "read in local order (kept as is)", nf, "faces", t_local,
+        t_cgal_read, "CGAL read");
+    std::printf("%-22s %-34s %8.1fx the floor (goal <= 3x)\n", c.name.c_str(), "local read / floor", t_local / t_floor);
 
     auto pid = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:pid", 0).first;
     auto eif = mesh.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;

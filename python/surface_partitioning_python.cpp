@@ -136,7 +136,7 @@ py::tuple read_mesh(const std::string& path)
     for(int k = 0; k < 3; ++k) p(py::ssize_t(i), k) = in.points[i][std::size_t(k)];
   bool uniform = true;
   for(const auto& q : in.polygons) uniform = uniform && q.size() == in.polygons.front().size();
-  if(!uniform) return py::make_tuple(points, py::cast(in.polygons));
+  if(!uniform) return py::make_tuple(points, py::cast(in.polygons.to_vectors()));
   py::array_t<std::int64_t> faces({py::ssize_t(in.polygons.size()), py::ssize_t(in.polygons.front().size())});
   auto f = faces.mutable_unchecked<2>();
   for(std::size_t i = 0; i < in.polygons.size(); ++i)

@@ -252,7 +252,7 @@ TEST_CASE("writers: .msh, .vtu and .inp round-trip through our readers", "[fe]")
     CHECK(r.number_of_polygons == s.number_of_polygons);
     // .msh groups the faces by patch; .vtu keeps their order
     auto sorted = [](std::vector<std::vector<std::size_t>> p) { std::sort(p.begin(), p.end()); return p; };
-    CHECK(sorted(r.polygons) == sorted(s.polygons));
+    CHECK(sorted(r.polygons.to_vectors()) == sorted(s.polygons.to_vectors()));
     if(std::string(name).find(".vtu") != std::string::npos) CHECK(r.polygons == s.polygons);
     CHECK(!r.from_volume);
     std::remove(name);

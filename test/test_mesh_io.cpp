@@ -8,10 +8,15 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/IO/polygon_soup_io.h>
 
+#include "analytic_meshes.h"
+#include "reference_off_reader.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <numeric>
+#include <random>
 #include <sstream>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -239,5 +244,150 @@ TEST_CASE("the direct Surface_mesh build equals PMP::polygon_soup_to_polygon_mes
     for(auto h : reference.halfedges()) border_reference += reference.is_border(h);
     CHECK(border_fast == border_reference);
     CHECK(border_fast > 0);
+  }
+}
+
+namespace {
+
+// The vertex indices around every face, from the face's halfedge (the pipeline's corner order).
+std::vector<std::vector<std::size_t>> faces_of(const Mesh& m)
+{
+  std::vector<std::vector<std::size_t>> out;
+  for(auto f : m.faces())
+  {
+    out.emplace_back();
+    for(auto v : vertices_around_face(m.halfedge(f), m)) out.back().push_back(std::size_t(v));
+  }
+  return out;
+}
+
+} // namespace
+
+TEST_CASE("the flat read gives the reference reader's mesh, repairs and errors on the whole catalogue", "[io][bad-input]")
+{
+  // Every OFF case of the bad-input catalogue (this file and test_tool.sh), good and bad; the
+  // reference is the reader as it was before the flat read (test/include/reference_off_reader.h).
+  const std::string P = tetra_points;
+  const std::vector<std::pair<std::string, std::string>> catalogue = {
+    {"tetrahedron", "OFF\n4 4 0\n" + P + tetra_faces},
+    {"comments, colours, CRLF", "OFF\r\n# c\r\n4 4 0\r\n" + P + "3 0 2 1 255 0 0\r\n3 0 1 3\n3 1 2 3\n3 0 3 2\n"},
+    {"inconsistent orientation", "OFF\n4 4 0\n" + P + "3 0 1 2\n3 0 1 3\n3 1 2 3\n3 0 3 2\n"},
+    {"repeated index", "OFF\n4 5 0\n" + P + tetra_faces + "3 1 1 2\n"},
+    {"repeated consecutive index kept", "OFF\n4 4 0\n" + P + "4 0 2 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n"},
+    {"a face of no vertex", "OFF\n4 5 0\n" + P + tetra_faces + "0\n"},
+    {"duplicated face", "OFF\n4 5 0\n" + P + "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n3 0 3 2\n"},
+    {"zero-area face", "OFF\n5 5 0\n" + P + "0.5 0 0\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n3 0 4 1\n"},
+    {"collinear quad", "OFF\n6 2 0\n0 0 0\n1 0 0\n2 0 0\n3 0 0\n0 1 0\n1 1 0\n4 0 1 2 3\n3 0 1 5\n"},
+    {"non-manifold edge", "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n"},
+    {"non-manifold vertex", "OFF\n7 8 0\n" + P + "-1 0 0\n0 -1 0\n0 0 -1\n" + tetra_faces + "3 0 5 4\n3 0 4 6\n3 4 5 6\n3 0 6 5\n"},
+    {"isolated vertex and a pentagon", "OFF\n6 2 0\n0 0 0\n1 0 0\n1 1 0\n0.5 1.5 0\n0 1 0\n9 9 9\n5 0 1 2 3 4\n3 0 4 1\n"},
+    {"a single face", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
+    {"empty", ""},
+    {"truncated", "OFF\n4 4 0\n" + P + "3 0 2 1\n3 0 1 3\n"},
+    {"negative index", "OFF\n4 4 0\n" + P + "3 0 2 -1\n"},
+    {"index out of range", "OFF\n4 1 0\n" + P + "3 0 2 9\n"},
+    {"index beyond 32 bits", "OFF\n4 1 0\n" + P + "3 0 2 5000000000\n"},
+    {"huge counts", "OFF\n999999999 999999999 0\n0 0 0\n"},
+    {"nan", "OFF\n3 1 0\n0 0 0\nnan 1 0\n0 1 0\n3 0 1 2\n"},
+    {"malformed coordinate", "OFF\n3 1 0\n0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n"},
+    {"no faces", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"},
+    {"no face of 3 distinct vertices", "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 0 0\n"},
+    {"binary garbage", std::string("\x7f\x45\x4c\x46\x02\x01\x01\x00garbage", 16)},
+  };
+  for(const auto& c : catalogue)
+  {
+    INFO(c.first);
+    const std::string path = write("sp_test_catalogue.off", c.second);
+    std::string error, reference_error;
+    Mesh fast, local, reference;
+    SP::IO::Input_summary s, sl;
+    sp_test::Reference_read r;
+    try { s = SP::IO::read_polygon_mesh_in_order(path, fast); } catch(const SP::Invalid_input& e) { error = e.what(); }
+    try { sl = SP::IO::read_polygon_mesh_in_local_order(path, local); } catch(const SP::Invalid_input& e) { CHECK(e.what() == error); }
+    try { r = sp_test::reference_read_off<K::Point_3>(path, reference); } catch(const SP::Invalid_input& e) { reference_error = e.what(); }
+    std::remove(path.c_str());
+    CHECK(error == reference_error);
+    if(!error.empty() || !reference_error.empty()) continue;
+    CHECK(s.number_of_points == r.number_of_points);
+    CHECK(s.number_of_polygons == r.number_of_polygons);
+    CHECK(s.number_of_triangles == r.triangles);
+    CHECK(s.number_of_quads == r.quads);
+    CHECK(s.number_of_other_polygons == r.others);
+    CHECK(s.number_of_non_manifold_edges == r.non_manifold_edges);
+    CHECK(s.number_of_dropped_faces == r.dropped);
+    CHECK(s.number_of_reoriented_faces == r.reoriented);
+    CHECK(s.number_of_duplicated_vertices == r.duplicated);
+    CHECK(s.face_of_polygon == r.face_of_polygon);
+    CHECK(s.polygons.to_vectors() == r.polygons);
+    CHECK(s.vertex_of_point.empty());
+    CHECK(num_vertices(fast) == num_vertices(reference));
+    CHECK(num_edges(fast) == num_edges(reference));
+    CHECK(faces_of(fast) == faces_of(reference));
+    bool same_points = num_vertices(fast) == num_vertices(reference);
+    for(auto v : fast.vertices()) same_points = same_points && fast.point(v) == reference.point(v);
+    CHECK(same_points);
+    // small files are never renumbered
+    CHECK(sl.vertex_of_point.empty());
+    CHECK(faces_of(local) == faces_of(fast));
+  }
+}
+
+TEST_CASE("a shuffled file read in local order: the same surface, renumbered, mapped back", "[io]")
+{
+  // a torus of 67600 vertices (above the 65536 below which nothing is renumbered), its
+  // vertices and faces shuffled; then the same torus in its grid order
+  const sp_test::Soup torus = sp_test::torus_soup(3., 1., 260, 260, 0.2, 5);
+  std::vector<std::size_t> vertex_perm(torus.points.size()), face_perm(torus.faces.size());
+  std::iota(vertex_perm.begin(), vertex_perm.end(), 0);
+  std::iota(face_perm.begin(), face_perm.end(), 0);
+  std::mt19937 random(11);
+  std::shuffle(vertex_perm.begin(), vertex_perm.end(), random); // input point vertex_perm[v] is torus point v
+  std::shuffle(face_perm.begin(), face_perm.end(), random);
+  for(int shuffled = 0; shuffled < 2; ++shuffled)
+  {
+    INFO("shuffled " << shuffled);
+    std::vector<K::Point_3> points(torus.points.size());
+    for(std::size_t v = 0; v < points.size(); ++v) points[shuffled ? vertex_perm[v] : v] = torus.points[v];
+    std::ostringstream off;
+    off.precision(17);
+    off << "OFF\n" << points.size() << ' ' << torus.faces.size() << " 0\n";
+    for(const auto& p : points) off << p << '\n';
+    for(std::size_t i = 0; i < torus.faces.size(); ++i)
+    {
+      const auto& f = torus.faces[shuffled ? face_perm[i] : i];
+      off << f.size();
+      for(auto v : f) off << ' ' << (shuffled ? vertex_perm[v] : v);
+      off << '\n';
+    }
+    const std::string path = write("sp_test_shuffled.off", off.str());
+    Mesh in_order, local;
+    const SP::IO::Input_summary a = SP::IO::read_polygon_mesh_in_order(path, in_order);
+    const SP::IO::Input_summary b = SP::IO::read_polygon_mesh_in_local_order(path, local);
+    std::remove(path.c_str());
+    REQUIRE(local.is_valid(false));
+    CHECK(b.vertex_of_point.empty() == !shuffled);
+    CHECK(a.polygons == b.polygons);
+    CHECK(a.points == b.points);
+    CHECK(num_faces(local) == num_faces(in_order));
+    CHECK(num_vertices(local) == num_vertices(in_order));
+    // every input face is its mesh face, with its vertices mapped, from the same first corner
+    const std::vector<std::vector<std::size_t>> faces = faces_of(local);
+    bool same = true, same_points = true;
+    for(std::size_t i = 0; i < b.polygons.size(); ++i)
+    {
+      std::vector<std::size_t> mapped;
+      for(std::size_t v : b.polygons[i]) mapped.push_back(b.mesh_vertex(v));
+      same = same && b.face_of_polygon[i] >= 0 && faces[std::size_t(b.face_of_polygon[i])] == mapped;
+    }
+    for(std::size_t i = 0; i < b.points.size(); ++i)
+      same_points = same_points && local.point(Mesh::Vertex_index(Mesh::size_type(b.mesh_vertex(i)))) == in_order.point(Mesh::Vertex_index(Mesh::size_type(i)));
+    CHECK(same);
+    CHECK(same_points);
+    // labels of mesh faces come back in input order
+    std::vector<std::size_t> mesh_labels(num_faces(local));
+    for(std::size_t f = 0; f < mesh_labels.size(); ++f) mesh_labels[f] = f;
+    const std::vector<long> labels = SP::IO::labels_in_input_order(b, mesh_labels);
+    for(std::size_t i = 0; i < labels.size(); ++i) same = same && labels[i] == b.face_of_polygon[i];
+    CHECK(same);
   }
 }

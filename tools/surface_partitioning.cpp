@@ -28,6 +28,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -256,7 +257,7 @@ int run_serve(const Options& o)
   if(::stat((o.web_dir + "/node_modules/three/build/three.module.js").c_str(), &st) != 0)
     std::cerr << "surface_partitioning: warning: " << o.web_dir << "/node_modules/three is missing (run scripts/setup_web.sh)\n";
   Mesh mesh;
-  SP::IO::Input_summary in = SP::IO::read_polygon_mesh_in_order(o.input, mesh);
+  SP::IO::Input_summary in = SP::IO::read_polygon_mesh_in_local_order(o.input, mesh);
   SP::Hybrid_partitioner partitioner = partition(o, mesh);
   tool::Interactive_session session(tool::Report_context{o.input, o.curvature_given, o.type, {}}, std::move(mesh),
                                     std::move(in), std::move(partitioner));
@@ -304,8 +305,17 @@ SP::IO::Partition_fields vtu_fields(const SP::IO::Input_summary& in, const Mesh&
   const auto records = SP::dominant_patch_records(mesh, CGAL::make_property_map(g1), partitioner.curvatures());
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<double> k1(in.points.size(), nan), k2(in.points.size(), nan), mean(in.points.size(), nan), gauss(in.points.size(), nan);
-  for(std::size_t v = 0; v < in.points.size() && v < records.size(); ++v)
-    if(records[v]) { k1[v] = records[v]->k1; k2[v] = records[v]->k2; mean[v] = records[v]->mean(); gauss[v] = records[v]->gaussian(); }
+  for(std::size_t i = 0; i < in.points.size(); ++i)
+  {
+    const std::size_t v = in.mesh_vertex(i);
+    if(v < records.size() && records[v])
+    {
+      k1[i] = records[v]->k1;
+      k2[i] = records[v]->k2;
+      mean[i] = records[v]->mean();
+      gauss[i] = records[v]->gaussian();
+    }
+  }
   fields.point_reals = {{"k1", k1}, {"k2", k2}, {"mean_curvature", mean}, {"gaussian_curvature", gauss}};
   const std::vector<double> face_mean = partitioner.face_curvatures(SP::Curvature_type::MEAN);
   std::vector<double> input_face_mean(in.polygons.size(), nan);
@@ -315,6 +325,8 @@ SP::IO::Partition_fields vtu_fields(const SP::IO::Input_summary& in, const Mesh&
   return fields;
 }
 
+// Every command reads in local order (a shuffled file is renumbered), so that the G1 ids of
+// `histogram --patch` and `--markers` agree; outputs are mapped back to input order.
 int run_partition(const Options& o)
 {
   Stage_clock clock;
@@ -323,7 +335,7 @@ int run_partition(const Options& o)
                                             : Stage_clock::Display::SLOW_STAGES;
   clock.start("read");
   Mesh mesh;
-  const SP::IO::Input_summary in = SP::IO::read_polygon_mesh_in_order(o.input, mesh);
+  const SP::IO::Input_summary in = SP::IO::read_polygon_mesh_in_local_order(o.input, mesh);
   SP::Hybrid_partitioner partitioner = partition(o, mesh, &clock);
 
   clock.start("write");
@@ -357,7 +369,7 @@ int run_partition(const Options& o)
 int run_curvature(const Options& o)
 {
   Mesh mesh;
-  const SP::IO::Input_summary in = SP::IO::read_polygon_mesh_in_order(o.input, mesh);
+  const SP::IO::Input_summary in = SP::IO::read_polygon_mesh_in_local_order(o.input, mesh);
   // the curvatures of `partition` with the same options: G1 patches and creases at --g1-angle
   const SP::Hybrid_partitioner partitioner(mesh, SP::parameters::dihedral_angle_threshold(o.g1_angle)
                                                    .curvature_estimator(o.estimator)
@@ -373,7 +385,7 @@ int run_curvature(const Options& o)
         << ", G1 angle " << o.g1_angle << " deg)\n";
     for(std::size_t v = 0; v < in.number_of_points; ++v)
     {
-      const SP::Curvature_record* best = records[v];
+      const SP::Curvature_record* best = records[in.mesh_vertex(v)];
       if(best == nullptr) { ++invalid; out << "nan nan nan nan nan\n"; continue; }
       out << best->k1 << ' ' << best->k2 << ' ' << best->mean() << ' ' << best->gaussian() << ' ' << best->k12() << '\n';
     }
@@ -385,7 +397,7 @@ int run_curvature(const Options& o)
 int run_histogram(const Options& o)
 {
   Mesh mesh;
-  SP::IO::read_polygon_mesh_in_order(o.input, mesh);
+  SP::IO::read_polygon_mesh_in_local_order(o.input, mesh);
   SP::Hybrid_partitioner partitioner(mesh, SP::parameters::dihedral_angle_threshold(o.g1_angle)
                                              .g2_mode(SP::G2_mode::OFF)
                                              .number_of_bins(o.bins));
@@ -402,8 +414,28 @@ int run_histogram(const Options& o)
 
 } // namespace
 
+// glibc's malloc with transparent huge pages, and large blocks kept in its heap instead of
+// unmapped and faulted in again: page faults are most of a fresh process's read in this VM.
+// Measured with `partition --labels` (wall time, the same binary, in turn): the shuffled
+// 2M-face part 4.6-6.0 s -> 3.0-3.6 s, the 199k torus 0.78 s -> 0.40 s. glibc reads its
+// tunables at start-up only, hence one exec of ourselves; GLIBC_TUNABLES that already tune
+// malloc (the user's, or ours after the exec) are left alone, and a failed exec runs on as is.
+void restart_with_malloc_tunables(char** argv)
+{
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+  const char* set = std::getenv("GLIBC_TUNABLES");
+  if(set != nullptr && std::strstr(set, "glibc.malloc.") != nullptr) return;
+  std::string tunables = "glibc.malloc.hugetlb=1:glibc.malloc.mmap_threshold=33554432:glibc.malloc.trim_threshold=4294967295";
+  if(set != nullptr && *set != '\0') tunables = std::string(set) + ":" + tunables;
+  if(::setenv("GLIBC_TUNABLES", tunables.c_str(), 1) == 0) ::execv("/proc/self/exe", argv);
+#else
+  (void)argv;
+#endif
+}
+
 int main(int argc, char** argv)
 {
+  restart_with_malloc_tunables(argv);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   Options o;

@@ -291,13 +291,16 @@ Marker_settings marker_settings_from(const NamedParameters& np)
 }
 
 // The q-quantile (nearest rank) of a copy of `v`; 0 for an empty `v`.
-inline double quantile(std::vector<double> v, double q)
+// The same on `v` itself, whose order it changes (not its values): no copy.
+inline double quantile_in_place(std::vector<double>& v, double q)
 {
   if(v.empty()) return 0.;
   const std::size_t k = std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5));
   std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
   return v[k];
 }
+
+inline double quantile(std::vector<double> v, double q) { return quantile_in_place(v, q); }
 
 // Markers given by a user: finite and strictly increasing, else Invalid_input.
 inline void check_markers(const std::vector<double>& markers)

@@ -300,6 +300,8 @@ inline std::vector<double> domain_values(const Mesh_state& st, const std::vector
 {
   std::vector<double> values;
   std::vector<std::uint32_t> used;
+  values.reserve(faces.size()); // about the records of a triangle mesh, half those of a quad mesh
+  used.reserve(faces.size());
   for(Index f : faces)
     for(std::size_t c = st.arrays.face_start[f]; c < st.arrays.face_start[f + 1]; ++c)
     {
@@ -406,8 +408,9 @@ struct G2_settings
   /// one B-rep surface and on two, on the even seeds of `../shared/data/random`: 65 % of the
   /// 204 pairs on one surface are below 0.05, 4 of the 1058 pairs on two (manual, "Automatic mode")
   double maximum_merge_residual = 0.05;
-  /// automatic: the fits of the merge use at most this many faces of each patch, evenly spread
-  std::size_t merge_sample_faces = 2000;
+  /// automatic: the fits of the merge, of the growth and of guard 3 use at most this many
+  /// faces of each patch, evenly spread
+  std::size_t primitive_sample_faces = 2000;
   /// automatic, after the merge (so only with `merge_on_one_primitive`): a patch on one
   /// primitive takes from a neighbour on none the faces on its primitive, when what is left
   /// of the neighbour lies on primitives piece by piece; the merge then runs again
@@ -541,15 +544,21 @@ inline void build_g2_domains(const Mesh_state& st, const std::vector<Index>& pla
   patches.rebuild_faces(next);
 }
 
-inline Curvature_histogram patch_histogram(const Mesh_state& st, const std::vector<Index>& faces, Curvature_type type,
-                                           const G2_settings& s, double peak_separation, G2_scratch& scratch)
+// The histogram of a patch's nodal values (domain_values()) with its markers.
+inline Curvature_histogram patch_histogram(const std::vector<double>& values, Curvature_type type, const G2_settings& s,
+                                           double peak_separation)
 {
-  Curvature_histogram h = compute_curvature_histogram(domain_values(st, faces, type, scratch.seen), type,
-                                                      s.number_of_bins, s.histogram_outlier_fraction);
+  Curvature_histogram h = compute_curvature_histogram(values, type, s.number_of_bins, s.histogram_outlier_fraction);
   Marker_settings m = s.markers;
   m.minimum_peak_separation = peak_separation;
   detect_curvature_markers(h, m);
   return h;
+}
+
+inline Curvature_histogram patch_histogram(const Mesh_state& st, const std::vector<Index>& faces, Curvature_type type,
+                                           const G2_settings& s, double peak_separation, G2_scratch& scratch)
+{
+  return patch_histogram(domain_values(st, faces, type, scratch.seen), type, s, peak_separation);
 }
 
 inline G2_preview preview_split(const Mesh_state& st, const Patch_set& patches, std::size_t patch, Curvature_type type,
@@ -607,9 +616,9 @@ inline double split_separability(const Mesh_state& st, const G2_preview& p, Curv
   for(std::vector<double>& v : piece)
   {
     if(v.empty()) continue;
-    const double median = quantile(v, 0.5);
+    const double median = quantile_in_place(v, 0.5);
     for(double& x : v) x = std::abs(x - median);
-    const double deviation = 1.4826 * quantile(v, 0.5);
+    const double deviation = 1.4826 * quantile_in_place(v, 0.5);
     between += double(v.size()) * (median - center) * (median - center);
     within += double(v.size()) * deviation * deviation;
   }
@@ -626,10 +635,11 @@ inline bool pieces_lie_on_primitives(const Mesh_state& st, const G2_preview& p, 
   for(std::size_t i = 0; i < p.faces.size(); ++i) pieces[p.sub_patch[i]].push_back(Index(p.faces[i]));
   double mean = 0.;
   for(const std::vector<Index>& piece : pieces)
-    mean += double(piece.size()) * faces_primitive_residual(st.arrays, st.normals, piece, scratch.node_seen);
+    mean += double(piece.size()) *
+            faces_primitive_residual(st.arrays, st.normals, piece, scratch.node_seen, s.primitive_sample_faces);
   mean /= double((std::max)(p.faces.size(), std::size_t(1)));
   if(mean > s.maximum_primitive_residual) return false;
-  const double whole = faces_primitive_residual(st.arrays, st.normals, p.faces, scratch.node_seen);
+  const double whole = faces_primitive_residual(st.arrays, st.normals, p.faces, scratch.node_seen, s.primitive_sample_faces);
   return mean * s.minimum_primitive_gain <= whole;
 }
 
@@ -651,16 +661,20 @@ inline void automatic_split(const Mesh_state& st, const G2_settings& s, const st
     const double flat_curvature = diagonal > 0. ? s.flatness_angle * CGAL_PI / 180. / diagonal : 0.;
     for(Curvature_type t : s.automatic_types)
     {
-      std::vector<double> values = domain_values(st, faces, t, scratch.seen);
-      values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }),
-                   values.end());
-      if(values.size() < 3) break;
-      // Guard 1, near-constant patches: the 2-98 % spread of the values.
-      const double spread = quantile(values, 0.98) - quantile(values, 0.02);
-      values = std::vector<double>(); // no longer needed during the preview below
-      if(spread < (t == Curvature_type::GAUSSIAN ? flat_curvature * flat_curvature : flat_curvature)) continue;
-      // Guard 2, comb-shaped histograms of swept surfaces: peaks closer than the separation merge.
-      Curvature_histogram h = patch_histogram(st, faces, t, s, peak_separation[std::size_t(t)], scratch);
+      Curvature_histogram h;
+      { // the values, once for both guards, and freed before the preview below
+        const std::vector<double> nodal_values = domain_values(st, faces, t, scratch.seen);
+        std::vector<double> values;
+        values.reserve(nodal_values.size());
+        for(double v : nodal_values)
+          if(std::isfinite(v)) values.push_back(v);
+        if(values.size() < 3) break;
+        // Guard 1, near-constant patches: the 2-98 % spread of the values.
+        const double spread = quantile_in_place(values, 0.98) - quantile_in_place(values, 0.02);
+        if(spread < (t == Curvature_type::GAUSSIAN ? flat_curvature * flat_curvature : flat_curvature)) continue;
+        // Guard 2, comb-shaped histograms of swept surfaces: peaks closer than the separation merge.
+        h = patch_histogram(nodal_values, t, s, peak_separation[std::size_t(t)]);
+      }
       if(first_histogram) { first_histogram->push_back(h); first_histogram = nullptr; }
       if(h.markers.empty()) continue;
       const G2_preview p = preview_split(st, patches, patch, t, h.markers, s.rules, scratch);
@@ -733,7 +747,7 @@ inline void merge_patches_on_one_primitive(const Mesh_state& st, const G2_settin
         --fits_left;
         it = union_residual
                .emplace(pq, union_primitive_residual_per_edge(st, patches.faces[pq.first], patches.faces[pq.second],
-                                                              scratch.node_seen, s.merge_sample_faces))
+                                                              scratch.node_seen, s.primitive_sample_faces))
                .first;
       }
       const double r = it->second;
@@ -802,7 +816,7 @@ inline bool grow_primitives_into_misfits(const Mesh_state& st, const G2_settings
     return g != NO_FACE && !st.barrier_corner[c] && st.g1[g] == st.g1[f];
   };
   auto fit_of = [&](const std::vector<Index>& faces) {
-    return fit_patches_primitive(st, faces, std::vector<Index>(), scratch.node_seen, s.merge_sample_faces);
+    return fit_patches_primitive(st, faces, std::vector<Index>(), scratch.node_seen, s.primitive_sample_faces);
   };
   bool moved = false;
   const std::size_t maximum_rounds = 4 * patches.size() + 16;

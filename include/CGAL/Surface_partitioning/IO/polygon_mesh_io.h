@@ -11,6 +11,7 @@
 #define CGAL_SURFACE_PARTITIONING_IO_POLYGON_MESH_IO_H
 
 #include <CGAL/Surface_partitioning/errors.h>
+#include <CGAL/Surface_partitioning/IO/polygon_list.h>
 #include <CGAL/Surface_partitioning/IO/write_atomically.h>
 #include <CGAL/Surface_partitioning/IO/abaqus_inp.h>
 #include <CGAL/Surface_partitioning/IO/fe_model.h>
@@ -71,9 +72,14 @@ struct Input_summary
   /// `face_of_polygon[i]`: the mesh face index of input face i, or -1 if it was dropped
   std::vector<long> face_of_polygon;
   /// the input polygons (as read), for writing outputs in input order
-  std::vector<std::vector<std::size_t>> polygons;
+  Polygon_list polygons;
   /// the input points
   std::vector<std::array<double, 3>> points;
+  /// `vertex_of_point[i]`: the mesh vertex of input point i, when `read_polygon_mesh_in_local_order()`
+  /// renumbered them; empty when mesh vertex i is input point i
+  std::vector<std::uint32_t> vertex_of_point;
+  /// the mesh vertex of input point `i`
+  std::size_t mesh_vertex(std::size_t i) const { return vertex_of_point.empty() ? i : vertex_of_point[i]; }
 
   /// \name Finite element input (`.msh`, `.vtk`, `.vtu`, `.inp`)
   /// @{
@@ -96,11 +102,9 @@ namespace internal {
 // Comments (#) and blank lines are skipped. Throws Invalid_input on anything else,
 // including counts that the file is too small to hold (no giant allocation first).
 template <typename Point>
-void read_off_soup(const std::string& path, std::vector<Point>& points, std::vector<std::vector<std::size_t>>& polygons)
+void read_off_soup(const std::string& path, std::vector<Point>& points, Polygon_list& polygons)
 {
-  std::ifstream in(path, std::ios::binary);
-  if(!in) throw Invalid_input(path + ": cannot be opened");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const File_bytes text(path);
   const char* p = text.data();
   const char* end = p + text.size();
   auto skip_space = [&]() {
@@ -157,18 +161,25 @@ void read_off_soup(const std::string& path, std::vector<Point>& points, std::vec
     points.emplace_back(x, y, z);
     skip_line();
   }
-  polygons.assign(nf, {});
+  polygons.clear();
+  polygons.reserve(nf, 3 * nf);
   for(std::size_t i = 0; i < nf; ++i)
   {
     const std::size_t k = read_count("a face size");
     if(k > 1000000) fail("face " + std::to_string(i) + " declares " + std::to_string(k) + " vertices");
-    polygons[i].resize(k);
     for(std::size_t j = 0; j < k; ++j)
     {
       skip_space();
       if(p < end && *p == '-') fail("face " + std::to_string(i) + " has a negative vertex index");
-      polygons[i][j] = read_count("a vertex index");
+      const std::size_t v = read_count("a vertex index");
+      // 32-bit storage: an index this large is out of range for any mesh that fits (the
+      // same message as the range check of soup_to_mesh_in_order())
+      if(v > Polygon_list::MAX_INDEX)
+        fail("face " + std::to_string(i) + " has vertex index " + std::to_string(v) + " out of range (" +
+             std::to_string(nv) + " vertices)");
+      polygons.push_corner(Polygon_list::Index(v));
     }
+    polygons.end_polygon();
     skip_line();
   }
 }
@@ -198,29 +209,23 @@ struct Soup_topology
   Soup_defects defects;
 };
 
-inline Soup_topology soup_topology(std::size_t number_of_points, const std::vector<std::vector<std::size_t>>& polygons)
+inline Soup_topology soup_topology(std::size_t number_of_points, const Polygon_list& polygons)
 {
   typedef std::uint32_t I;
   Soup_topology t;
-  std::size_t corners = 0;
-  for(const auto& q : polygons) corners += q.size();
-  if(corners >= Soup_topology::NO_CORNER || number_of_points >= Soup_topology::NO_CORNER)
-    throw Invalid_input("the mesh has more than 4 billion corners or vertices");
-  const I nc = I(corners);
-  t.corner_start.reserve(polygons.size() + 1);
-  t.corner_vertex.reserve(nc);
+  if(number_of_points >= Soup_topology::NO_CORNER) throw Invalid_input("the mesh has more than 4 billion vertices");
+  t.corner_start = polygons.starts();
+  t.corner_vertex = polygons.corners();
+  const I nc = I(t.corner_vertex.size());
   t.next.resize(nc);
-  for(const auto& q : polygons)
+  for(std::size_t f = 0; f + 1 < t.corner_start.size(); ++f)
   {
-    const I first = I(t.corner_vertex.size());
-    t.corner_start.push_back(first);
-    for(std::size_t j = 0; j < q.size(); ++j)
-    {
-      t.corner_vertex.push_back(I(q[j]));
-      t.next[first + j] = j + 1 < q.size() ? I(first + j + 1) : first;
-    }
+    const I first = t.corner_start[f];
+    if(first == t.corner_start[f + 1]) continue;
+    const I last = t.corner_start[f + 1] - 1;
+    for(I c = first; c < last; ++c) t.next[c] = c + 1;
+    t.next[last] = first;
   }
-  t.corner_start.push_back(nc);
   const std::vector<I>& cv = t.corner_vertex;
   // directed edge (u -> v) of corner c: bucket by the smaller end
   std::vector<I> start(number_of_points + 1, 0);
@@ -279,7 +284,7 @@ inline Soup_topology soup_topology(std::size_t number_of_points, const std::vect
   return t;
 }
 
-inline Soup_defects soup_defects(std::size_t number_of_points, const std::vector<std::vector<std::size_t>>& polygons)
+inline Soup_defects soup_defects(std::size_t number_of_points, const Polygon_list& polygons)
 {
   return soup_topology(number_of_points, polygons).defects;
 }
@@ -354,45 +359,159 @@ namespace internal {
 // then the mesh; `path` names the input in messages. Ids not set by the FE readers are
 // numbered from 1.
 // With Mesh = void, only the summary is filled.
+// Whether the numbering of a soup is far from local: the median difference of the indices of
+// an edge's two vertices (on a sample of the faces) exceeds 1/256 of the vertex count, on a
+// soup large enough for the cache to matter. Meshers and grids number locally (the wrap-around
+// edges of a periodic grid are few, hence the median); shuffled files do not.
+inline bool is_far_from_local(std::size_t number_of_points, const Polygon_list& polygons)
+{
+  if(number_of_points < 65536) return false;
+  std::vector<std::size_t> gaps;
+  gaps.reserve(polygons.number_of_corners() / 7 + 8);
+  for(std::size_t f = 0; f < polygons.size(); f += 7)
+  {
+    const Polygon_list::Polygon p = polygons[f];
+    for(std::size_t j = 0; j < p.size(); ++j)
+    {
+      const std::size_t u = p[j], w = p[j + 1 < p.size() ? j + 1 : 0];
+      gaps.push_back(u > w ? u - w : w - u);
+    }
+  }
+  if(gaps.empty()) return false;
+  std::nth_element(gaps.begin(), gaps.begin() + std::ptrdiff_t(gaps.size() / 2), gaps.end());
+  return gaps[gaps.size() / 2] > number_of_points / 256;
+}
+
+// The rank of each point along a Morton (Z-order) curve through the bounding box.
+template <typename Point>
+std::vector<std::uint32_t> morton_ranks(const std::vector<Point>& points)
+{
+  double lo[3], hi[3];
+  for(int i = 0; i < 3; ++i) { lo[i] = std::numeric_limits<double>::infinity(); hi[i] = -lo[i]; }
+  for(const Point& p : points)
+    for(int i = 0; i < 3; ++i) { lo[i] = (std::min)(lo[i], CGAL::to_double(p[i])); hi[i] = (std::max)(hi[i], CGAL::to_double(p[i])); }
+  const double extent = (std::max)({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-300});
+  auto spread = [](std::uint64_t x) { // the 21 bits of x to every third bit
+    x &= 0x1fffff;
+    x = (x | x << 32) & 0x1f00000000ffffULL;
+    x = (x | x << 16) & 0x1f0000ff0000ffULL;
+    x = (x | x << 8) & 0x100f00f00f00f00fULL;
+    x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+    x = (x | x << 2) & 0x1249249249249249ULL;
+    return x;
+  };
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
+  for(std::size_t v = 0; v < points.size(); ++v)
+  {
+    std::uint64_t key = 0;
+    for(int i = 0; i < 3; ++i)
+    {
+      const double t = (std::min)((std::max)((CGAL::to_double(points[v][i]) - lo[i]) / extent, 0.), 1.);
+      key |= spread(std::uint64_t(t * 2097151.)) << i;
+    }
+    keyed[v] = {key, std::uint32_t(v)};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::uint32_t> rank(points.size());
+  for(std::size_t i = 0; i < keyed.size(); ++i) rank[keyed[i].second] = std::uint32_t(i);
+  return rank;
+}
+
+// The mesh of a soup without defects, with its vertices along a Morton curve and its faces by
+// their first vertex on it; maps `s.face_of_polygon` to the new face numbers and sets
+// `s.vertex_of_point`. False, with nothing changed, if the soup has defects.
+template <typename Point>
+bool build_mesh_in_local_order(const std::vector<Point>& points, const Polygon_list& kept, CGAL::Surface_mesh<Point>& mesh,
+                               Input_summary& s)
+{
+  typedef Polygon_list::Index I;
+  const std::size_t nv = points.size(), nf = kept.size();
+  const std::vector<I> rank = morton_ranks(points);
+  // faces by the smallest rank of their vertices: a stable counting sort
+  std::vector<I> start(nv + 1, 0), key(nf), new_face(nf), old_face(nf);
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    I k = std::numeric_limits<I>::max();
+    for(std::size_t v : kept[f]) k = (std::min)(k, rank[v]);
+    key[f] = k;
+    ++start[k + 1];
+  }
+  for(std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+  for(std::size_t f = 0; f < nf; ++f) { new_face[f] = start[key[f]]++; old_face[new_face[f]] = I(f); }
+  Polygon_list reordered;
+  reordered.reserve(nf, kept.number_of_corners());
+  for(std::size_t j = 0; j < nf; ++j)
+  {
+    for(std::size_t v : kept[old_face[j]]) reordered.push_corner(rank[v]);
+    reordered.end_polygon();
+  }
+  std::vector<Point> reordered_points(nv);
+  for(std::size_t v = 0; v < nv; ++v) reordered_points[rank[v]] = points[v];
+  const Soup_topology topology = soup_topology(nv, reordered);
+  if(!topology.defects.none()) return false;
+  build_mesh_from_topology(reordered_points, topology, mesh);
+  for(long& f : s.face_of_polygon)
+    if(f >= 0) f = long(new_face[std::size_t(f)]);
+  s.vertex_of_point = rank;
+  return true;
+}
+
+// The polygons of a vector, with the range check of soup_to_mesh_in_order() for indices that
+// do not fit in 32 bits (those are out of range for any mesh that fits).
+inline Polygon_list polygon_list_from(const std::string& path, const std::vector<std::vector<std::size_t>>& polygons)
+{
+  for(std::size_t i = 0; i < polygons.size(); ++i)
+    for(std::size_t v : polygons[i])
+      if(v > Polygon_list::MAX_INDEX)
+        throw Invalid_input(path + ": face " + std::to_string(i) + " has vertex index " + std::to_string(v) + " out of range");
+  return Polygon_list::from(polygons);
+}
+
 template <typename Mesh, typename Point>
-void soup_to_mesh_in_order(const std::string& path, std::vector<Point> points, std::vector<std::vector<std::size_t>> polygons,
-                           Mesh* mesh, Input_summary& s)
+void soup_to_mesh_in_order(const std::string& path, std::vector<Point> points, Polygon_list polygons, Mesh* mesh,
+                           Input_summary& s, bool local_order = false)
 {
   s.number_of_points = points.size();
   s.number_of_polygons = polygons.size();
   if(s.point_ids.empty()) // surface formats: ids from 1, as the FE formats number their nodes
-    for(std::size_t i = 0; i < points.size(); ++i) s.point_ids.push_back((long long)i + 1);
+  {
+    s.point_ids.resize(points.size());
+    for(std::size_t i = 0; i < points.size(); ++i) s.point_ids[i] = (long long)i + 1;
+  }
   if(s.polygon_element_ids.empty())
   {
-    for(std::size_t i = 0; i < polygons.size(); ++i) s.polygon_element_ids.push_back((long long)i + 1);
+    s.polygon_element_ids.resize(polygons.size());
+    for(std::size_t i = 0; i < polygons.size(); ++i) s.polygon_element_ids[i] = (long long)i + 1;
     s.polygon_local_faces.assign(polygons.size(), std::int8_t(-1));
   }
   if(polygons.empty()) throw Invalid_input(path + ": the mesh has no faces");
+  s.points.resize(points.size());
   for(std::size_t i = 0; i < points.size(); ++i)
   {
     const double x = CGAL::to_double(points[i].x()), y = CGAL::to_double(points[i].y()), z = CGAL::to_double(points[i].z());
     if(!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
       throw Invalid_input(path + ": vertex " + std::to_string(i) + " has a non-finite coordinate");
-    s.points.push_back({x, y, z});
+    s.points[i] = {x, y, z};
   }
 
   // Clean each polygon; keep the map from input face to kept face.
-  std::vector<std::vector<std::size_t>> kept;
-  kept.reserve(polygons.size());
+  Polygon_list kept;
+  kept.reserve(polygons.size(), polygons.number_of_corners());
   s.face_of_polygon.assign(polygons.size(), -1);
+  std::vector<Polygon_list::Index> q;
   for(std::size_t i = 0; i < polygons.size(); ++i)
   {
-    const auto& p = polygons[i];
+    const Polygon_list::Polygon p = polygons[i];
     if(p.size() == 3) ++s.number_of_triangles;
     else if(p.size() == 4) ++s.number_of_quads;
     else ++s.number_of_other_polygons;
-    std::vector<std::size_t> q;
+    q.clear();
     for(std::size_t v : p)
     {
       if(v >= points.size())
         throw Invalid_input(path + ": face " + std::to_string(i) + " has vertex index " + std::to_string(v) +
                             " out of range (" + std::to_string(points.size()) + " vertices)");
-      if(q.empty() || q.back() != v) q.push_back(v);
+      if(q.empty() || q.back() != v) q.push_back(Polygon_list::Index(v));
     }
     while(q.size() > 1 && q.front() == q.back()) q.pop_back();
     bool repeated = false;
@@ -401,44 +520,108 @@ void soup_to_mesh_in_order(const std::string& path, std::vector<Point> points, s
         for(std::size_t k = j + 1; k < q.size() && !repeated; ++k) repeated = q[j] == q[k];
     else
     {
-      std::vector<std::size_t> sorted = q;
+      std::vector<Polygon_list::Index> sorted = q;
       std::sort(sorted.begin(), sorted.end());
       repeated = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
     }
     if(q.size() < 3 || repeated) { ++s.number_of_dropped_faces; continue; }
     s.face_of_polygon[i] = long(kept.size());
-    kept.push_back(std::move(q));
+    kept.push_back(q);
   }
   if(kept.empty()) throw Invalid_input(path + ": no face has 3 distinct vertices");
   s.polygons = std::move(polygons);
+  if constexpr(std::is_same<Mesh, CGAL::Surface_mesh<Point>>::value)
+    if(local_order && is_far_from_local(points.size(), kept) && build_mesh_in_local_order(points, kept, *mesh, s)) return;
 
   // Repair only what needs it: CGAL's orientation of soups is much slower than our check.
-  const internal::Soup_topology topology = internal::soup_topology(points.size(), kept);
-  const internal::Soup_defects& defects = topology.defects;
-  s.number_of_non_manifold_edges = defects.non_manifold_edges;
-  if constexpr(std::is_same<Mesh, CGAL::Surface_mesh<Point>>::value)
+  {
+    const internal::Soup_topology topology = internal::soup_topology(points.size(), kept);
+    const internal::Soup_defects& defects = topology.defects;
+    s.number_of_non_manifold_edges = defects.non_manifold_edges;
     if(defects.none())
     {
-      build_mesh_from_topology(points, topology, *mesh);
+      if constexpr(std::is_same<Mesh, CGAL::Surface_mesh<Point>>::value) build_mesh_from_topology(points, topology, *mesh);
+      else if constexpr(!std::is_void<Mesh>::value)
+      {
+        mesh->clear();
+        const std::vector<std::vector<std::size_t>> faces = kept.to_vectors();
+        CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, faces, *mesh);
+        if(num_faces(*mesh) != faces.size() || num_vertices(*mesh) < s.number_of_points)
+          throw Invalid_input(path + ": the faces cannot be assembled into a surface mesh");
+      }
       return;
     }
-  if(!defects.none())
+  }
+  std::vector<std::vector<std::size_t>> faces = kept.to_vectors();
+  kept.clear();
   {
-    const std::vector<std::vector<std::size_t>> before = kept;
-    CGAL::Polygon_mesh_processing::orient_polygon_soup(points, kept);
+    const std::vector<std::vector<std::size_t>> before = faces;
+    CGAL::Polygon_mesh_processing::orient_polygon_soup(points, faces);
     s.number_of_duplicated_vertices = points.size() - s.number_of_points;
-    for(std::size_t i = 0; i < kept.size(); ++i)
-      if(kept[i].size() == before[i].size() && kept[i] != before[i]) ++s.number_of_reoriented_faces;
-    if(!internal::soup_defects(points.size(), kept).none())
+    for(std::size_t i = 0; i < faces.size(); ++i)
+      if(faces[i].size() == before[i].size() && faces[i] != before[i]) ++s.number_of_reoriented_faces;
+    if(!internal::soup_defects(points.size(), Polygon_list::from(faces)).none())
       throw Invalid_input(path + ": the faces cannot be assembled into a surface mesh");
   }
   if constexpr(!std::is_void<Mesh>::value)
   {
     mesh->clear();
-    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, kept, *mesh);
-    if(num_faces(*mesh) != kept.size() || num_vertices(*mesh) < s.number_of_points)
+    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, faces, *mesh);
+    if(num_faces(*mesh) != faces.size() || num_vertices(*mesh) < s.number_of_points)
       throw Invalid_input(path + ": the faces cannot be assembled into a surface mesh");
   }
+}
+
+} // namespace internal
+/// \endcond
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+template <typename Mesh>
+Input_summary read_polygon_mesh(const std::string& path, Mesh& mesh, bool local_order)
+{
+  typedef typename boost::property_traits<typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type Point;
+  Input_summary s;
+  struct stat st;
+  if(::stat(path.c_str(), &st) != 0) throw Invalid_input(path + ": no such file");
+  if(S_ISDIR(st.st_mode)) throw Invalid_input(path + ": is a directory, not a mesh file");
+  const std::string ext = file_extension(path);
+  const bool fe_format = ext == ".msh" || ext == ".vtk" || ext == ".vtu" || ext == ".inp";
+  if(ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".stl" && !fe_format)
+    throw Invalid_input(path + ": unknown format '" + ext + "' (expected .off, .obj, .ply, .stl, .msh, .vtk, .vtu or .inp)");
+  s.format = ext.substr(1);
+
+  std::vector<Point> points;
+  Polygon_list polygons;
+  if(ext == ".off")
+    internal::read_off_soup(path, points, polygons);
+  else if(fe_format)
+  {
+    std::shared_ptr<FE_model> model = std::make_shared<FE_model>(
+      ext == ".msh" ? read_gmsh_msh(path) : ext == ".vtk" ? read_vtk_legacy(path) : ext == ".vtu" ? read_vtu(path) : read_abaqus_inp(path));
+    FE_surface surface = extract_boundary_surface(*model, path);
+    s.from_volume = surface.from_volume;
+    s.number_of_volume_elements = model->number_of_volume_elements();
+    s.number_of_ignored_elements = model->number_of_ignored_elements + surface.number_of_ignored_surface_elements;
+    for(std::size_t n : surface.point_node) s.point_ids.push_back(model->node_ids[n]);
+    for(std::size_t e : surface.face_element) s.polygon_element_ids.push_back(model->element_ids[e]);
+    s.polygon_local_faces = std::move(surface.face_local_face);
+    for(const auto& x : surface.points) points.emplace_back(x[0], x[1], x[2]);
+    polygons = internal::polygon_list_from(path, surface.polygons);
+    s.fe_model = std::move(model);
+  }
+  else
+  {
+    std::vector<std::vector<std::size_t>> soup;
+    bool ok = false;
+    try { ok = CGAL::IO::read_polygon_soup(path, points, soup, CGAL::parameters::verbose(false)); }
+    catch(const std::exception& e) { throw Invalid_input(path + ": cannot be read (" + e.what() + ")"); }
+    if(!ok) throw Invalid_input(path + ": cannot be read as " + ext.substr(1) + " (malformed or truncated)");
+    polygons = internal::polygon_list_from(path, soup);
+  }
+  internal::soup_to_mesh_in_order(path, std::move(points), std::move(polygons), &mesh, s, local_order);
+  return s;
 }
 
 } // namespace internal
@@ -459,45 +642,28 @@ void soup_to_mesh_in_order(const std::string& path, std::vector<Point> points, s
 template <typename Mesh>
 Input_summary read_polygon_mesh_in_order(const std::string& path, Mesh& mesh)
 {
-  typedef typename boost::property_traits<typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type Point;
-  Input_summary s;
-  struct stat st;
-  if(::stat(path.c_str(), &st) != 0) throw Invalid_input(path + ": no such file");
-  if(S_ISDIR(st.st_mode)) throw Invalid_input(path + ": is a directory, not a mesh file");
-  const std::string ext = file_extension(path);
-  const bool fe_format = ext == ".msh" || ext == ".vtk" || ext == ".vtu" || ext == ".inp";
-  if(ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".stl" && !fe_format)
-    throw Invalid_input(path + ": unknown format '" + ext + "' (expected .off, .obj, .ply, .stl, .msh, .vtk, .vtu or .inp)");
-  s.format = ext.substr(1);
+  return internal::read_polygon_mesh(path, mesh, false);
+}
 
-  std::vector<Point> points;
-  std::vector<std::vector<std::size_t>> polygons;
-  if(ext == ".off")
-    internal::read_off_soup(path, points, polygons);
-  else if(fe_format)
-  {
-    std::shared_ptr<FE_model> model = std::make_shared<FE_model>(
-      ext == ".msh" ? read_gmsh_msh(path) : ext == ".vtk" ? read_vtk_legacy(path) : ext == ".vtu" ? read_vtu(path) : read_abaqus_inp(path));
-    FE_surface surface = extract_boundary_surface(*model, path);
-    s.from_volume = surface.from_volume;
-    s.number_of_volume_elements = model->number_of_volume_elements();
-    s.number_of_ignored_elements = model->number_of_ignored_elements + surface.number_of_ignored_surface_elements;
-    for(std::size_t n : surface.point_node) s.point_ids.push_back(model->node_ids[n]);
-    for(std::size_t e : surface.face_element) s.polygon_element_ids.push_back(model->element_ids[e]);
-    s.polygon_local_faces = std::move(surface.face_local_face);
-    for(const auto& x : surface.points) points.emplace_back(x[0], x[1], x[2]);
-    polygons = std::move(surface.polygons);
-    s.fe_model = std::move(model);
-  }
-  else
-  {
-    bool ok = false;
-    try { ok = CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false)); }
-    catch(const std::exception& e) { throw Invalid_input(path + ": cannot be read (" + e.what() + ")"); }
-    if(!ok) throw Invalid_input(path + ": cannot be read as " + ext.substr(1) + " (malformed or truncated)");
-  }
-  internal::soup_to_mesh_in_order(path, std::move(points), std::move(polygons), &mesh, s);
-  return s;
+/*!
+ * \ingroup PkgSurfacePartitioningIO
+ * \brief reads like `read_polygon_mesh_in_order()`, with the same checks, repairs and
+ * errors, but when the file numbers its vertices far from locally (a shuffled file of at
+ * least 65536 vertices), the mesh's vertices follow a space-filling curve and its faces
+ * follow their vertices. Every later stage then finds a face's neighbours close in memory.
+ * `face_of_polygon` and `vertex_of_point` map the input to the mesh, so that
+ * `labels_in_input_order()` and `write_partitioned_mesh()` still work in input order. The
+ * partition of a renumbered mesh may differ from that of the file's order where ties are
+ * broken by face order.
+ *
+ * Renumbering needs the direct build: for a `Mesh` other than `CGAL::Surface_mesh`, and for
+ * files that need repairs, this is `read_polygon_mesh_in_order()`.
+ * \throws Invalid_input as `read_polygon_mesh_in_order()`
+ */
+template <typename Mesh>
+Input_summary read_polygon_mesh_in_local_order(const std::string& path, Mesh& mesh)
+{
+  return internal::read_polygon_mesh(path, mesh, true);
 }
 
 /*!
@@ -521,7 +687,7 @@ Input_summary polygon_soup_to_mesh_in_order(
 {
   Input_summary s;
   s.format = "soup";
-  internal::soup_to_mesh_in_order(source, std::move(points), std::move(polygons), &mesh, s);
+  internal::soup_to_mesh_in_order(source, std::move(points), internal::polygon_list_from(source, polygons), &mesh, s);
   return s;
 }
 
@@ -538,7 +704,8 @@ Input_summary summarize_polygon_soup(std::vector<Point> points, std::vector<std:
 {
   Input_summary s;
   s.format = "soup";
-  internal::soup_to_mesh_in_order(source, std::move(points), std::move(polygons), static_cast<void*>(nullptr), s);
+  internal::soup_to_mesh_in_order(source, std::move(points), internal::polygon_list_from(source, polygons),
+                                  static_cast<void*>(nullptr), s);
   return s;
 }
 
@@ -650,7 +817,7 @@ struct Kept_faces
     {
       if(in.face_of_polygon[i] < 0) continue;
       input_index.push_back(i);
-      faces.push_back(in.polygons[i]);
+      faces.push_back(in.polygons[i].to_vector());
       patch.push_back(labels[i]);
       element_ids.push_back(in.polygon_element_ids[i]);
       local_faces.push_back(in.polygon_local_faces[i]);

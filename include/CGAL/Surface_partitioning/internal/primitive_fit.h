@@ -257,14 +257,20 @@ inline Fitted_primitive fit_primitive(const std::vector<Eigen::Vector3d>& points
 }
 
 // The relative residual (see fit_primitive) of a plane, sphere or cylinder through some faces
-// of the arrays (guard 3): their nodes, and their (non-degenerate) face normals.
+// of the arrays (guard 3): their nodes, and their (non-degenerate) face normals; at most
+// `maximum_faces` faces, evenly spread, take part (all of them with 0).
 template <typename Faces>
 double faces_primitive_residual(const Face_graph_arrays& a, const std::vector<Vec3>& face_normals, const Faces& faces,
-                                std::vector<char>& node_seen)
+                                std::vector<char>& node_seen, std::size_t maximum_faces = 0)
 {
+  const std::size_t stride =
+    maximum_faces > 0 && faces.size() > maximum_faces ? (faces.size() + maximum_faces - 1) / maximum_faces : 1;
   std::vector<Eigen::Vector3d> points, normals;
-  for(Index f : faces)
+  points.reserve(faces.size() / stride + 4);
+  normals.reserve(faces.size() / stride + 1);
+  for(std::size_t k = 0; k < faces.size(); k += stride)
   {
+    const Index f = faces[k];
     for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
     {
       const Index v = a.corner_vertex[c];
@@ -276,8 +282,8 @@ double faces_primitive_residual(const Face_graph_arrays& a, const std::vector<Ve
     const Vec3& m = face_normals[f];
     if(!is_degenerate(m)) normals.emplace_back(m[0], m[1], m[2]);
   }
-  for(Index f : faces)
-    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c) node_seen[a.corner_vertex[c]] = 0;
+  for(std::size_t k = 0; k < faces.size(); k += stride)
+    for(std::size_t c = a.face_start[faces[k]]; c < a.face_start[faces[k] + 1]; ++c) node_seen[a.corner_vertex[c]] = 0;
   return fit_primitive(points, normals, Primitive_family::PLANE_SPHERE_CYLINDER).relative_residual;
 }
 

@@ -5,7 +5,9 @@
 //   build/bin/bench_pipeline [--quick] [--large PATH.off(.gz)] [--threads N]
 //
 // Prints, per mesh and stage: median wall time over repetitions, items per second, the
-// process's peak resident memory after the stage, and the ratio to the peer.
+// process's peak resident memory after the stage, and the ratio to the peer. Run it as
+// `GLIBC_TUNABLES=glibc.malloc.hugetlb=1 build/bin/bench_pipeline` for the allocator of the
+// command line (which sets it itself).
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -37,6 +39,7 @@
 #include <functional>
 #include <iostream>
 #include <iterator>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -149,6 +152,7 @@ bool run_cli(const std::string& tool, const std::string& input, double& seconds,
   if(pid < 0) return false;
   if(pid == 0)
   {
+    ::unsetenv("GLIBC_TUNABLES"); // the tool sets its own
     execl(tool.c_str(), tool.c_str(), "partition", input.c_str(), "--labels", "/tmp/sp_bench_cli.labels", "--quiet",
           static_cast<char*>(nullptr));
     _exit(127);
@@ -175,6 +179,11 @@ bool run_cli(const std::string& tool, const std::string& input, double& seconds,
 
 int main(int argc, char** argv)
 {
+  // The command line's allocator settings (tools/surface_partitioning.cpp), as far as they can
+  // be set in a running process: large blocks stay in the heap and are reused instead of being
+  // unmapped and faulted in again by the next stage (huge pages need GLIBC_TUNABLES at start).
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
   bool quick = false;
   const std::string self = argv[0];
   const std::string tool = self.substr(0, self.find_last_of('/') + 1) + "surface_partitioning";

@@ -4,8 +4,8 @@
 //
 // Polygons of a soup in two flat arrays (the corners, and where each polygon starts), with
 // 32-bit vertex indices. A `std::vector<std::vector<std::size_t>>` costs one allocation per
-// face and 64 bytes per triangle; this costs 16. On the 2M-face part, the read fell from
-// 2.9 s to 1.x s with it, and the command line's peak memory by 200 MB (benchmark/).
+// face and about 56 bytes per triangle; this costs 16. With it and the mapped file, the read of
+// the 199k torus fell from 0.068 s to 0.034 s (`bench_pipeline --quick`).
 
 #ifndef CGAL_SURFACE_PARTITIONING_IO_POLYGON_LIST_H
 #define CGAL_SURFACE_PARTITIONING_IO_POLYGON_LIST_H

@@ -33,8 +33,8 @@ namespace IO {
 namespace internal {
 
 // The whole file in memory, read in one call when its size is known (a pipe or a special
-// file is read in chunks). Measured on a 71 MB OFF: 0.25 s through istreambuf_iterator, whose
-// string doubles and copies as it grows, against 0.03 s.
+// file is read in chunks). On a 71 MB OFF: 0.59 s through istreambuf_iterator, whose string
+// doubles and copies as it grows, 0.28 s in one read (most of it the kernel zeroing fresh pages).
 inline std::string read_whole_file(const std::string& path)
 {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
@@ -52,8 +52,8 @@ inline std::string read_whole_file(const std::string& path)
   return text;
 }
 
-// The bytes of a file: mapped read-only when possible (no copy, and no zeroed pages to fill),
-// else read as above.
+// The bytes of a file: mapped read-only when possible (no copy, no fresh pages: 0.04 s for the
+// 71 MB OFF above), else read as above.
 class File_bytes
 {
 public:

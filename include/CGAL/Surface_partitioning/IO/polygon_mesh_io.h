@@ -355,10 +355,6 @@ void build_mesh_from_topology(const std::vector<Point>& points, const Soup_topol
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-// The checks and repairs of read_polygon_mesh_in_order() and polygon_soup_to_mesh_in_order(),
-// then the mesh; `path` names the input in messages. Ids not set by the FE readers are
-// numbered from 1.
-// With Mesh = void, only the summary is filled.
 // Whether the numbering of a soup is far from local: the median difference of the indices of
 // an edge's two vertices (on a sample of the faces) exceeds 1/256 of the vertex count, on a
 // soup large enough for the cache to matter. Meshers and grids number locally (the wrap-around
@@ -418,7 +414,7 @@ std::vector<std::uint32_t> morton_ranks(const std::vector<Point>& points)
 }
 
 // The mesh of a soup without defects, with its vertices along a Morton curve and its faces by
-// their first vertex on it; maps `s.face_of_polygon` to the new face numbers and sets
+// their smallest vertex on it; maps `s.face_of_polygon` to the new face numbers and sets
 // `s.vertex_of_point`. False, with nothing changed, if the soup has defects.
 template <typename Point>
 bool build_mesh_in_local_order(const std::vector<Point>& points, const Polygon_list& kept, CGAL::Surface_mesh<Point>& mesh,
@@ -467,6 +463,10 @@ inline Polygon_list polygon_list_from(const std::string& path, const std::vector
   return Polygon_list::from(polygons);
 }
 
+// The checks and repairs of read_polygon_mesh_in_order() and polygon_soup_to_mesh_in_order(),
+// then the mesh; `path` names the input in messages. Ids not set by the FE readers are
+// numbered from 1. With Mesh = void, only the summary is filled. With `local_order`, a
+// Surface_mesh of a soup far from local and without defects is built renumbered.
 template <typename Mesh, typename Point>
 void soup_to_mesh_in_order(const std::string& path, std::vector<Point> points, Polygon_list polygons, Mesh* mesh,
                            Input_summary& s, bool local_order = false)

@@ -412,8 +412,6 @@ int run_histogram(const Options& o)
   return 0;
 }
 
-} // namespace
-
 // glibc's malloc with transparent huge pages, and large blocks kept in its heap instead of
 // unmapped and faulted in again: page faults are most of a fresh process's read in this VM.
 // Measured with `partition --labels` (wall time, the same binary, in turn): the shuffled
@@ -422,7 +420,12 @@ int run_histogram(const Options& o)
 // malloc (the user's, or ours after the exec) are left alone, and a failed exec runs on as is.
 void restart_with_malloc_tunables(char** argv)
 {
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SP_TOOL_UNDER_ASAN 1 // clang's spelling; GCC defines __SANITIZE_ADDRESS__
+#endif
+#endif
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(SP_TOOL_UNDER_ASAN)
   const char* set = std::getenv("GLIBC_TUNABLES");
   if(set != nullptr && std::strstr(set, "glibc.malloc.") != nullptr) return;
   std::string tunables = "glibc.malloc.hugetlb=1:glibc.malloc.mmap_threshold=33554432:glibc.malloc.trim_threshold=4294967295";
@@ -432,6 +435,8 @@ void restart_with_malloc_tunables(char** argv)
   (void)argv;
 #endif
 }
+
+} // namespace
 
 int main(int argc, char** argv)
 {

@@ -12,6 +12,7 @@
 
 #include <functional>
 #include <map>
+#include <numeric>
 #include <set>
 #include <string>
 
@@ -674,4 +675,55 @@ TEST_CASE("the partitioner's queries: patch summaries, face curvatures, G1 bound
   }
   CHECK(on_cylinder > 100);
   CHECK(cp.g1_boundary_edges().empty()); // closed and G1-smooth
+}
+
+TEST_CASE("the growth's cached corner regions equal the directional test, for every type", "[g2]")
+{
+  // Corner_regions caches one region per record for the types that do not depend on the
+  // direction; it must answer exactly as corner_in_region() does, on every corner and region.
+  Mesh m = capsule();
+  auto g1 = m.add_property_map<Mesh::Face_index, std::size_t>("f:g1", 0).first;
+  SP::internal::Mesh_state st;
+  SP::internal::build_state_from_patches<CGAL::Sequential_tag>(m, g1, SP::parameters::default_values(), st);
+  std::vector<SP::internal::Index> faces(num_faces(m));
+  std::iota(faces.begin(), faces.end(), 0);
+  std::vector<std::uint8_t> scratch;
+  const SP::Curvature_type types[] = {SP::Curvature_type::MEAN, SP::Curvature_type::GAUSSIAN, SP::Curvature_type::MAXIMUM_PRINCIPAL,
+                                      SP::Curvature_type::MINIMUM_PRINCIPAL, SP::Curvature_type::K12};
+  std::size_t checked = 0, mismatches = 0;
+  for(SP::Curvature_type type : types)
+    for(const std::vector<double>& markers : {std::vector<double>{0.1, 0.6}, std::vector<double>{0.3},
+                                              std::vector<double>(300, 0.25) /* too many to cache */})
+    {
+      const SP::internal::Corner_regions in_region(st, faces, type, markers, scratch);
+      const auto& a = st.arrays;
+      for(SP::internal::Index f = 0; f < a.number_of_faces; ++f)
+        for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+          for(std::size_t other : {SP::internal::next_corner(a, f, c), SP::internal::previous_corner(a, f, c)})
+            for(std::size_t region = 0; region <= markers.size() + 1; ++region)
+            {
+              ++checked;
+              mismatches += in_region(c, other, region) != SP::internal::corner_in_region(st, c, other, type, markers, region);
+            }
+    }
+  CHECK(checked > 100000);
+  CHECK(mismatches == 0);
+}
+
+TEST_CASE("a partitioner given the mesh by move equals one given a reference, and frees the mesh", "[hybrid][api]")
+{
+  Mesh m = capsule();
+  const std::size_t nf = num_faces(m);
+  const SP::Hybrid_partitioner by_reference(m);
+  Mesh handed_over = m;
+  const SP::Hybrid_partitioner by_move(std::move(handed_over), SP::parameters::default_values());
+  CHECK(by_move.face_patches() == by_reference.face_patches());
+  CHECK(by_move.face_g1_patches() == by_reference.face_g1_patches());
+  CHECK(by_move.number_of_faces() == nf);
+  CHECK(num_faces(handed_over) == 0); // left a plain empty mesh
+  CHECK(num_vertices(handed_over) == 0);
+  CHECK(handed_over.is_valid(false));
+  CHECK(num_faces(m) == nf); // the reference overload leaves its mesh alone
+  Mesh empty;
+  CHECK_THROWS_AS(SP::Hybrid_partitioner(std::move(empty)), SP::Invalid_input);
 }

@@ -391,3 +391,29 @@ TEST_CASE("a shuffled file read in local order: the same surface, renumbered, ma
     CHECK(same);
   }
 }
+
+TEST_CASE("a summary without its input geometry still maps labels back, and refuses to write", "[io][bad-input]")
+{
+  // the tetrahedron, then the same with a dropped face (labelled from its neighbours)
+  for(const std::string& extra : {std::string(), std::string("3 1 1 2\n")})
+  {
+    INFO("dropped faces: " << !extra.empty());
+    Mesh m;
+    SP::IO::Input_summary s = read("OFF\n4 " + std::to_string(extra.empty() ? 4 : 5) + " 0\n" + tetra_points + tetra_faces + extra, m);
+    const std::vector<std::size_t> mesh_labels{3, 1, 2, 0};
+    const std::vector<long> before = SP::IO::labels_in_input_order(s, mesh_labels);
+    CHECK_FALSE(s.geometry_released);
+    s.release_input_geometry();
+    CHECK(s.geometry_released);
+    CHECK(s.points.empty());
+    CHECK(s.point_ids.empty());
+    CHECK(s.polygon_element_ids.empty());
+    CHECK(s.polygons.empty() == extra.empty()); // kept to label the dropped face
+    CHECK(s.number_of_points == 4);
+    CHECK(SP::IO::labels_in_input_order(s, mesh_labels) == before);
+    const std::vector<std::uint32_t> as_index(mesh_labels.begin(), mesh_labels.end()); // any integral range
+    CHECK(SP::IO::labels_in_input_order(s, as_index) == before);
+    std::ostringstream out;
+    CHECK_THROWS_WITH(SP::IO::write_partitioned_mesh(out, "ply", s, before), Catch::Contains("released"));
+  }
+}

@@ -221,10 +221,15 @@ struct Stage_clock
   }
 };
 
-template <typename Params>
-SP::Hybrid_partitioner make_partitioner(const Mesh& mesh, const Params& np) { return SP::Hybrid_partitioner(mesh, np); }
+// MeshArgument: `const Mesh&`, or `Mesh` (moved in) when the caller no longer needs the mesh.
+template <typename MeshArgument, typename Params>
+SP::Hybrid_partitioner make_partitioner(MeshArgument&& mesh, const Params& np)
+{
+  return SP::Hybrid_partitioner(std::forward<MeshArgument>(mesh), np);
+}
 
-SP::Hybrid_partitioner partition(const Options& o, const Mesh& mesh, Stage_clock* clock = nullptr)
+template <typename MeshArgument>
+SP::Hybrid_partitioner partition(const Options& o, MeshArgument&& mesh, Stage_clock* clock = nullptr)
 {
   auto base = SP::parameters::dihedral_angle_threshold(o.g1_angle)
                 .use_planar_regions(o.planar)
@@ -239,8 +244,8 @@ SP::Hybrid_partitioner partition(const Options& o, const Mesh& mesh, Stage_clock
                   else clock->start(stage);
                 });
   // An explicit --curvature restricts the automatic mode to that type.
-  SP::Hybrid_partitioner partitioner = o.curvature_given ? make_partitioner(mesh, base.curvature_type(o.type))
-                                                         : make_partitioner(mesh, base);
+  SP::Hybrid_partitioner partitioner = o.curvature_given ? make_partitioner(std::forward<MeshArgument>(mesh), base.curvature_type(o.type))
+                                                         : make_partitioner(std::forward<MeshArgument>(mesh), base);
   for(const auto& m : o.markers)
     if(m.first >= partitioner.number_of_g1_patches())
       throw SP::Invalid_input(o.input + ": --markers names G1 patch " + std::to_string(m.first) + " but there are " +
@@ -335,19 +340,25 @@ int run_partition(const Options& o)
                                             : Stage_clock::Display::SLOW_STAGES;
   clock.start("read");
   Mesh mesh;
-  const SP::IO::Input_summary in = SP::IO::read_polygon_mesh_in_local_order(o.input, mesh);
-  SP::Hybrid_partitioner partitioner = partition(o, mesh, &clock);
+  SP::IO::Input_summary in = SP::IO::read_polygon_mesh_in_local_order(o.input, mesh);
+  // Only a .vtu output needs the mesh afterwards; otherwise it goes to the partitioner, which
+  // frees it before the stages that peak the memory, and a run without a mesh output frees
+  // the summary's copy of the input geometry too.
+  const bool vtu_output = SP::IO::file_extension(o.output) == ".vtu";
+  if(o.output.empty()) in.release_input_geometry();
+  SP::Hybrid_partitioner partitioner = vtu_output ? partition(o, mesh, &clock) : partition(o, std::move(mesh), &clock);
 
   clock.start("write");
-  const std::vector<std::size_t> mesh_labels(partitioner.face_patches().begin(), partitioner.face_patches().end());
-  const std::vector<long> labels = SP::IO::labels_in_input_order(in, mesh_labels);
-  if(!o.labels.empty()) SP::IO::write_labels(o.labels, labels);
-  if(!o.output.empty())
   {
-    SP::IO::Partition_fields fields;
-    if(SP::IO::file_extension(o.output) == ".vtu") fields = vtu_fields(in, mesh, partitioner);
-    SP::IO::write_partitioned_mesh(o.output, in, labels, fields);
-  }
+    const std::vector<long> labels = SP::IO::labels_in_input_order(in, partitioner.face_patches());
+    if(!o.labels.empty()) SP::IO::write_labels(o.labels, labels);
+    if(!o.output.empty())
+    {
+      SP::IO::Partition_fields fields;
+      if(vtu_output) fields = vtu_fields(in, mesh, partitioner);
+      SP::IO::write_partitioned_mesh(o.output, in, labels, fields);
+    }
+  } // the labels are freed before the report's surface fits
   clock.end();
 
   const std::size_t np = partitioner.number_of_patches();

@@ -90,20 +90,57 @@ inline bool corner_in_region(const Mesh_state& st, std::size_t c, std::size_t ot
 {
   const Curvature_record& r = st.corner(c);
   if(!r.valid) return false;
+  if(type != Curvature_type::K12) // the only type that depends on the direction: the others skip the points
+    return curvature_region(markers, r.value(type)) == region;
   const Vec3 dir = sub(st.arrays.point(st.arrays.corner_vertex[other]), st.arrays.point(st.arrays.corner_vertex[c]));
   return curvature_region(markers, r.directional_value(type, dir)) == region;
 }
 
+// corner_in_region() for one growth: the types other than k12 do not depend on the direction,
+// so each record's region is computed once per call, and the tests compare bytes (the
+// preview of a 200k-face patch: 16-23 ms before, xx ms after).
+class Corner_regions
+{
+public:
+  static constexpr std::uint8_t INVALID = 255;
+  Corner_regions(const Mesh_state& st, const std::vector<Index>& faces, Curvature_type type,
+                 const std::vector<double>& markers, std::vector<std::uint8_t>& region_of_record)
+    : m_st(st), m_type(type), m_markers(markers), m_region_of_record(region_of_record),
+      m_cached(type != Curvature_type::K12 && markers.size() + 1 < INVALID)
+  {
+    if(!m_cached) return;
+    m_region_of_record.resize(st.curvatures.m_records.size());
+    for(Index f : faces)
+      for(std::size_t c = st.arrays.face_start[f]; c < st.arrays.face_start[f + 1]; ++c)
+      {
+        const std::uint32_t r = st.corner_record[c];
+        const Curvature_record& rec = st.curvatures.m_records[r];
+        m_region_of_record[r] = rec.valid ? std::uint8_t(curvature_region(markers, rec.value(type))) : INVALID;
+      }
+  }
+  bool operator()(std::size_t c, std::size_t other, std::size_t region) const
+  {
+    if(m_cached) return m_region_of_record[m_st.corner_record[c]] == region;
+    return corner_in_region(m_st, c, other, m_type, m_markers, region);
+  }
+
+private:
+  const Mesh_state& m_st;
+  Curvature_type m_type;
+  const std::vector<double>& m_markers;
+  std::vector<std::uint8_t>& m_region_of_record;
+  bool m_cached;
+};
+
 // Step (1.4.1.1): every vertex of the face, along both of its edges in the face, is in the region.
-inline bool face_in_region(const Mesh_state& st, Index f, Curvature_type type, const std::vector<double>& markers,
-                           std::size_t region)
+template <typename CornerInRegion>
+bool face_in_region(const Mesh_state& st, Index f, Curvature_type type, const CornerInRegion& in_region, std::size_t region)
 {
   const Face_graph_arrays& a = st.arrays;
   for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
   {
-    if(!corner_in_region(st, c, next_corner(a, f, c), type, markers, region)) return false;
-    if(type == Curvature_type::K12 && !corner_in_region(st, c, previous_corner(a, f, c), type, markers, region))
-      return false;
+    if(!in_region(c, next_corner(a, f, c), region)) return false;
+    if(type == Curvature_type::K12 && !in_region(c, previous_corner(a, f, c), region)) return false;
   }
   return true;
 }
@@ -119,19 +156,18 @@ inline std::size_t corner_of_vertex(const Face_graph_arrays& a, Index g, Index v
 // Step (1.4.1.2): growth from f across its edge at corner c into g continues when the
 // directional value at both edge ends (along the edge) and at g's other nodes (along g's
 // edges) lies in the region.
-inline bool may_cross(const Mesh_state& st, Index f, std::size_t c, Index g, Curvature_type type,
-                      const std::vector<double>& markers, std::size_t region)
+template <typename CornerInRegion>
+bool may_cross(const Mesh_state& st, Index f, std::size_t c, Index g, const CornerInRegion& in_region, std::size_t region)
 {
   const Face_graph_arrays& a = st.arrays;
   const std::size_t c2 = next_corner(a, f, c);
-  if(!corner_in_region(st, c, c2, type, markers, region) || !corner_in_region(st, c2, c, type, markers, region))
-    return false;
+  if(!in_region(c, c2, region) || !in_region(c2, c, region)) return false;
   const Index u = a.corner_vertex[c], w = a.corner_vertex[c2];
   for(std::size_t d = a.face_start[g]; d < a.face_start[g + 1]; ++d)
   {
     const Index x = a.corner_vertex[d];
     if(x == u || x == w) continue;
-    if(!corner_in_region(st, d, next_corner(a, g, d), type, markers, region)) return false;
+    if(!in_region(d, next_corner(a, g, d), region)) return false;
   }
   return true;
 }
@@ -256,13 +292,15 @@ inline std::size_t renumber_clusters(const std::vector<Index>& faces, Index numb
 // Algorithm 2.2 on one domain (faces with domain_of[f] == domain): writes cluster ids 0..r-1
 // (in the order of their smallest face) to cluster[f] for the domain's faces, and returns r.
 // `faces` lists the domain's faces in increasing order.
+// `region_of_record` is scratch for Corner_regions.
 inline std::size_t g2_grow_domain(const Mesh_state& st, const std::vector<Index>& faces,
                                   const std::vector<Index>& domain_of, Index domain, Curvature_type type,
                                   const std::vector<double>& markers, const G2_growing_rules& rules,
-                                  std::vector<Index>& cluster)
+                                  std::vector<Index>& cluster, std::vector<std::uint8_t>& region_of_record)
 {
   const Face_graph_arrays& a = st.arrays;
   const Domain_view d{st, faces, domain_of, domain};
+  const Corner_regions in_region(st, faces, type, markers, region_of_record);
   for(Index f : faces) cluster[f] = NO_FACE;
   const std::size_t m = markers.size() + 1; // curvature regions
   const std::size_t grown_regions = rules.grow_last_region ? m : m - 1;
@@ -273,9 +311,9 @@ inline std::size_t g2_grow_domain(const Mesh_state& st, const std::vector<Index>
   for(std::size_t k = 0; k < grown_regions; ++k)
     for(Index seed : faces)                                                     // (1.4.1.3)
     {
-      if(cluster[seed] != NO_FACE || !face_in_region(st, seed, type, markers, k)) continue; // (1.4.1.1)
-      grow_faces(a, cluster, seed, next_id++, [&](Index f, std::size_t c, Index g) {     // (1.4.1.2)
-        return d.contains(g) && !st.barrier_corner[c] && may_cross(st, f, c, g, type, markers, k);
+      if(cluster[seed] != NO_FACE || !face_in_region(st, seed, type, in_region, k)) continue; // (1.4.1.1)
+      grow_faces(a, cluster, seed, next_id++, [&](Index f, std::size_t c, Index g) {        // (1.4.1.2)
+        return d.contains(g) && !st.barrier_corner[c] && may_cross(st, f, c, g, in_region, k);
       }, queue);
     }
 
@@ -518,6 +556,7 @@ struct G2_scratch
   std::vector<Index> cluster; // per face
   std::vector<char> seen;     // per curvature record
   std::vector<char> node_seen; // per vertex
+  std::vector<std::uint8_t> region_of_record; // per curvature record, for Corner_regions
   void resize(const Mesh_state& st)
   {
     cluster.assign(st.arrays.number_of_faces, NO_FACE);
@@ -570,7 +609,8 @@ inline G2_preview preview_split(const Mesh_state& st, const Patch_set& patches, 
   p.markers = markers;
   const std::vector<Index>& faces = patches.faces[patch];
   p.number_of_sub_patches =
-    g2_grow_domain(st, faces, patches.labels, static_cast<Index>(patch), type, markers, rules, scratch.cluster);
+    g2_grow_domain(st, faces, patches.labels, static_cast<Index>(patch), type, markers, rules, scratch.cluster,
+                   scratch.region_of_record);
   p.faces.assign(faces.begin(), faces.end());
   p.sub_patch.reserve(faces.size());
   for(Index f : faces) p.sub_patch.push_back(scratch.cluster[f]);

@@ -148,6 +148,14 @@ public:
   /// where each polygon starts in `corners()`, then the number of corners
   const std::vector<Index>& starts() const { return m_start; }
 
+  /// moves `starts()` and `corners()` out, without a copy; the list is left empty
+  void release(std::vector<Index>& starts, std::vector<Index>& corners)
+  {
+    starts = std::move(m_start);
+    corners = std::move(m_corners);
+    clear();
+  }
+
   /// a copy as a `std::vector` of polygons
   std::vector<std::vector<std::size_t>> to_vectors() const
   {

@@ -92,6 +92,24 @@ struct Input_summary
   std::vector<long long> polygon_element_ids; ///< the model's element id of each polygon (index + 1 for surface formats)
   std::vector<std::int8_t> polygon_local_faces; ///< face of that element from 0 (Abaqus order), -1 for surface elements
   /// @}
+
+  /// frees what only `write_partitioned_mesh()` reads: `points`, `point_ids`,
+  /// `polygon_element_ids`, `polygon_local_faces`, `fe_model`, and `polygons` unless faces were
+  /// dropped (`labels_in_input_order()` labels those from their neighbours). The counts and the
+  /// maps stay. For callers that only want labels: the tool's `partition --labels` on a
+  /// 2M-face part holds about 80 MB less at its peak. Writing the mesh afterwards throws.
+  void release_input_geometry()
+  {
+    std::vector<std::array<double, 3>>().swap(points);
+    std::vector<long long>().swap(point_ids);
+    std::vector<long long>().swap(polygon_element_ids);
+    std::vector<std::int8_t>().swap(polygon_local_faces);
+    fe_model.reset();
+    if(number_of_dropped_faces == 0) polygons = Polygon_list();
+    geometry_released = true;
+  }
+  /// whether `release_input_geometry()` was called
+  bool geometry_released = false;
 };
 
 /// \cond SKIP_IN_MANUAL
@@ -209,13 +227,15 @@ struct Soup_topology
   Soup_defects defects;
 };
 
-inline Soup_topology soup_topology(std::size_t number_of_points, const Polygon_list& polygons)
+// The topology of the polygons given by their starts and corners (moved in).
+inline Soup_topology soup_topology(std::size_t number_of_points, std::vector<std::uint32_t> corner_start,
+                                   std::vector<std::uint32_t> corner_vertex)
 {
   typedef std::uint32_t I;
   Soup_topology t;
   if(number_of_points >= Soup_topology::NO_CORNER) throw Invalid_input("the mesh has more than 4 billion vertices");
-  t.corner_start = polygons.starts();
-  t.corner_vertex = polygons.corners();
+  t.corner_start = std::move(corner_start);
+  t.corner_vertex = std::move(corner_vertex);
   const I nc = I(t.corner_vertex.size());
   t.next.resize(nc);
   for(std::size_t f = 0; f + 1 < t.corner_start.size(); ++f)
@@ -284,6 +304,19 @@ inline Soup_topology soup_topology(std::size_t number_of_points, const Polygon_l
   return t;
 }
 
+inline Soup_topology soup_topology(std::size_t number_of_points, const Polygon_list& polygons)
+{
+  return soup_topology(number_of_points, polygons.starts(), polygons.corners());
+}
+
+// The same, taking the list's arrays instead of copying them (the list is left empty).
+inline Soup_topology soup_topology(std::size_t number_of_points, Polygon_list&& polygons)
+{
+  std::vector<std::uint32_t> starts, corners;
+  polygons.release(starts, corners);
+  return soup_topology(number_of_points, std::move(starts), std::move(corners));
+}
+
 inline Soup_defects soup_defects(std::size_t number_of_points, const Polygon_list& polygons)
 {
   return soup_topology(number_of_points, polygons).defects;
@@ -295,8 +328,10 @@ inline Soup_defects soup_defects(std::size_t number_of_points, const Polygon_lis
 // incoming border halfedge, as CGAL expects. PMP's build took 4.6-4.8 s on the shuffled
 // 2M-face part; with this one the whole read of that part fell from 4.7-6.6 s to 2.7-2.9 s
 // (fresh processes, the same machine).
+// With `point_of_vertex`, mesh vertex v is points[point_of_vertex[v]] (a renumbered soup).
 template <typename Point>
-void build_mesh_from_topology(const std::vector<Point>& points, const Soup_topology& t, CGAL::Surface_mesh<Point>& mesh)
+void build_mesh_from_topology(const std::vector<Point>& points, const Soup_topology& t, CGAL::Surface_mesh<Point>& mesh,
+                              const std::vector<std::uint32_t>* point_of_vertex = nullptr)
 {
   typedef CGAL::Surface_mesh<Point> SM;
   typedef typename SM::Vertex_index V;
@@ -306,7 +341,7 @@ void build_mesh_from_topology(const std::vector<Point>& points, const Soup_topol
   const std::size_t nc = t.corner_vertex.size(), nf = t.corner_start.size() - 1;
   mesh.clear();
   mesh.reserve(S(points.size()), S(t.number_of_edges), S(nf));
-  for(const Point& p : points) mesh.add_vertex(p);
+  for(std::size_t v = 0; v < points.size(); ++v) mesh.add_vertex(points[point_of_vertex ? (*point_of_vertex)[v] : v]);
   std::vector<H> corner_halfedge(nc);
   for(std::size_t c = 0; c < nc; ++c)
   {
@@ -422,33 +457,41 @@ bool build_mesh_in_local_order(const std::vector<Point>& points, const Polygon_l
 {
   typedef Polygon_list::Index I;
   const std::size_t nv = points.size(), nf = kept.size();
-  const std::vector<I> rank = morton_ranks(points);
-  // faces by the smallest rank of their vertices: a stable counting sort
-  std::vector<I> start(nv + 1, 0), key(nf), new_face(nf), old_face(nf);
-  for(std::size_t f = 0; f < nf; ++f)
-  {
-    I k = std::numeric_limits<I>::max();
-    for(std::size_t v : kept[f]) k = (std::min)(k, rank[v]);
-    key[f] = k;
-    ++start[k + 1];
-  }
-  for(std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
-  for(std::size_t f = 0; f < nf; ++f) { new_face[f] = start[key[f]]++; old_face[new_face[f]] = I(f); }
+  std::vector<I> rank = morton_ranks(points);
+  // faces by the smallest rank of their vertices: a stable counting sort. Each array is freed
+  // as soon as it is used, for the peak of the read.
+  std::vector<I> new_face(nf);
   Polygon_list reordered;
-  reordered.reserve(nf, kept.number_of_corners());
-  for(std::size_t j = 0; j < nf; ++j)
   {
-    for(std::size_t v : kept[old_face[j]]) reordered.push_corner(rank[v]);
-    reordered.end_polygon();
+    std::vector<I> old_face(nf);
+    {
+      std::vector<I> start(nv + 1, 0), key(nf);
+      for(std::size_t f = 0; f < nf; ++f)
+      {
+        I k = std::numeric_limits<I>::max();
+        for(std::size_t v : kept[f]) k = (std::min)(k, rank[v]);
+        key[f] = k;
+        ++start[k + 1];
+      }
+      for(std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+      for(std::size_t f = 0; f < nf; ++f) { new_face[f] = start[key[f]]++; old_face[new_face[f]] = I(f); }
+    }
+    reordered.reserve(nf, kept.number_of_corners());
+    for(std::size_t j = 0; j < nf; ++j)
+    {
+      for(std::size_t v : kept[old_face[j]]) reordered.push_corner(rank[v]);
+      reordered.end_polygon();
+    }
   }
-  std::vector<Point> reordered_points(nv);
-  for(std::size_t v = 0; v < nv; ++v) reordered_points[rank[v]] = points[v];
-  const Soup_topology topology = soup_topology(nv, reordered);
+  const Soup_topology topology = soup_topology(nv, std::move(reordered));
   if(!topology.defects.none()) return false;
-  build_mesh_from_topology(reordered_points, topology, mesh);
   for(long& f : s.face_of_polygon)
     if(f >= 0) f = long(new_face[std::size_t(f)]);
-  s.vertex_of_point = rank;
+  std::vector<I>().swap(new_face);
+  std::vector<I> point_of_vertex(nv);
+  for(std::size_t v = 0; v < nv; ++v) point_of_vertex[rank[v]] = I(v);
+  build_mesh_from_topology(points, topology, mesh, &point_of_vertex);
+  s.vertex_of_point = std::move(rank);
   return true;
 }
 
@@ -467,36 +510,71 @@ inline Polygon_list polygon_list_from(const std::string& path, const std::vector
 // then the mesh; `path` names the input in messages. Ids not set by the FE readers are
 // numbered from 1. With Mesh = void, only the summary is filled. With `local_order`, a
 // Surface_mesh of a soup far from local and without defects is built renumbered.
+// Builds the mesh of cleaned polygons (`faces`; every index in range, 3 distinct vertices or
+// more), repairing the orientation and non-manifold spots when needed; may append duplicated
+// vertices to `points`. With Mesh = void, only the counts of `s` are set.
+template <typename Mesh, typename Point>
+void build_mesh_of_clean_soup(const std::string& path, std::vector<Point>& points, const Polygon_list& faces_in,
+                              Mesh* mesh, Input_summary& s, bool local_order)
+{
+  if constexpr(std::is_same<Mesh, CGAL::Surface_mesh<Point>>::value)
+    if(local_order && is_far_from_local(points.size(), faces_in) && build_mesh_in_local_order(points, faces_in, *mesh, s)) return;
+
+  // Repair only what needs it: CGAL's orientation of soups is much slower than our check.
+  {
+    const internal::Soup_topology topology = internal::soup_topology(points.size(), faces_in);
+    const internal::Soup_defects& defects = topology.defects;
+    s.number_of_non_manifold_edges = defects.non_manifold_edges;
+    if(defects.none())
+    {
+      if constexpr(std::is_same<Mesh, CGAL::Surface_mesh<Point>>::value) build_mesh_from_topology(points, topology, *mesh);
+      else if constexpr(!std::is_void<Mesh>::value)
+      {
+        mesh->clear();
+        const std::vector<std::vector<std::size_t>> faces = faces_in.to_vectors();
+        CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, faces, *mesh);
+        if(num_faces(*mesh) != faces.size() || num_vertices(*mesh) < s.number_of_points)
+          throw Invalid_input(path + ": the faces cannot be assembled into a surface mesh");
+      }
+      return;
+    }
+  }
+  std::vector<std::vector<std::size_t>> faces = faces_in.to_vectors();
+  {
+    const std::vector<std::vector<std::size_t>> before = faces;
+    CGAL::Polygon_mesh_processing::orient_polygon_soup(points, faces);
+    s.number_of_duplicated_vertices = points.size() - s.number_of_points;
+    for(std::size_t i = 0; i < faces.size(); ++i)
+      if(faces[i].size() == before[i].size() && faces[i] != before[i]) ++s.number_of_reoriented_faces;
+    if(!internal::soup_defects(points.size(), Polygon_list::from(faces)).none())
+      throw Invalid_input(path + ": the faces cannot be assembled into a surface mesh");
+  }
+  if constexpr(!std::is_void<Mesh>::value)
+  {
+    mesh->clear();
+    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, faces, *mesh);
+    if(num_faces(*mesh) != faces.size() || num_vertices(*mesh) < s.number_of_points)
+      throw Invalid_input(path + ": the faces cannot be assembled into a surface mesh");
+  }
+}
+
 template <typename Mesh, typename Point>
 void soup_to_mesh_in_order(const std::string& path, std::vector<Point> points, Polygon_list polygons, Mesh* mesh,
                            Input_summary& s, bool local_order = false)
 {
   s.number_of_points = points.size();
   s.number_of_polygons = polygons.size();
-  if(s.point_ids.empty()) // surface formats: ids from 1, as the FE formats number their nodes
-  {
-    s.point_ids.resize(points.size());
-    for(std::size_t i = 0; i < points.size(); ++i) s.point_ids[i] = (long long)i + 1;
-  }
-  if(s.polygon_element_ids.empty())
-  {
-    s.polygon_element_ids.resize(polygons.size());
-    for(std::size_t i = 0; i < polygons.size(); ++i) s.polygon_element_ids[i] = (long long)i + 1;
-    s.polygon_local_faces.assign(polygons.size(), std::int8_t(-1));
-  }
   if(polygons.empty()) throw Invalid_input(path + ": the mesh has no faces");
-  s.points.resize(points.size());
   for(std::size_t i = 0; i < points.size(); ++i)
-  {
-    const double x = CGAL::to_double(points[i].x()), y = CGAL::to_double(points[i].y()), z = CGAL::to_double(points[i].z());
-    if(!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+    if(!std::isfinite(CGAL::to_double(points[i].x())) || !std::isfinite(CGAL::to_double(points[i].y())) ||
+       !std::isfinite(CGAL::to_double(points[i].z())))
       throw Invalid_input(path + ": vertex " + std::to_string(i) + " has a non-finite coordinate");
-    s.points[i] = {x, y, z};
-  }
 
-  // Clean each polygon; keep the map from input face to kept face.
+  // Clean each polygon; keep the map from input face to kept face. `kept` is made only when a
+  // polygon changes: most files need no cleaning, and the copy would add to the read's peak.
   Polygon_list kept;
-  kept.reserve(polygons.size(), polygons.number_of_corners());
+  bool kept_differs = false;
+  std::size_t number_kept = 0;
   s.face_of_polygon.assign(polygons.size(), -1);
   std::vector<Polygon_list::Index> q;
   for(std::size_t i = 0; i < polygons.size(); ++i)
@@ -524,51 +602,36 @@ void soup_to_mesh_in_order(const std::string& path, std::vector<Point> points, P
       std::sort(sorted.begin(), sorted.end());
       repeated = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
     }
-    if(q.size() < 3 || repeated) { ++s.number_of_dropped_faces; continue; }
-    s.face_of_polygon[i] = long(kept.size());
-    kept.push_back(q);
-  }
-  if(kept.empty()) throw Invalid_input(path + ": no face has 3 distinct vertices");
-  s.polygons = std::move(polygons);
-  if constexpr(std::is_same<Mesh, CGAL::Surface_mesh<Point>>::value)
-    if(local_order && is_far_from_local(points.size(), kept) && build_mesh_in_local_order(points, kept, *mesh, s)) return;
-
-  // Repair only what needs it: CGAL's orientation of soups is much slower than our check.
-  {
-    const internal::Soup_topology topology = internal::soup_topology(points.size(), kept);
-    const internal::Soup_defects& defects = topology.defects;
-    s.number_of_non_manifold_edges = defects.non_manifold_edges;
-    if(defects.none())
+    const bool dropped = q.size() < 3 || repeated;
+    if(!kept_differs && (dropped || q.size() != p.size())) // the first change: the polygons before it are kept as they are
     {
-      if constexpr(std::is_same<Mesh, CGAL::Surface_mesh<Point>>::value) build_mesh_from_topology(points, topology, *mesh);
-      else if constexpr(!std::is_void<Mesh>::value)
-      {
-        mesh->clear();
-        const std::vector<std::vector<std::size_t>> faces = kept.to_vectors();
-        CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, faces, *mesh);
-        if(num_faces(*mesh) != faces.size() || num_vertices(*mesh) < s.number_of_points)
-          throw Invalid_input(path + ": the faces cannot be assembled into a surface mesh");
-      }
-      return;
+      kept_differs = true;
+      kept.reserve(polygons.size(), polygons.number_of_corners());
+      for(std::size_t j = 0; j < i; ++j) kept.push_back(polygons[j]);
     }
+    if(dropped) { ++s.number_of_dropped_faces; continue; }
+    s.face_of_polygon[i] = long(number_kept++);
+    if(kept_differs) kept.push_back(q);
   }
-  std::vector<std::vector<std::size_t>> faces = kept.to_vectors();
-  kept.clear();
+  if(number_kept == 0) throw Invalid_input(path + ": no face has 3 distinct vertices");
+  s.polygons = std::move(polygons);
+  const Polygon_list& faces = kept_differs ? kept : s.polygons;
+  build_mesh_of_clean_soup(path, points, faces, mesh, s, local_order);
+
+  // The summary's copies, made after the mesh so that they do not add to the read's peak.
+  s.points.resize(s.number_of_points);
+  for(std::size_t i = 0; i < s.number_of_points; ++i)
+    s.points[i] = {CGAL::to_double(points[i].x()), CGAL::to_double(points[i].y()), CGAL::to_double(points[i].z())};
+  if(s.point_ids.empty()) // surface formats: ids from 1, as the FE formats number their nodes
   {
-    const std::vector<std::vector<std::size_t>> before = faces;
-    CGAL::Polygon_mesh_processing::orient_polygon_soup(points, faces);
-    s.number_of_duplicated_vertices = points.size() - s.number_of_points;
-    for(std::size_t i = 0; i < faces.size(); ++i)
-      if(faces[i].size() == before[i].size() && faces[i] != before[i]) ++s.number_of_reoriented_faces;
-    if(!internal::soup_defects(points.size(), Polygon_list::from(faces)).none())
-      throw Invalid_input(path + ": the faces cannot be assembled into a surface mesh");
+    s.point_ids.resize(s.number_of_points);
+    for(std::size_t i = 0; i < s.number_of_points; ++i) s.point_ids[i] = (long long)i + 1;
   }
-  if constexpr(!std::is_void<Mesh>::value)
+  if(s.polygon_element_ids.empty())
   {
-    mesh->clear();
-    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, faces, *mesh);
-    if(num_faces(*mesh) != faces.size() || num_vertices(*mesh) < s.number_of_points)
-      throw Invalid_input(path + ": the faces cannot be assembled into a surface mesh");
+    s.polygon_element_ids.resize(s.number_of_polygons);
+    for(std::size_t i = 0; i < s.number_of_polygons; ++i) s.polygon_element_ids[i] = (long long)i + 1;
+    s.polygon_local_faces.assign(s.number_of_polygons, std::int8_t(-1));
   }
 }
 
@@ -747,6 +810,7 @@ namespace internal {
 inline void check_partition_output(const std::string& name, const Input_summary& in, const std::vector<long>& labels,
                                    const Partition_fields& fields)
 {
+  if(in.geometry_released) throw Invalid_input(name + ": the input geometry was released (release_input_geometry())");
   if(labels.size() != in.polygons.size()) throw Invalid_input(name + ": one label per input face is needed");
   if(!fields.g1_labels.empty() && fields.g1_labels.size() != in.polygons.size())
     throw Invalid_input(name + ": one G1 label per input face is needed");
@@ -940,18 +1004,21 @@ inline void write_partitioned_mesh(const std::string& path, const Input_summary&
  * \ingroup PkgSurfacePartitioningIO
  * \brief maps labels of mesh faces back to the input faces; a dropped input face takes the
  * label of the first kept face sharing one of its vertices (0 if none).
+ * \tparam LabelRange a random access range of integral labels indexed by mesh face index,
+ *         such as `std::vector<std::size_t>` or `Hybrid_partitioner::face_patches()`
  */
-inline std::vector<long> labels_in_input_order(const Input_summary& in, const std::vector<std::size_t>& mesh_face_labels)
+template <typename LabelRange>
+std::vector<long> labels_in_input_order(const Input_summary& in, const LabelRange& mesh_face_labels)
 {
   std::vector<long> out(in.face_of_polygon.size(), -1);
-  std::vector<long> vertex_label(in.points.size(), -1);
+  for(std::size_t i = 0; i < out.size(); ++i)
+    if(in.face_of_polygon[i] >= 0) out[i] = long(mesh_face_labels[std::size_t(in.face_of_polygon[i])]);
+  if(std::find(out.begin(), out.end(), -1L) == out.end()) return out; // no dropped face
+  std::vector<long> vertex_label(in.number_of_points, -1);
   for(std::size_t i = 0; i < out.size(); ++i)
     if(in.face_of_polygon[i] >= 0)
-    {
-      out[i] = long(mesh_face_labels[std::size_t(in.face_of_polygon[i])]);
       for(std::size_t v : in.polygons[i])
         if(vertex_label[v] < 0) vertex_label[v] = out[i];
-    }
   for(std::size_t i = 0; i < out.size(); ++i)
     if(out[i] < 0)
     {

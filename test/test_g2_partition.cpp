@@ -16,6 +16,10 @@
 #include <set>
 #include <string>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
+
 namespace SP = CGAL::Surface_partitioning;
 using namespace sp_test;
 
@@ -726,4 +730,88 @@ TEST_CASE("a partitioner given the mesh by move equals one given a reference, an
   CHECK(num_faces(m) == nf); // the reference overload leaves its mesh alone
   Mesh empty;
   CHECK_THROWS_AS(SP::Hybrid_partitioner(std::move(empty)), SP::Invalid_input);
+}
+
+TEST_CASE("the automatic domains split in parallel give the labels of one thread", "[g2][automatic]")
+{
+  // three separate parts in one mesh: three G1 patches, hence three G2 domains of different
+  // sizes, each of which the automatic mode splits (in parallel, the largest first)
+  const std::vector<Mesh> parts{capsule(), rounded_edge(), plane_and_cylinder()};
+  Mesh all;
+  std::vector<std::size_t> part_of_face;
+  for(std::size_t i = 0; i < parts.size(); ++i)
+  {
+    all += parts[i];
+    part_of_face.resize(num_faces(all), i);
+  }
+  const SP::Hybrid_partitioner whole(all);
+  REQUIRE(whole.number_of_g1_patches() == parts.size());
+  CHECK(whole.number_of_patches() >= 2 * parts.size()); // every part is split
+  std::map<std::size_t, std::set<std::size_t>> parts_of_patch;
+  for(std::size_t f = 0; f < part_of_face.size(); ++f) parts_of_patch[whole.face_patches()[f]].insert(part_of_face[f]);
+  bool within_one_part = true, in_order = true;
+  for(const auto& p : parts_of_patch) within_one_part = within_one_part && p.second.size() == 1;
+  std::size_t next = 0; // ids in the order of the patches' smallest faces
+  for(std::size_t f = 0; f < part_of_face.size(); ++f)
+    if(whole.face_patches()[f] == next) ++next;
+    else in_order = in_order && whole.face_patches()[f] < next;
+  CHECK(within_one_part);
+  CHECK(in_order);
+#ifdef CGAL_LINKED_WITH_TBB
+  // the ids do not depend on the schedule: one thread gives the same labels and histograms
+  tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+  const SP::Hybrid_partitioner sequential(all);
+  CHECK(sequential.face_patches() == whole.face_patches());
+  REQUIRE(sequential.domain_histograms().size() == whole.domain_histograms().size());
+  for(std::size_t i = 0; i < whole.domain_histograms().size(); ++i)
+    CHECK(sequential.domain_histograms()[i].markers == whole.domain_histograms()[i].markers);
+#endif
+}
+
+TEST_CASE("domains split out of order and committed in order number their patches as a sequential run", "[g2][automatic]")
+{
+  // The merge after the recursion breaks ties by patch id, so the parallel recursion must give
+  // the ids of the sequential one: domain by domain, each new patch at the end.
+  const std::vector<Mesh> parts{capsule(), rounded_edge(), plane_and_cylinder()};
+  Mesh all;
+  for(const Mesh& p : parts) all += p;
+  auto g1 = all.add_property_map<Mesh::Face_index, std::size_t>("f:part", 0).first;
+  std::size_t f = 0;
+  for(std::size_t i = 0; i < parts.size(); ++i)
+    for(std::size_t k = 0; k < num_faces(parts[i]); ++k) g1[Mesh::Face_index(Mesh::size_type(f++))] = i;
+  namespace I = SP::internal;
+  I::Mesh_state st;
+  I::build_state_from_patches<CGAL::Sequential_tag>(all, g1, SP::parameters::default_values(), st);
+  const SP::G2_settings s = I::g2_settings_from(SP::parameters::default_values());
+  const std::array<double, 5> separation = I::automatic_peak_separations(st, s);
+  auto run = [&](bool out_of_order) {
+    I::Patch_set patches;
+    I::build_g2_domains(st, std::vector<I::Index>(st.arrays.number_of_faces, I::NO_FACE), 0, patches);
+    REQUIRE(patches.size() == parts.size());
+    I::G2_scratch scratch;
+    scratch.resize(st);
+    std::vector<I::Index> first_new_id{I::Index(patches.size())};
+    for(std::size_t d = 0; d + 1 < patches.size(); ++d) first_new_id.push_back(first_new_id.back() + I::Index(patches.faces[d].size()));
+    std::vector<I::Domain_split> splits(patches.size());
+    std::vector<SP::Curvature_histogram> histograms;
+    if(out_of_order) // as the parallel stage may: the last domain first, every commit after
+    {
+      for(std::size_t d = patches.size(); d-- > 0;)
+        splits[d] = I::automatic_split(st, s, separation, patches.labels, patches.faces[d], I::Index(d), first_new_id[d], scratch);
+      for(std::size_t d = 0; d < parts.size(); ++d) I::commit_domain_split(splits[d], patches, &histograms);
+    }
+    else // the sequential run: each domain split and committed in turn
+      for(std::size_t d = 0; d < parts.size(); ++d)
+      {
+        splits[d] = I::automatic_split(st, s, separation, patches.labels, patches.faces[d], I::Index(d), first_new_id[d], scratch);
+        I::commit_domain_split(splits[d], patches, &histograms);
+      }
+    return std::make_pair(patches, histograms.size());
+  };
+  const auto in_order = run(false), out_of_order = run(true);
+  CHECK(in_order.first.size() > parts.size()); // the domains were split
+  CHECK(in_order.first.labels == out_of_order.first.labels); // the ids before any renumbering
+  CHECK(in_order.first.faces == out_of_order.first.faces);
+  CHECK(in_order.first.markers == out_of_order.first.markers);
+  CHECK(in_order.second == out_of_order.second);
 }

@@ -313,7 +313,7 @@ inline std::size_t g2_grow_domain(const Mesh_state& st, const std::vector<Index>
     {
       if(cluster[seed] != NO_FACE || !face_in_region(st, seed, type, in_region, k)) continue; // (1.4.1.1)
       grow_faces(a, cluster, seed, next_id++, [&](Index f, std::size_t c, Index g) {        // (1.4.1.2)
-        return d.contains(g) && !st.barrier_corner[c] && may_cross(st, f, c, g, in_region, k);
+        return !st.barrier_corner[c] && d.contains(g) && may_cross(st, f, c, g, in_region, k);
       }, queue);
     }
 
@@ -323,7 +323,7 @@ inline std::size_t g2_grow_domain(const Mesh_state& st, const std::vector<Index>
   for(Index seed : faces)
     if(cluster[seed] == NO_FACE)
       grow_faces(a, cluster, seed, next_id++, [&](Index, std::size_t c, Index g) {
-        return d.contains(g) && !st.barrier_corner[c];
+        return !st.barrier_corner[c] && d.contains(g); // the barrier first: across it lies another domain
       }, queue);
 
   const std::size_t minimum =
@@ -600,21 +600,27 @@ inline Curvature_histogram patch_histogram(const Mesh_state& st, const std::vect
   return patch_histogram(domain_values(st, faces, type, scratch.seen), type, s, peak_separation);
 }
 
-inline G2_preview preview_split(const Mesh_state& st, const Patch_set& patches, std::size_t patch, Curvature_type type,
-                                const std::vector<double>& markers, const G2_growing_rules& rules, G2_scratch& scratch)
+// The split of the patch `faces` (labelled `id` in `labels`) by the markers; p.patch is `id`.
+inline G2_preview preview_split(const Mesh_state& st, const std::vector<Index>& faces, const std::vector<Index>& labels,
+                                Index id, Curvature_type type, const std::vector<double>& markers,
+                                const G2_growing_rules& rules, G2_scratch& scratch)
 {
   G2_preview p;
-  p.patch = patch;
+  p.patch = id;
   p.type = type;
   p.markers = markers;
-  const std::vector<Index>& faces = patches.faces[patch];
   p.number_of_sub_patches =
-    g2_grow_domain(st, faces, patches.labels, static_cast<Index>(patch), type, markers, rules, scratch.cluster,
-                   scratch.region_of_record);
+    g2_grow_domain(st, faces, labels, id, type, markers, rules, scratch.cluster, scratch.region_of_record);
   p.faces.assign(faces.begin(), faces.end());
   p.sub_patch.reserve(faces.size());
   for(Index f : faces) p.sub_patch.push_back(scratch.cluster[f]);
   return p;
+}
+
+inline G2_preview preview_split(const Mesh_state& st, const Patch_set& patches, std::size_t patch, Curvature_type type,
+                                const std::vector<double>& markers, const G2_growing_rules& rules, G2_scratch& scratch)
+{
+  return preview_split(st, patches.faces[patch], patches.labels, static_cast<Index>(patch), type, markers, rules, scratch);
 }
 
 // Peak separation of the automatic mode, per type: a fixed fraction of the 98 % quantile of
@@ -683,19 +689,59 @@ inline bool pieces_lie_on_primitives(const Mesh_state& st, const G2_preview& p, 
   return mean * s.minimum_primitive_gain <= whole;
 }
 
-// The automatic mode (beyond the paper, manual "Automatic mode"): split a patch with the
-// first curvature type whose histogram has markers and whose split passes the guards, then
-// recurse on each piece. `first_histogram`, when not null, receives the first histogram built.
-inline void automatic_split(const Mesh_state& st, const G2_settings& s, const std::array<double, 5>& peak_separation,
-                            Patch_set& patches, std::size_t root, std::vector<Curvature_histogram>* first_histogram,
-                            G2_scratch& scratch)
+// One G2 domain's patches while the automatic mode splits it, apart from the others so that
+// domains can be split in parallel. Patch 0 is the domain (global id `domain`); patch i > 0
+// is labelled first_new_id + i - 1 in the shared labels until commit_domain_split() gives it
+// its id in the order a sequential run would have (the merge that follows breaks ties by id).
+struct Domain_split
 {
-  std::vector<std::pair<std::size_t, std::size_t>> work{{root, 0}};
+  Index domain = 0;
+  Index first_new_id = 0;
+  std::vector<std::vector<Index>> faces;
+  std::vector<std::pair<Curvature_type, std::vector<double>>> markers;
+  bool has_histogram = false;
+  Curvature_histogram first_histogram; // of the domain, when its first type passed guard 1
+
+  Index id(std::size_t i) const { return i == 0 ? domain : Index(first_new_id + i - 1); }
+  // Patch_set::apply() on these patches; p.patch is a local index here
+  void apply(const G2_preview& p, std::vector<Index>& labels)
+  {
+    const std::size_t base = faces.size();
+    const std::size_t n = base + (p.number_of_sub_patches > 0 ? p.number_of_sub_patches - 1 : 0);
+    faces.resize(n);
+    faces[p.patch].clear();
+    for(std::size_t i = 0; i < p.faces.size(); ++i)
+    {
+      const std::size_t local = p.sub_patch[i] == 0 ? p.patch : base + p.sub_patch[i] - 1;
+      labels[p.faces[i]] = id(local);
+      faces[local].push_back(Index(p.faces[i]));
+    }
+    markers.resize(n, {p.type, p.markers});
+    markers[p.patch] = {p.type, p.markers};
+  }
+};
+
+// The automatic mode (beyond the paper, manual "Automatic mode") on one domain: split a patch
+// with the first curvature type whose histogram has markers and whose split passes the
+// guards, then recurse on each piece; the first histogram built is kept. It writes only the
+// labels of the domain's faces, and reads only those and the planar regions' (growth never
+// crosses a barrier, and another domain lies across one), so domains are independent.
+inline Domain_split automatic_split(const Mesh_state& st, const G2_settings& s, const std::array<double, 5>& peak_separation,
+                                    std::vector<Index>& labels, const std::vector<Index>& domain_faces, Index domain,
+                                    Index first_new_id, G2_scratch& scratch)
+{
+  Domain_split out;
+  out.domain = domain;
+  out.first_new_id = first_new_id;
+  out.faces.push_back(domain_faces);
+  out.markers.push_back({Curvature_type::MEAN, {}});
+  bool first = true;
+  std::vector<std::pair<std::size_t, std::size_t>> work{{0, 0}};
   while(!work.empty())
   {
     const std::size_t patch = work.back().first, depth = work.back().second;
     work.pop_back();
-    const std::vector<Index> faces = patches.faces[patch]; // a copy: apply() below changes the lists
+    const std::vector<Index> faces = out.faces[patch]; // a copy: apply() below changes the lists
     if(depth >= s.maximum_depth || faces.size() < 2 * s.rules.minimum_cluster_size) continue;
     const double diagonal = faces_bbox_diagonal(st.arrays, faces);
     const double flat_curvature = diagonal > 0. ? s.flatness_angle * CGAL_PI / 180. / diagonal : 0.;
@@ -715,20 +761,37 @@ inline void automatic_split(const Mesh_state& st, const G2_settings& s, const st
         // Guard 2, comb-shaped histograms of swept surfaces: peaks closer than the separation merge.
         h = patch_histogram(nodal_values, t, s, peak_separation[std::size_t(t)]);
       }
-      if(first_histogram) { first_histogram->push_back(h); first_histogram = nullptr; }
+      if(first) { out.has_histogram = true; out.first_histogram = h; first = false; }
       if(h.markers.empty()) continue;
-      const G2_preview p = preview_split(st, patches, patch, t, h.markers, s.rules, scratch);
+      G2_preview p = preview_split(st, faces, labels, out.id(patch), t, h.markers, s.rules, scratch);
       if(p.number_of_sub_patches < 2) continue;
       // Guard 3, continuous ramps: the pieces must differ, not just cut a ramp, unless they
       // lie on primitives where the whole does not.
       if(split_separability(st, p, t) < s.minimum_separability && !pieces_lie_on_primitives(st, p, s, scratch)) continue;
-      const std::size_t before = patches.size();
-      patches.apply(p);
+      const std::size_t before = out.faces.size();
+      p.patch = patch;
+      out.apply(p, labels);
       work.emplace_back(patch, depth + 1);
-      for(std::size_t i = before; i < patches.size(); ++i) work.emplace_back(i, depth + 1);
+      for(std::size_t i = before; i < out.faces.size(); ++i) work.emplace_back(i, depth + 1);
       break;
     }
   }
+  return out;
+}
+
+// Appends a domain's new patches to `patches` with the next ids, as a sequential run numbers them.
+inline void commit_domain_split(Domain_split& d, Patch_set& patches, std::vector<Curvature_histogram>* histograms)
+{
+  patches.faces[d.domain] = std::move(d.faces[0]);
+  patches.markers[d.domain] = std::move(d.markers[0]);
+  for(std::size_t i = 1; i < d.faces.size(); ++i)
+  {
+    const Index id = Index(patches.faces.size());
+    for(Index f : d.faces[i]) patches.labels[f] = id;
+    patches.faces.push_back(std::move(d.faces[i]));
+    patches.markers.push_back(std::move(d.markers[i]));
+  }
+  if(histograms && d.has_histogram) histograms->push_back(std::move(d.first_histogram));
 }
 
 // The pairs (p, q), p < q, of patches from `first_domain` on, outside G1 patches with user
@@ -1016,11 +1079,37 @@ inline void run_g2_stage(const Mesh_state& st, const G2_settings& s, Patch_set& 
 {
   const std::array<double, 5> peak_separation = automatic_peak_separations(st, s);
   const std::size_t domains = patches.size();
+  auto has_user_markers = [&](std::size_t d) { return s.user_markers.count(st.g1[patches.faces[d].front()]) != 0; };
+  // The automatic domains are split in parallel, the largest first, each with new ids from a
+  // range of its own (no domain has more patches than faces); then every domain is committed in
+  // order, which numbers the patches as a sequential run would. 2M-face part, 14 domains:
+  // xx s -> xx s on two threads.
+  std::vector<Domain_split> splits(domains);
+  if(s.mode == G2_mode::AUTOMATIC)
+  {
+    std::vector<std::size_t> order;
+    std::vector<Index> first_new_id(domains, 0);
+    std::size_t next_free = domains;
+    for(std::size_t d = first_domain; d < domains; ++d)
+    {
+      first_new_id[d] = Index(next_free);
+      next_free += patches.faces[d].size();
+      if(!has_user_markers(d)) order.push_back(d);
+    }
+    if(next_free >= std::size_t(NO_FACE)) throw Invalid_input("the mesh has too many faces for 32-bit patch ids");
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t x, std::size_t y) { return patches.faces[x].size() > patches.faces[y].size(); });
+    for_each_task_with_scratch<CGAL::Parallel_if_available_tag, G2_scratch>(order.size(), [&](std::size_t i, G2_scratch& thread_scratch) {
+      const std::size_t d = order[i];
+      if(thread_scratch.cluster.size() != st.arrays.number_of_faces) thread_scratch.resize(st);
+      splits[d] = automatic_split(st, s, peak_separation, patches.labels, patches.faces[d], Index(d), first_new_id[d], thread_scratch);
+    });
+  }
   for(std::size_t d = first_domain; d < domains; ++d)
   {
-    auto user = s.user_markers.find(st.g1[patches.faces[d].front()]);
-    if(user != s.user_markers.end())
-      patches.apply(preview_split(st, patches, d, s.type, user->second, s.rules, scratch));
+    if(has_user_markers(d))
+      patches.apply(preview_split(st, patches, d, s.type, s.user_markers.find(st.g1[patches.faces[d].front()])->second,
+                                  s.rules, scratch));
     else if(s.mode == G2_mode::SINGLE)
     {
       Curvature_histogram h = patch_histogram(st, patches.faces[d], s.type, s, 0., scratch);
@@ -1028,7 +1117,7 @@ inline void run_g2_stage(const Mesh_state& st, const G2_settings& s, Patch_set& 
       if(!h.markers.empty()) patches.apply(preview_split(st, patches, d, s.type, h.markers, s.rules, scratch));
     }
     else if(s.mode == G2_mode::AUTOMATIC)
-      automatic_split(st, s, peak_separation, patches, d, &domain_histograms, scratch);
+      commit_domain_split(splits[d], patches, &domain_histograms);
   }
   if(s.mode == G2_mode::AUTOMATIC && s.merge_on_one_primitive)
   {

@@ -137,8 +137,8 @@ public:
    * (`std::move(mesh)`): the partitioner copies what it needs, then destroys `pmesh`'s
    * contents, which leaves it empty, before the stages that use the most memory. Nothing of the
    * partitioner needs the mesh afterwards. For callers that only want the labels: the tool's
-   * `partition` without a `.vtu` output lowered its peak resident memory from 615 MB to
-   * xxx MB on a 2M-face part this way (the `Surface_mesh` is about 130 MB of it).
+   * `partition` without a `.vtu` output frees the `Surface_mesh` of a 2M-face part (about
+   * 130 MB) this way before the curvature stage.
    * \throws Invalid_input on invalid input
    */
   template <typename PolygonMesh, typename NamedParameters = parameters::Default_named_parameters,

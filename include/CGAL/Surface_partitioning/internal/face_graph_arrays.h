@@ -142,6 +142,26 @@ void for_each_index_with_scratch(std::size_t n, const Function& f)
   for_each_index<ConcurrencyTag>(n, [&](std::size_t b, std::size_t e) { f(b, e, scratch); });
 }
 
+// f(i, scratch) for each of n independent tasks of uneven size (the G2 domains), in parallel
+// with one `Scratch` per thread when ConcurrencyTag is Parallel_tag and TBB is there. Tasks
+// must write disjoint data, so that results do not depend on the schedule.
+template <typename ConcurrencyTag, typename Scratch, typename Function>
+void for_each_task_with_scratch(std::size_t n, const Function& f)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value && n > 1)
+  {
+    tbb::enumerable_thread_specific<Scratch> scratch;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+      for(std::size_t i = r.begin(); i < r.end(); ++i) f(i, scratch.local());
+    });
+    return;
+  }
+#endif
+  Scratch scratch;
+  for(std::size_t i = 0; i < n; ++i) f(i, scratch);
+}
+
 // Builds the arrays; throws Invalid_input on an empty mesh or a non-finite coordinate.
 template <typename PolygonMesh, typename VertexPointMap, typename VertexIndexMap, typename FaceIndexMap>
 void build_face_graph_arrays(const PolygonMesh& pmesh, VertexPointMap vpm, VertexIndexMap vim,

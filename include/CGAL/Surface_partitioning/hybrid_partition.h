@@ -351,7 +351,7 @@ private:
     std::vector<Index>().swap(m_planar_region); // released before the G2 stage, which peaks the memory
     m_scratch.resize(m_state);
     m_peak_separation = internal::automatic_peak_separations(m_state, m_settings);
-    internal::run_g2_stage(m_state, m_settings, m_patches, number_of_planar, m_domain_histograms, m_scratch);
+    internal::run_g2_stage(m_state, m_settings, m_peak_separation, m_patches, number_of_planar, m_domain_histograms, m_scratch);
   }
 
   bool step_history(std::vector<internal::Patch_set>& from, std::vector<internal::Patch_set>& to)

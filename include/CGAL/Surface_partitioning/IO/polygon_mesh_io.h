@@ -506,11 +506,7 @@ inline Polygon_list polygon_list_from(const std::string& path, const std::vector
   return Polygon_list::from(polygons);
 }
 
-// The checks and repairs of read_polygon_mesh_in_order() and polygon_soup_to_mesh_in_order(),
-// then the mesh; `path` names the input in messages. Ids not set by the FE readers are
-// numbered from 1. With Mesh = void, only the summary is filled. With `local_order`, a
-// Surface_mesh of a soup far from local and without defects is built renumbered.
-// Builds the mesh of cleaned polygons (`faces`; every index in range, 3 distinct vertices or
+// Builds the mesh of cleaned polygons (`faces_in`: every index in range, 3 distinct vertices or
 // more), repairing the orientation and non-manifold spots when needed; may append duplicated
 // vertices to `points`. With Mesh = void, only the counts of `s` are set.
 template <typename Mesh, typename Point>
@@ -558,6 +554,10 @@ void build_mesh_of_clean_soup(const std::string& path, std::vector<Point>& point
   }
 }
 
+// The checks and repairs of read_polygon_mesh_in_order() and polygon_soup_to_mesh_in_order(),
+// then the mesh; `path` names the input in messages. Ids not set by the FE readers are
+// numbered from 1. With Mesh = void, only the summary is filled. With `local_order`, a
+// Surface_mesh of a soup far from local and without defects is built renumbered.
 template <typename Mesh, typename Point>
 void soup_to_mesh_in_order(const std::string& path, std::vector<Point> points, Polygon_list polygons, Mesh* mesh,
                            Input_summary& s, bool local_order = false)
@@ -1014,7 +1014,7 @@ std::vector<long> labels_in_input_order(const Input_summary& in, const LabelRang
   for(std::size_t i = 0; i < out.size(); ++i)
     if(in.face_of_polygon[i] >= 0) out[i] = long(mesh_face_labels[std::size_t(in.face_of_polygon[i])]);
   if(std::find(out.begin(), out.end(), -1L) == out.end()) return out; // no dropped face
-  std::vector<long> vertex_label(in.number_of_points, -1);
+  std::vector<long> vertex_label((std::max)(in.number_of_points, in.points.size()), -1);
   for(std::size_t i = 0; i < out.size(); ++i)
     if(in.face_of_polygon[i] >= 0)
       for(std::size_t v : in.polygons[i])

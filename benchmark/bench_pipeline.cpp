@@ -22,6 +22,7 @@
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 #endif
 
 #include <malloc.h>
@@ -335,6 +336,19 @@ int main(int argc, char** argv)
     row(c.name, "pipeline with planar regions", nf, "faces", t_planar, t_hybrid, "pipeline without");
     std::printf("%-22s %-34s %8.2fx G1+curvatures (goal <= 1x)\n", c.name.c_str(), "automatic G2 / (G1+curvatures)",
                 std::max(1e-9, t_hybrid - t_g1only) / t_g1only);
+#ifdef CGAL_LINKED_WITH_TBB
+    { // the same pipeline on one thread (issue 15: two threads at least 1.6x one)
+      std::unique_ptr<SP::Hybrid_partitioner> one_thread_run;
+      double t_one = 0.;
+      {
+        tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+        t_one = median_time(reps, [&] { one_thread_run.reset(new SP::Hybrid_partitioner(mesh)); });
+      }
+      row(c.name, "pipeline (auto), 1 thread", nf, "faces", t_one, t_hybrid, "all threads");
+      std::printf("%-22s %-34s %8.2fx one thread, on %d threads (goal >= 1.6x on 2)\n", c.name.c_str(),
+                  "pipeline speed-up on all threads", t_one / t_hybrid, tbb::this_task_arena::max_concurrency());
+    }
+#endif
     per_face.push_back({c.name, t_g1only / double(nf) * 1e9, t_hybrid / double(nf) * 1e9, keep->number_of_patches()});
 
     // memory: the Surface_mesh itself, and what the pipeline needs beyond it

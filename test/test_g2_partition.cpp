@@ -714,6 +714,143 @@ TEST_CASE("the growth's cached corner regions equal the directional test, for ev
   CHECK(mismatches == 0);
 }
 
+TEST_CASE("growth by one region per face equals the growth by corners, and the records it relies on are checked", "[g2]")
+{
+  // Across an edge that is no barrier, two faces share their records at the edge's ends (the
+  // sectors are joined across it); then growth into a face may cross exactly when all of its
+  // corners lie in the region, and Corner_regions tests one byte per face. An open crease and
+  // several G1 patches give sectors that are not whole vertices.
+  namespace I = SP::internal;
+  const std::vector<Mesh> meshes{capsule(), sheet_with_partial_fillet(), plane_and_cylinder(), rounded_edge()};
+  const SP::Curvature_type types[] = {SP::Curvature_type::MEAN, SP::Curvature_type::GAUSSIAN, SP::Curvature_type::MAXIMUM_PRINCIPAL,
+                                      SP::Curvature_type::MINIMUM_PRINCIPAL, SP::Curvature_type::K12};
+  std::size_t growths = 0, differences = 0, split = 0;
+  for(const Mesh& m0 : meshes)
+  {
+    Mesh m = m0;
+    auto g1 = m.add_property_map<Mesh::Face_index, std::size_t>("f:g1", 0).first;
+    SP::g1_partition(m, g1);
+    I::Mesh_state st;
+    I::build_state_from_patches<CGAL::Sequential_tag>(m, g1, SP::parameters::default_values(), st);
+    REQUIRE(st.records_shared_across_edges); // as the sectors were built
+    CHECK(I::records_shared_across_edges<CGAL::Parallel_if_available_tag>(st)); // corner by corner
+    I::Mesh_state by_corners = st;
+    by_corners.records_shared_across_edges = false;
+    std::vector<I::Index> labels(st.g1.begin(), st.g1.end());
+    for(I::Index patch = 0; patch < st.number_of_g1_patches; ++patch)
+    {
+      std::vector<I::Index> faces;
+      for(I::Index f = 0; f < st.arrays.number_of_faces; ++f)
+        if(st.g1[f] == patch) faces.push_back(f);
+      for(SP::Curvature_type type : types)
+      {
+        // markers at the quartiles of the patch's values, and one marker at the median
+        std::vector<char> seen(st.curvatures.m_records.size(), 0);
+        std::vector<double> v = I::domain_values(st, faces, type, seen);
+        v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+        if(v.size() < 4) continue;
+        std::sort(v.begin(), v.end());
+        for(const std::vector<double>& markers : {std::vector<double>{v[v.size() / 4], v[3 * v.size() / 4]},
+                                                  std::vector<double>{v[v.size() / 2]}})
+        {
+          if(!(markers.front() < markers.back()) && markers.size() > 1) continue;
+          for(const SP::G2_growing_rules& rules : {SP::G2_growing_rules::automatic(), SP::G2_growing_rules::paper()})
+          {
+            std::vector<I::Index> cluster_a(st.arrays.number_of_faces), cluster_b(st.arrays.number_of_faces);
+            std::vector<std::uint8_t> record_scratch, face_scratch;
+            const std::size_t na = I::g2_grow_domain(st, faces, labels, patch, type, markers, rules, cluster_a, record_scratch, face_scratch);
+            const std::size_t nb = I::g2_grow_domain(by_corners, faces, labels, patch, type, markers, rules, cluster_b, record_scratch, face_scratch);
+            ++growths;
+            split += na > 1;
+            bool same = na == nb;
+            for(I::Index f : faces) same = same && cluster_a[f] == cluster_b[f];
+            differences += !same;
+          }
+        }
+      }
+    }
+  }
+  CHECK(growths > 50);
+  CHECK(split > 10); // the markers do split
+  CHECK(differences == 0);
+
+  // a record that differs across an edge is seen, and the growth then tests corners
+  Mesh m = capsule();
+  auto g1 = m.add_property_map<Mesh::Face_index, std::size_t>("f:g1", 0).first;
+  I::Mesh_state st;
+  I::build_state_from_patches<CGAL::Sequential_tag>(m, g1, SP::parameters::default_values(), st);
+  CHECK(I::records_shared_across_edges<CGAL::Sequential_tag>(st));
+  st.corner_record[0] = st.corner_record[0] == 0 ? 1 : 0;
+  CHECK_FALSE(I::records_shared_across_edges<CGAL::Sequential_tag>(st));
+  CHECK_FALSE(I::records_shared_across_edges<CGAL::Parallel_if_available_tag>(st));
+}
+
+TEST_CASE("the recursion by generations gives the patches, ids and histograms of the depth-first recursion", "[g2][automatic]")
+{
+  // automatic_split_in_parallel() splits every patch of one depth at once, then numbers the
+  // patches in the order of automatic_split()'s stack; the merge breaks ties by id, so both
+  // must agree exactly, deep splits included.
+  const std::vector<Mesh> parts{capsule(), rounded_edge(), plane_and_cylinder(), sheet_with_partial_fillet(),
+                                to_mesh(torus_soup(3., 1., 60, 24))};
+  Mesh all;
+  for(const Mesh& p : parts) all += p;
+  auto g1 = all.add_property_map<Mesh::Face_index, std::size_t>("f:part", 0).first;
+  std::size_t f = 0;
+  for(std::size_t i = 0; i < parts.size(); ++i)
+    for(std::size_t k = 0; k < num_faces(parts[i]); ++k) g1[Mesh::Face_index(Mesh::size_type(f++))] = i;
+  namespace I = SP::internal;
+  I::Mesh_state st;
+  I::build_state_from_patches<CGAL::Sequential_tag>(all, g1, SP::parameters::default_values(), st);
+  // guard 3 off too: more pieces split again, and sibling pieces both (the order of their ids)
+  auto run = [&](bool by_generations, std::size_t maximum_depth, double minimum_separability) {
+    SP::G2_settings s = I::g2_settings_from(SP::parameters::default_values());
+    s.maximum_depth = maximum_depth;
+    s.minimum_separability = minimum_separability;
+    s.maximum_primitive_residual = -1.; // no split passes on primitives either
+    const std::array<double, 5> separation = I::automatic_peak_separations(st, s);
+    I::Patch_set patches;
+    I::build_g2_domains(st, std::vector<I::Index>(st.arrays.number_of_faces, I::NO_FACE), 0, patches);
+    REQUIRE(patches.size() == parts.size());
+    std::vector<I::Index> first_new_id{I::Index(patches.size())};
+    for(std::size_t d = 0; d + 1 < patches.size(); ++d) first_new_id.push_back(first_new_id.back() + I::Index(patches.faces[d].size()));
+    std::vector<I::Domain_split> splits;
+    if(by_generations)
+    {
+      std::vector<std::size_t> domains(patches.size());
+      std::iota(domains.begin(), domains.end(), 0);
+      I::Scratch_per_thread<I::G2_scratch> scratch;
+      splits = I::automatic_split_in_parallel(st, s, separation, patches.labels, patches.faces, domains, first_new_id, scratch);
+    }
+    else
+    {
+      I::G2_scratch scratch;
+      scratch.resize(st);
+      for(std::size_t d = 0; d < patches.size(); ++d)
+        splits.push_back(I::automatic_split(st, s, separation, patches.labels, patches.faces[d], I::Index(d), first_new_id[d], scratch));
+    }
+    std::vector<SP::Curvature_histogram> histograms;
+    for(std::size_t d = 0; d < parts.size(); ++d) I::commit_domain_split(splits[d], patches, &histograms);
+    return std::make_pair(patches, histograms);
+  };
+  const std::size_t unlimited = SP::G2_settings().maximum_depth;
+  for(double separability : {SP::G2_settings().minimum_separability, 0.})
+  {
+    INFO("minimum separability " << separability);
+    const auto depth_first = run(false, unlimited, separability), generations = run(true, unlimited, separability);
+    CHECK(run(false, 1, separability).first.size() < depth_first.first.size()); // some piece was split again
+    CHECK(generations.first.labels == depth_first.first.labels); // the ids before any renumbering
+    CHECK(generations.first.faces == depth_first.first.faces);
+    CHECK(generations.first.markers == depth_first.first.markers);
+    REQUIRE(generations.second.size() == depth_first.second.size());
+    for(std::size_t i = 0; i < generations.second.size(); ++i)
+      CHECK(generations.second[i].markers == depth_first.second[i].markers);
+#ifdef CGAL_LINKED_WITH_TBB
+    tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+    CHECK(run(true, unlimited, separability).first.labels == depth_first.first.labels);
+#endif
+  }
+}
+
 TEST_CASE("a partitioner given the mesh by move equals one given a reference, and frees the mesh", "[hybrid][api]")
 {
   Mesh m = capsule();

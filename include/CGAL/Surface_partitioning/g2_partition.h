@@ -99,37 +99,55 @@ inline bool corner_in_region(const Mesh_state& st, std::size_t c, std::size_t ot
 // corner_in_region() for one growth: the types other than k12 do not depend on the direction,
 // so each record's region is computed once per call, and the tests compare bytes (the
 // preview of a 200k-face patch: 15 ms before, 13 ms after, same machine and session).
+// When, moreover, faces across an edge share their records at its ends
+// (Mesh_state::records_shared_across_edges), growth into a face g across an edge is allowed
+// exactly when all of g's corners lie in the region: one byte per face decides (by_face()).
 class Corner_regions
 {
 public:
   static constexpr std::uint8_t INVALID = 255;
   Corner_regions(const Mesh_state& st, const std::vector<Index>& faces, Curvature_type type,
-                 const std::vector<double>& markers, std::vector<std::uint8_t>& region_of_record)
+                 const std::vector<double>& markers, std::vector<std::uint8_t>& region_of_record,
+                 std::vector<std::uint8_t>* region_of_face = nullptr)
     : m_st(st), m_type(type), m_markers(markers), m_region_of_record(region_of_record),
-      m_cached(type != Curvature_type::K12 && markers.size() + 1 < INVALID)
+      m_region_of_face(region_of_face),
+      m_cached(type != Curvature_type::K12 && markers.size() + 1 < INVALID),
+      m_by_face(m_cached && region_of_face != nullptr && st.records_shared_across_edges)
   {
     if(!m_cached) return;
     m_region_of_record.resize(st.curvatures.m_records.size());
+    if(m_by_face) m_region_of_face->resize(st.arrays.number_of_faces);
     for(Index f : faces)
+    {
+      std::uint8_t face_region = 0;
       for(std::size_t c = st.arrays.face_start[f]; c < st.arrays.face_start[f + 1]; ++c)
       {
         const std::uint32_t r = st.corner_record[c];
         const Curvature_record& rec = st.curvatures.m_records[r];
-        m_region_of_record[r] = rec.valid ? std::uint8_t(curvature_region(markers, rec.value(type))) : INVALID;
+        const std::uint8_t region = rec.valid ? std::uint8_t(curvature_region(markers, rec.value(type))) : INVALID;
+        m_region_of_record[r] = region;
+        face_region = c == st.arrays.face_start[f] || face_region == region ? region : INVALID;
       }
+      if(m_by_face) (*m_region_of_face)[f] = face_region;
+    }
   }
   bool operator()(std::size_t c, std::size_t other, std::size_t region) const
   {
     if(m_cached) return m_region_of_record[m_st.corner_record[c]] == region;
     return corner_in_region(m_st, c, other, m_type, m_markers, region);
   }
+  bool by_face() const { return m_by_face; }
+  // the region of all of f's corners, or INVALID; only when by_face()
+  std::uint8_t face_region(Index f) const { return (*m_region_of_face)[f]; }
 
 private:
   const Mesh_state& m_st;
   Curvature_type m_type;
   const std::vector<double>& m_markers;
   std::vector<std::uint8_t>& m_region_of_record;
+  std::vector<std::uint8_t>* m_region_of_face;
   bool m_cached;
+  bool m_by_face;
 };
 
 // Step (1.4.1.1): every vertex of the face, along both of its edges in the face, is in the region.
@@ -296,11 +314,12 @@ inline std::size_t renumber_clusters(const std::vector<Index>& faces, Index numb
 inline std::size_t g2_grow_domain(const Mesh_state& st, const std::vector<Index>& faces,
                                   const std::vector<Index>& domain_of, Index domain, Curvature_type type,
                                   const std::vector<double>& markers, const G2_growing_rules& rules,
-                                  std::vector<Index>& cluster, std::vector<std::uint8_t>& region_of_record)
+                                  std::vector<Index>& cluster, std::vector<std::uint8_t>& region_of_record,
+                                  std::vector<std::uint8_t>& region_of_face)
 {
   const Face_graph_arrays& a = st.arrays;
   const Domain_view d{st, faces, domain_of, domain};
-  const Corner_regions in_region(st, faces, type, markers, region_of_record);
+  const Corner_regions in_region(st, faces, type, markers, region_of_record, &region_of_face);
   for(Index f : faces) cluster[f] = NO_FACE;
   const std::size_t m = markers.size() + 1; // curvature regions
   const std::size_t grown_regions = rules.grow_last_region ? m : m - 1;
@@ -311,7 +330,16 @@ inline std::size_t g2_grow_domain(const Mesh_state& st, const std::vector<Index>
   for(std::size_t k = 0; k < grown_regions; ++k)
     for(Index seed : faces)                                                     // (1.4.1.3)
     {
-      if(cluster[seed] != NO_FACE || !face_in_region(st, seed, type, in_region, k)) continue; // (1.4.1.1)
+      if(cluster[seed] != NO_FACE) continue;
+      if(in_region.by_face()) // the same tests, one byte per face (Corner_regions)
+      {
+        if(in_region.face_region(seed) != k) continue;
+        grow_faces(a, cluster, seed, next_id++, [&](Index, std::size_t c, Index g) {
+          return !st.barrier_corner[c] && d.contains(g) && in_region.face_region(g) == k;
+        }, queue);
+        continue;
+      }
+      if(!face_in_region(st, seed, type, in_region, k)) continue;                            // (1.4.1.1)
       grow_faces(a, cluster, seed, next_id++, [&](Index f, std::size_t c, Index g) {        // (1.4.1.2)
         return !st.barrier_corner[c] && d.contains(g) && may_cross(st, f, c, g, in_region, k);
       }, queue);
@@ -497,6 +525,27 @@ G2_settings g2_settings_from(const NamedParameters& np)
   return s;
 }
 
+// A split written into a list of patches: the first piece keeps p.patch, the others are
+// appended; each face gets the label id(its patch's index).
+template <typename IdOfPatch>
+void apply_split(const G2_preview& p, std::vector<std::vector<Index>>& faces,
+                 std::vector<std::pair<Curvature_type, std::vector<double>>>& markers, std::vector<Index>& labels,
+                 const IdOfPatch& id)
+{
+  const std::size_t base = faces.size();
+  const std::size_t n = base + (p.number_of_sub_patches > 0 ? p.number_of_sub_patches - 1 : 0);
+  faces.resize(n);
+  faces[p.patch].clear();
+  for(std::size_t i = 0; i < p.faces.size(); ++i)
+  {
+    const std::size_t local = p.sub_patch[i] == 0 ? p.patch : base + p.sub_patch[i] - 1;
+    labels[p.faces[i]] = id(local);
+    faces[local].push_back(Index(p.faces[i]));
+  }
+  markers.resize(n, {p.type, p.markers});
+  markers[p.patch] = {p.type, p.markers};
+}
+
 // The current patches: the patch of each face, the faces of each patch (increasing), and the
 // curvature type and markers that made each patch.
 struct Patch_set
@@ -519,18 +568,7 @@ struct Patch_set
   // Sub-patch 0 keeps the patch id, the others get new ids at the end.
   void apply(const G2_preview& p)
   {
-    const std::size_t base = size();
-    const std::size_t n = base + (p.number_of_sub_patches > 0 ? p.number_of_sub_patches - 1 : 0);
-    faces.resize(n);
-    faces[p.patch].clear();
-    for(std::size_t i = 0; i < p.faces.size(); ++i)
-    {
-      const Index id = p.sub_patch[i] == 0 ? Index(p.patch) : Index(base + p.sub_patch[i] - 1);
-      labels[p.faces[i]] = id;
-      faces[id].push_back(Index(p.faces[i]));
-    }
-    markers.resize(n, {p.type, p.markers});
-    markers[p.patch] = {p.type, p.markers};
+    apply_split(p, faces, markers, labels, [](std::size_t i) { return Index(i); });
   }
 
   // Ids in the order of each patch's smallest face.
@@ -557,6 +595,7 @@ struct G2_scratch
   std::vector<char> seen;     // per curvature record
   std::vector<char> node_seen; // per vertex
   std::vector<std::uint8_t> region_of_record; // per curvature record, for Corner_regions
+  std::vector<std::uint8_t> region_of_face;   // per face, for Corner_regions
   void resize(const Mesh_state& st)
   {
     cluster.assign(st.arrays.number_of_faces, NO_FACE);
@@ -610,7 +649,8 @@ inline G2_preview preview_split(const Mesh_state& st, const std::vector<Index>& 
   p.type = type;
   p.markers = markers;
   p.number_of_sub_patches =
-    g2_grow_domain(st, faces, labels, id, type, markers, rules, scratch.cluster, scratch.region_of_record);
+    g2_grow_domain(st, faces, labels, id, type, markers, rules, scratch.cluster, scratch.region_of_record,
+                   scratch.region_of_face);
   p.faces.assign(faces.begin(), faces.end());
   p.sub_patch.reserve(faces.size());
   for(Index f : faces) p.sub_patch.push_back(scratch.cluster[f]);
@@ -708,26 +748,112 @@ struct Domain_split
   // Patch_set::apply() on these patches; p.patch is a local index here
   void apply(const G2_preview& p, std::vector<Index>& labels)
   {
-    const std::size_t base = faces.size();
-    const std::size_t n = base + (p.number_of_sub_patches > 0 ? p.number_of_sub_patches - 1 : 0);
-    faces.resize(n);
-    faces[p.patch].clear();
-    for(std::size_t i = 0; i < p.faces.size(); ++i)
-    {
-      const std::size_t local = p.sub_patch[i] == 0 ? p.patch : base + p.sub_patch[i] - 1;
-      labels[p.faces[i]] = id(local);
-      faces[local].push_back(Index(p.faces[i]));
-    }
-    markers.resize(n, {p.type, p.markers});
-    markers[p.patch] = {p.type, p.markers};
+    apply_split(p, faces, markers, labels, [this](std::size_t i) { return id(i); });
   }
 };
 
-// The automatic mode (beyond the paper, manual "Automatic mode") on one domain: split a patch
-// with the first curvature type whose histogram has markers and whose split passes the
-// guards, then recurse on each piece; the first histogram built is kept. It writes only the
-// labels of the domain's faces, and reads only those and the planar regions' (growth never
-// crosses a barrier, and another domain lies across one), so domains are independent.
+// One patch of the automatic mode (beyond the paper, manual "Automatic mode"): the split by
+// the first curvature type whose histogram has markers and whose split passes the guards.
+// The patch is `faces`, labelled `id` in `labels`, which it only reads.
+struct Automatic_choice
+{
+  bool split = false;
+  G2_preview preview;          // the split, when `split`
+  bool has_histogram = false;  // when asked for: the first histogram built (guard 1 passed)
+  Curvature_histogram first_histogram;
+};
+
+// One curvature type's trial on a patch: NEXT_TYPE when a guard or the markers reject it, or
+// STOP when the patch has too few values for any type.
+struct Type_trial
+{
+  enum Outcome { NEXT_TYPE, STOP, SPLIT } outcome = NEXT_TYPE;
+  bool has_histogram = false; // guard 1 passed
+  Curvature_histogram histogram;
+  G2_preview preview;         // when SPLIT
+};
+
+inline Type_trial try_curvature_type(const Mesh_state& st, const G2_settings& s, const std::array<double, 5>& peak_separation,
+                                     const std::vector<Index>& labels, const std::vector<Index>& faces, Index id,
+                                     Curvature_type t, double flat_curvature, G2_scratch& scratch)
+{
+  Type_trial out;
+  { // the values, once for both guards, and freed before the preview below
+    const std::vector<double> nodal_values = domain_values(st, faces, t, scratch.seen);
+    std::vector<double> values;
+    values.reserve(nodal_values.size());
+    for(double v : nodal_values)
+      if(std::isfinite(v)) values.push_back(v);
+    if(values.size() < 3) { out.outcome = Type_trial::STOP; return out; }
+    // Guard 1, near-constant patches: the 2-98 % spread of the values.
+    const double spread = quantile_in_place(values, 0.98) - quantile_in_place(values, 0.02);
+    if(spread < (t == Curvature_type::GAUSSIAN ? flat_curvature * flat_curvature : flat_curvature)) return out;
+    // Guard 2, comb-shaped histograms of swept surfaces: peaks closer than the separation merge.
+    out.histogram = patch_histogram(nodal_values, t, s, peak_separation[std::size_t(t)]);
+    out.has_histogram = true;
+  }
+  if(out.histogram.markers.empty()) return out;
+  G2_preview p = preview_split(st, faces, labels, id, t, out.histogram.markers, s.rules, scratch);
+  if(p.number_of_sub_patches < 2) return out;
+  // Guard 3, continuous ramps: the pieces must differ, not just cut a ramp, unless they
+  // lie on primitives where the whole does not.
+  if(split_separability(st, p, t) < s.minimum_separability && !pieces_lie_on_primitives(st, p, s, scratch)) return out;
+  out.outcome = Type_trial::SPLIT;
+  out.preview = std::move(p);
+  return out;
+}
+
+// The trials in the order of s.automatic_types. With `types_in_parallel`, as many types as
+// there are threads are tried at once, and the first that splits wins as it would in turn:
+// more work, but a large patch alone in its generation no longer leaves threads idle.
+inline Automatic_choice choose_automatic_split(const Mesh_state& st, const G2_settings& s,
+                                               const std::array<double, 5>& peak_separation,
+                                               const std::vector<Index>& labels, const std::vector<Index>& faces,
+                                               Index id, std::size_t depth, bool want_histogram, G2_scratch& scratch,
+                                               Scratch_per_thread<G2_scratch>* types_in_parallel = nullptr)
+{
+  Automatic_choice out;
+  if(depth >= s.maximum_depth || faces.size() < 2 * s.rules.minimum_cluster_size) return out;
+  const double diagonal = faces_bbox_diagonal(st.arrays, faces);
+  const double flat_curvature = diagonal > 0. ? s.flatness_angle * CGAL_PI / 180. / diagonal : 0.;
+  const std::vector<Curvature_type>& types = s.automatic_types;
+  const std::size_t step = types_in_parallel ? (std::min)(number_of_threads(), types.size()) : 1;
+  std::vector<Type_trial> trials;
+  for(std::size_t first = 0; first < types.size(); first += step)
+  {
+    const std::size_t n = (std::min)(step, types.size() - first);
+    trials.assign(n, Type_trial());
+    if(n == 1) trials[0] = try_curvature_type(st, s, peak_separation, labels, faces, id, types[first], flat_curvature, scratch);
+    else
+      for_each_task_with_scratch<CGAL::Parallel_if_available_tag>(n, [&](std::size_t i, G2_scratch& thread_scratch) {
+        if(thread_scratch.cluster.size() != st.arrays.number_of_faces) thread_scratch.resize(st);
+        trials[i] = try_curvature_type(st, s, peak_separation, labels, faces, id, types[first + i], flat_curvature, thread_scratch);
+      }, *types_in_parallel);
+    for(Type_trial& trial : trials)
+    {
+      if(trial.outcome == Type_trial::STOP) return out;
+      if(want_histogram && trial.has_histogram)
+      {
+        out.has_histogram = true;
+        out.first_histogram = std::move(trial.histogram);
+        want_histogram = false;
+      }
+      if(trial.outcome == Type_trial::SPLIT)
+      {
+        out.split = true;
+        out.preview = std::move(trial.preview);
+        return out;
+      }
+    }
+  }
+  return out;
+}
+
+// The automatic mode on one domain, one patch at a time: split a patch (choose_automatic_split()),
+// then recurse on each piece, the last piece first (a stack); the first histogram built is
+// kept. This order defines the ids; automatic_split_in_parallel() gives the same. It writes
+// only the labels of the domain's faces, and reads only those and the planar regions' (growth
+// never crosses a barrier, and another domain lies across one), so domains are independent.
 inline Domain_split automatic_split(const Mesh_state& st, const G2_settings& s, const std::array<double, 5>& peak_separation,
                                     std::vector<Index>& labels, const std::vector<Index>& domain_faces, Index domain,
                                     Index first_new_id, G2_scratch& scratch)
@@ -737,45 +863,137 @@ inline Domain_split automatic_split(const Mesh_state& st, const G2_settings& s, 
   out.first_new_id = first_new_id;
   out.faces.push_back(domain_faces);
   out.markers.push_back({Curvature_type::MEAN, {}});
-  bool first = true;
   std::vector<std::pair<std::size_t, std::size_t>> work{{0, 0}};
   while(!work.empty())
   {
     const std::size_t patch = work.back().first, depth = work.back().second;
     work.pop_back();
-    const std::vector<Index> faces = out.faces[patch]; // a copy: apply() below changes the lists
-    if(depth >= s.maximum_depth || faces.size() < 2 * s.rules.minimum_cluster_size) continue;
-    const double diagonal = faces_bbox_diagonal(st.arrays, faces);
-    const double flat_curvature = diagonal > 0. ? s.flatness_angle * CGAL_PI / 180. / diagonal : 0.;
-    for(Curvature_type t : s.automatic_types)
+    Automatic_choice c = choose_automatic_split(st, s, peak_separation, labels, out.faces[patch], out.id(patch), depth,
+                                                !out.has_histogram, scratch);
+    if(c.has_histogram) { out.has_histogram = true; out.first_histogram = std::move(c.first_histogram); }
+    if(!c.split) continue;
+    const std::size_t before = out.faces.size();
+    c.preview.patch = patch;
+    out.apply(c.preview, labels);
+    work.emplace_back(patch, depth + 1);
+    for(std::size_t i = before; i < out.faces.size(); ++i) work.emplace_back(i, depth + 1);
+  }
+  return out;
+}
+
+// automatic_split() on many domains at once, one depth (generation) at a time, so that the
+// pieces of one domain are split in parallel too (a torus is one domain). Each generation
+// first decides every patch's split in parallel, reading the labels only, then writes the
+// splits: no patch reads a label that another writes. New patches take temporary labels from
+// their domain's range; the ids are then given in the order of automatic_split()'s stack, so
+// the result is its result, on any number of threads.
+inline std::vector<Domain_split> automatic_split_in_parallel(const Mesh_state& st, const G2_settings& s,
+                                                             const std::array<double, 5>& peak_separation,
+                                                             std::vector<Index>& labels,
+                                                             const std::vector<std::vector<Index>>& faces_of_patch,
+                                                             const std::vector<std::size_t>& domains,
+                                                             const std::vector<Index>& first_new_id,
+                                                             Scratch_per_thread<G2_scratch>& scratch)
+{
+  struct Node
+  {
+    std::size_t domain_index; // in `domains`
+    std::size_t depth;
+    Index label;
+    std::vector<Index> faces;          // until it is split
+    std::vector<std::size_t> children; // one node per sub-patch; the first keeps the label
+    Curvature_type type = Curvature_type::MEAN;
+    std::vector<double> markers;       // of its split
+  };
+  std::vector<Domain_split> out(faces_of_patch.size());
+  std::vector<Node> nodes;
+  std::vector<std::size_t> generation;
+  std::vector<Index> next_label(domains.size());
+  for(std::size_t k = 0; k < domains.size(); ++k)
+  {
+    const std::size_t d = domains[k];
+    nodes.push_back({k, 0, Index(d), faces_of_patch[d], {}, Curvature_type::MEAN, {}});
+    generation.push_back(k);
+    next_label[k] = first_new_id[d];
+  }
+  std::vector<Automatic_choice> choice;
+  while(!generation.empty())
+  {
+    // the largest first, for the balance of the threads; the order changes no result
+    std::stable_sort(generation.begin(), generation.end(),
+                     [&](std::size_t x, std::size_t y) { return nodes[x].faces.size() > nodes[y].faces.size(); });
+    choice.assign(generation.size(), Automatic_choice());
+    std::size_t generation_faces = 0;
+    for(std::size_t x : generation) generation_faces += nodes[x].faces.size();
+    for_each_task_with_scratch<CGAL::Parallel_if_available_tag>(generation.size(), [&](std::size_t i, G2_scratch& thread_scratch) {
+      if(thread_scratch.cluster.size() != st.arrays.number_of_faces) thread_scratch.resize(st);
+      const Node& n = nodes[generation[i]];
+      // a patch with more than half of the generation's faces would keep the others waiting
+      const bool types_in_parallel = 2 * n.faces.size() > generation_faces && number_of_threads() > 1;
+      choice[i] = choose_automatic_split(st, s, peak_separation, labels, n.faces, n.label, n.depth, n.depth == 0,
+                                         thread_scratch, types_in_parallel ? &scratch : nullptr);
+    }, scratch);
+    // new nodes and labels, in a fixed order; then the faces, in parallel (disjoint)
+    std::vector<std::size_t> next, split;
+    for(std::size_t i = 0; i < generation.size(); ++i)
     {
-      Curvature_histogram h;
-      { // the values, once for both guards, and freed before the preview below
-        const std::vector<double> nodal_values = domain_values(st, faces, t, scratch.seen);
-        std::vector<double> values;
-        values.reserve(nodal_values.size());
-        for(double v : nodal_values)
-          if(std::isfinite(v)) values.push_back(v);
-        if(values.size() < 3) break;
-        // Guard 1, near-constant patches: the 2-98 % spread of the values.
-        const double spread = quantile_in_place(values, 0.98) - quantile_in_place(values, 0.02);
-        if(spread < (t == Curvature_type::GAUSSIAN ? flat_curvature * flat_curvature : flat_curvature)) continue;
-        // Guard 2, comb-shaped histograms of swept surfaces: peaks closer than the separation merge.
-        h = patch_histogram(nodal_values, t, s, peak_separation[std::size_t(t)]);
+      Automatic_choice& c = choice[i];
+      const std::size_t x = generation[i];
+      if(c.has_histogram)
+      {
+        Domain_split& d = out[domains[nodes[x].domain_index]];
+        d.has_histogram = true;
+        d.first_histogram = std::move(c.first_histogram);
       }
-      if(first) { out.has_histogram = true; out.first_histogram = h; first = false; }
-      if(h.markers.empty()) continue;
-      G2_preview p = preview_split(st, faces, labels, out.id(patch), t, h.markers, s.rules, scratch);
-      if(p.number_of_sub_patches < 2) continue;
-      // Guard 3, continuous ramps: the pieces must differ, not just cut a ramp, unless they
-      // lie on primitives where the whole does not.
-      if(split_separability(st, p, t) < s.minimum_separability && !pieces_lie_on_primitives(st, p, s, scratch)) continue;
-      const std::size_t before = out.faces.size();
-      p.patch = patch;
-      out.apply(p, labels);
-      work.emplace_back(patch, depth + 1);
-      for(std::size_t i = before; i < out.faces.size(); ++i) work.emplace_back(i, depth + 1);
-      break;
+      if(!c.split) continue;
+      split.push_back(i);
+      for(std::size_t j = 0; j < c.preview.number_of_sub_patches; ++j)
+      {
+        nodes[x].children.push_back(nodes.size());
+        const Index label = j == 0 ? nodes[x].label : next_label[nodes[x].domain_index]++;
+        nodes.push_back({nodes[x].domain_index, nodes[x].depth + 1, label, {}, {}, Curvature_type::MEAN, {}});
+        next.push_back(nodes[x].children.back());
+      }
+    }
+    for_each_task_with_scratch<CGAL::Parallel_if_available_tag, char>(split.size(), [&](std::size_t k, char&) {
+      G2_preview& p = choice[split[k]].preview;
+      Node& n = nodes[generation[split[k]]];
+      for(std::size_t i = 0; i < p.faces.size(); ++i)
+      {
+        Node& child = nodes[n.children[p.sub_patch[i]]];
+        labels[p.faces[i]] = child.label;
+        child.faces.push_back(Index(p.faces[i]));
+      }
+      n.type = p.type;
+      n.markers = std::move(p.markers);
+      std::vector<Index>().swap(n.faces);
+    });
+    generation.swap(next);
+  }
+  // The local indices in the order of automatic_split()'s stack: a split patch keeps its
+  // index, its new pieces take the next ones, and the last piece is visited first.
+  for(std::size_t k = 0; k < domains.size(); ++k)
+  {
+    Domain_split& d = out[domains[k]];
+    d.domain = Index(domains[k]);
+    d.first_new_id = first_new_id[domains[k]];
+    d.faces.resize(1);
+    d.markers.assign(1, {Curvature_type::MEAN, {}});
+    std::vector<std::pair<std::size_t, std::size_t>> stack{{k, 0}}; // (node, local index)
+    while(!stack.empty())
+    {
+      const std::size_t x = stack.back().first, local = stack.back().second;
+      stack.pop_back();
+      Node& n = nodes[x];
+      if(n.children.empty()) { d.faces[local] = std::move(n.faces); continue; }
+      d.markers[local] = {n.type, n.markers};
+      stack.emplace_back(n.children[0], local);
+      for(std::size_t j = 1; j < n.children.size(); ++j)
+      {
+        stack.emplace_back(n.children[j], d.faces.size());
+        d.faces.emplace_back();
+        d.markers.push_back({n.type, n.markers});
+      }
     }
   }
   return out;
@@ -1106,38 +1324,37 @@ inline void run_g2_stage(const Mesh_state& st, const G2_settings& s, const std::
                          G2_scratch& scratch)
 {
   const std::size_t domains = patches.size();
-  auto has_user_markers = [&](std::size_t d) { return s.user_markers.count(st.g1[patches.faces[d].front()]) != 0; };
-  // The automatic domains are split in parallel, the largest first, each with new ids from a
-  // range of its own (no domain has more patches than faces); then every domain is committed in
-  // order, which numbers the patches as a sequential run would. With the split at creases in
-  // parallel too, the G2 stage of the 2M-face part (14 domains) fell from 0.47 s to 0.28 s on
-  // two threads (0.37 s on one: the peak separations are no longer computed twice).
-  std::vector<Domain_split> splits(domains);
+  auto user_markers_of = [&](std::size_t d) { return s.user_markers.find(st.g1[patches.faces[d].front()]); };
+  // The automatic domains and their pieces are split in parallel (automatic_split_in_parallel()),
+  // each domain with new ids from a range of its own (no domain has more patches than faces);
+  // then every domain is committed in order, which numbers the patches as a sequential run
+  // would. With the split at creases in parallel too, the G2 stage of the 2M-face part
+  // (14 domains) fell from 0.47 s to 0.28 s on two threads (0.37 s on one: the peak
+  // separations are no longer computed twice). Splitting the pieces of a domain in parallel,
+  // with the growth's test by face, took the 2M-face torus's (one domain) from 1.12 s to
+  // 0.71-0.85 s on two threads (same session, runs alternated).
+  std::vector<Domain_split> splits;
   if(s.mode == G2_mode::AUTOMATIC)
   {
-    std::vector<std::size_t> order;
+    std::vector<std::size_t> automatic_domains;
     std::vector<Index> first_new_id(domains, 0);
     std::size_t next_free = domains;
     for(std::size_t d = first_domain; d < domains; ++d)
     {
       first_new_id[d] = Index(next_free);
       next_free += patches.faces[d].size();
-      if(!has_user_markers(d)) order.push_back(d);
+      if(user_markers_of(d) == s.user_markers.end()) automatic_domains.push_back(d);
     }
     if(next_free >= std::size_t(NO_FACE)) throw Invalid_input("the mesh has too many faces for 32-bit patch ids");
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t x, std::size_t y) { return patches.faces[x].size() > patches.faces[y].size(); });
-    for_each_task_with_scratch<CGAL::Parallel_if_available_tag, G2_scratch>(order.size(), [&](std::size_t i, G2_scratch& thread_scratch) {
-      const std::size_t d = order[i];
-      if(thread_scratch.cluster.size() != st.arrays.number_of_faces) thread_scratch.resize(st);
-      splits[d] = automatic_split(st, s, peak_separation, patches.labels, patches.faces[d], Index(d), first_new_id[d], thread_scratch);
-    });
+    Scratch_per_thread<G2_scratch> thread_scratch;
+    splits = automatic_split_in_parallel(st, s, peak_separation, patches.labels, patches.faces, automatic_domains,
+                                         first_new_id, thread_scratch);
   }
   for(std::size_t d = first_domain; d < domains; ++d)
   {
-    if(has_user_markers(d))
-      patches.apply(preview_split(st, patches, d, s.type, s.user_markers.find(st.g1[patches.faces[d].front()])->second,
-                                  s.rules, scratch));
+    const auto user = user_markers_of(d);
+    if(user != s.user_markers.end())
+      patches.apply(preview_split(st, patches, d, s.type, user->second, s.rules, scratch));
     else if(s.mode == G2_mode::SINGLE)
     {
       Curvature_histogram h = patch_histogram(st, patches.faces[d], s.type, s, 0., scratch);

@@ -26,6 +26,7 @@
 #endif
 
 #include <algorithm>
+#include <atomic>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -93,84 +94,125 @@ struct Record_sectors
 {
   std::vector<std::uint32_t> face_start; // faces of record r: faces[face_start[r] .. face_start[r + 1])
   std::vector<Index> faces;
+  // every edge that is no barrier joined the sectors of its two faces at both of its ends, so
+  // that the faces share their records there (false if it joins two patches, or if a face
+  // has a vertex twice); see records_shared_across_edges()
+  bool joined_across_every_edge = true;
 };
 
 // Builds the records' vertices and patches (in `out`), the record of every corner, and the
-// faces of every record. `barrier_corner[c]` flags the edge (c, c+1) of c's face.
-inline void build_record_sectors(const Face_graph_arrays& a, const std::vector<Index>& face_patch,
-                                 const std::vector<char>& barrier_corner, Patch_curvatures& out,
-                                 std::vector<std::uint32_t>& corner_record, Record_sectors& sectors)
+// faces of every record. `barrier_corner[c]` flags the edge (c, c+1) of c's face. Two passes
+// over the vertices, both in parallel: the sectors of each vertex with their local numbers,
+// then, once the numbers of records are summed up, the global ones. (One serial pass was
+// the curvature stage's part that did not scale: 1.5x on two threads on the 2M-face part.)
+template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag>
+void build_record_sectors(const Face_graph_arrays& a, const std::vector<Index>& face_patch,
+                          const std::vector<char>& barrier_corner, Patch_curvatures& out,
+                          std::vector<std::uint32_t>& corner_record, Record_sectors& sectors)
 {
   const std::size_t nv = a.number_of_vertices;
-  // The corner of each vertex_faces slot, in the order build_vertex_faces() filled them.
+  // The corner of each vertex_faces slot. build_vertex_faces() filled the slots face by face,
+  // corner by corner, so a face with the vertex twice has two slots in a row.
   std::vector<Index> slot_corner(a.vertex_faces.size());
-  {
-    std::vector<Index> fill(a.vertex_start.begin(), a.vertex_start.end() - 1);
-    for(Index f = 0; f < a.number_of_faces; ++f)
-      for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
-        slot_corner[fill[a.corner_vertex[c]]++] = static_cast<Index>(c);
-  }
+  for_each_index<ConcurrencyTag>(nv, [&](std::size_t vb, std::size_t ve) {
+    for(std::size_t v = vb; v < ve; ++v)
+      for(std::size_t k = a.vertex_start[v]; k < a.vertex_start[v + 1]; ++k)
+      {
+        const Index f = a.vertex_faces[k];
+        std::size_t c = k > a.vertex_start[v] && a.vertex_faces[k - 1] == f ? slot_corner[k - 1] + 1 : a.face_start[f];
+        while(a.corner_vertex[c] != v) ++c;
+        slot_corner[k] = static_cast<Index>(c);
+      }
+  });
   corner_record.assign(a.corner_vertex.size(), 0);
   out.m_start.assign(nv + 1, 0);
-  out.m_patch.clear();
-  out.m_patch.reserve(nv + nv / 4);
-  sectors.face_start.assign(1, 0);
-  sectors.face_start.reserve(nv + nv / 4 + 1);
-  sectors.faces.clear();
-  sectors.faces.reserve(a.vertex_faces.size());
-  std::vector<std::size_t> root, order;
-  for(Index v = 0; v < nv; ++v)
-  {
-    const std::size_t b = a.vertex_start[v], n = a.vertex_start[v + 1] - b;
-    // Union of the slots of v across the non-barrier edges at v (links to the smaller slot).
-    root.resize(n);
-    for(std::size_t i = 0; i < n; ++i) root[i] = i;
-    auto find = [&](std::size_t i) { while(root[i] != i) i = root[i] = root[root[i]]; return i; };
-    for(std::size_t i = 0; i < n; ++i)
+  sectors.faces.assign(a.vertex_faces.size(), 0);
+  std::atomic<bool> joined(true);
+
+  // Pass 1, per vertex: the union of its slots across the non-barrier edges at it, sorted by
+  // patch, then by the smallest face of the sector (slots run by face index). Each slot's
+  // corner and face move to their sorted place; the corner holds its record's local number.
+  struct Vertex_scratch { std::vector<std::size_t> root, order; std::vector<Index> corner; };
+  for_each_index_with_scratch<ConcurrencyTag, Vertex_scratch>(nv, [&](std::size_t vb, std::size_t ve, Vertex_scratch& scratch) {
+    std::vector<std::size_t>& root = scratch.root;
+    std::vector<std::size_t>& order = scratch.order;
+    bool joined_here = true;
+    for(std::size_t v = vb; v < ve; ++v)
     {
-      const Index f = a.vertex_faces[b + i];
-      const std::size_t c = slot_corner[b + i];
-      for(std::size_t e : {c, previous_corner(a, f, c)}) // the two edges of f at v
+      const std::size_t b = a.vertex_start[v], n = a.vertex_start[v + 1] - b;
+      root.resize(n);
+      for(std::size_t i = 0; i < n; ++i) root[i] = i;
+      auto find = [&](std::size_t i) { while(root[i] != i) i = root[i] = root[root[i]]; return i; };
+      for(std::size_t i = 0; i < n; ++i)
       {
-        const Index g = a.corner_neighbor[e];
-        if(barrier_corner[e] || g == NO_FACE || face_patch[g] != face_patch[f]) continue;
-        for(std::size_t j = 0; j < n; ++j)
-          if(a.vertex_faces[b + j] == g)
-          {
-            const std::size_t ri = find(i), rj = find(j);
-            root[(std::max)(ri, rj)] = (std::min)(ri, rj);
-            break;
-          }
+        const Index f = a.vertex_faces[b + i];
+        const std::size_t c = slot_corner[b + i];
+        for(std::size_t e : {c, previous_corner(a, f, c)}) // the two edges of f at v
+        {
+          const Index g = a.corner_neighbor[e];
+          if(barrier_corner[e] || g == NO_FACE) continue;
+          if(face_patch[g] != face_patch[f]) { joined_here = false; continue; }
+          std::size_t slots_of_g = 0;
+          for(std::size_t j = 0; j < n; ++j)
+            if(a.vertex_faces[b + j] == g && slots_of_g++ == 0)
+            {
+              const std::size_t ri = find(i), rj = find(j);
+              root[(std::max)(ri, rj)] = (std::min)(ri, rj); // links to the smaller slot
+            }
+          if(slots_of_g != 1) joined_here = false;
+        }
+      }
+      order.resize(n);
+      for(std::size_t i = 0; i < n; ++i) { order[i] = i; root[i] = find(i); }
+      auto before = [&](std::size_t x, std::size_t y) {
+        const Index px = face_patch[a.vertex_faces[b + x]], py = face_patch[a.vertex_faces[b + y]];
+        return px != py ? px < py : root[x] < root[y];
+      };
+      for(std::size_t k = 1; k < n; ++k) // a stable insertion sort: a handful of faces, no allocation
+      {
+        const std::size_t key = order[k];
+        std::size_t j = k;
+        for(; j > 0 && before(key, order[j - 1]); --j) order[j] = order[j - 1];
+        order[j] = key;
+      }
+      scratch.corner.assign(slot_corner.begin() + std::ptrdiff_t(b), slot_corner.begin() + std::ptrdiff_t(b + n));
+      std::uint32_t local = 0;
+      for(std::size_t k = 0; k < n; ++k)
+      {
+        const std::size_t i = order[k];
+        if(k > 0 && root[i] != root[order[k - 1]]) ++local;
+        slot_corner[b + k] = scratch.corner[i];
+        sectors.faces[b + k] = a.vertex_faces[b + i];
+        corner_record[scratch.corner[i]] = local;
+      }
+      out.m_start[v + 1] = n > 0 ? local + 1 : 0; // the number of records, for now
+    }
+    if(!joined_here) joined.store(false, std::memory_order_relaxed);
+  });
+  for(std::size_t v = 0; v < nv; ++v) out.m_start[v + 1] += out.m_start[v];
+  sectors.joined_across_every_edge = joined.load();
+
+  // Pass 2: the global record numbers, each record's patch and first face.
+  const std::size_t number_of_records = out.m_start[nv];
+  out.m_patch.assign(number_of_records, 0);
+  sectors.face_start.assign(number_of_records + 1, std::uint32_t(a.vertex_faces.size()));
+  for_each_index<ConcurrencyTag>(nv, [&](std::size_t vb, std::size_t ve) {
+    for(std::size_t v = vb; v < ve; ++v)
+    {
+      const std::size_t b = a.vertex_start[v], n = a.vertex_start[v + 1] - b;
+      for(std::size_t k = 0; k < n; ++k)
+      {
+        const std::uint32_t local = corner_record[slot_corner[b + k]];
+        const std::uint32_t record = out.m_start[v] + local;
+        corner_record[slot_corner[b + k]] = record;
+        if(k == 0 || corner_record[slot_corner[b + k - 1]] != record)
+        {
+          out.m_patch[record] = face_patch[sectors.faces[b + k]];
+          sectors.face_start[record] = static_cast<std::uint32_t>(b + k);
+        }
       }
     }
-    // Records by patch, then by the smallest face of the sector (slots run by face index).
-    order.resize(n);
-    for(std::size_t i = 0; i < n; ++i) { order[i] = i; root[i] = find(i); }
-    auto before = [&](std::size_t x, std::size_t y) {
-      const Index px = face_patch[a.vertex_faces[b + x]], py = face_patch[a.vertex_faces[b + y]];
-      return px != py ? px < py : root[x] < root[y];
-    };
-    for(std::size_t k = 1; k < n; ++k) // a stable insertion sort: a handful of faces, no allocation
-    {
-      const std::size_t key = order[k];
-      std::size_t j = k;
-      for(; j > 0 && before(key, order[j - 1]); --j) order[j] = order[j - 1];
-      order[j] = key;
-    }
-    for(std::size_t k = 0; k < n; ++k)
-    {
-      const std::size_t i = order[k];
-      if(k == 0 || root[i] != root[order[k - 1]])
-      {
-        if(k > 0) sectors.face_start.push_back(static_cast<std::uint32_t>(sectors.faces.size()));
-        out.m_patch.push_back(face_patch[a.vertex_faces[b + i]]);
-      }
-      corner_record[slot_corner[b + i]] = static_cast<std::uint32_t>(out.m_patch.size() - 1);
-      sectors.faces.push_back(a.vertex_faces[b + i]);
-    }
-    if(n > 0) sectors.face_start.push_back(static_cast<std::uint32_t>(sectors.faces.size()));
-    out.m_start[v + 1] = static_cast<std::uint32_t>(out.m_patch.size());
-  }
+  });
 }
 
 // Barrier corners for a given patch map: edges between patches, border edges, and edges whose
@@ -437,10 +479,12 @@ template <typename ConcurrencyTag>
 void estimate_curvatures_on_arrays(const Face_graph_arrays& a, const std::vector<Index>& face_patch,
                                    const std::vector<char>& barrier_corner, const std::vector<Vec3>& face_normals,
                                    const std::vector<double>& face_areas, const Estimator_settings& settings,
-                                   Patch_curvatures& out, std::vector<std::uint32_t>& corner_record)
+                                   Patch_curvatures& out, std::vector<std::uint32_t>& corner_record,
+                                   bool* records_shared_across_edges = nullptr)
 {
   Record_sectors sectors;
-  build_record_sectors(a, face_patch, barrier_corner, out, corner_record, sectors);
+  build_record_sectors<ConcurrencyTag>(a, face_patch, barrier_corner, out, corner_record, sectors);
+  if(records_shared_across_edges) *records_shared_across_edges = sectors.joined_across_every_edge;
   out.m_records.assign(out.m_patch.size(), Curvature_record());
 
   // Map each record back to its vertex, so that records run in parallel.
@@ -488,6 +532,34 @@ Estimator_settings estimator_settings_from(const NamedParameters& np)
                             choose_parameter(get_parameter(np, internal_np::minimum_fit_points), std::size_t(0)));
 }
 
+// Whether the faces across every edge that is no barrier have the same records at the edge's
+// ends, checked corner by corner. build_record_sectors() joins the sectors across such edges,
+// and says so (Record_sectors::joined_across_every_edge) at no cost: the G2 growth relies on
+// it to test one region per face (Corner_regions). This check is the tests' oracle.
+template <typename ConcurrencyTag>
+bool records_shared_across_edges(const Mesh_state& st)
+{
+  const Face_graph_arrays& a = st.arrays;
+  std::atomic<bool> shared(true);
+  for_each_index<ConcurrencyTag>(a.number_of_faces, [&](std::size_t b, std::size_t e) {
+    for(std::size_t f = b; f < e && shared.load(std::memory_order_relaxed); ++f)
+      for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+      {
+        const Index g = a.corner_neighbor[c];
+        if(g == NO_FACE || st.barrier_corner[c]) continue;
+        const std::size_t c2 = next_corner(a, Index(f), c);
+        for(std::size_t d = a.face_start[g]; d < a.face_start[g + 1]; ++d)
+        {
+          const Index x = a.corner_vertex[d];
+          if((x == a.corner_vertex[c] && st.corner_record[d] != st.corner_record[c]) ||
+             (x == a.corner_vertex[c2] && st.corner_record[d] != st.corner_record[c2]))
+            shared.store(false, std::memory_order_relaxed);
+        }
+      }
+  });
+  return shared.load();
+}
+
 // Step 2.2.1 on the state. `st.barrier_corner` holds the border, non-manifold, patch-border
 // and sharp edges (from `g1_partition_on_arrays()` or `barrier_corners_of_patches()`); the
 // sharp edges inside a patch that are no crease are dropped from it, then the records are
@@ -497,7 +569,7 @@ void estimate_curvatures_without_crossing_creases(Mesh_state& st, double crease_
 {
   mark_creases(st.arrays, st.normals, st.g1, crease_angle, shallow_crease_angle, st.barrier_corner);
   estimate_curvatures_on_arrays<ConcurrencyTag>(st.arrays, st.g1, st.barrier_corner, st.normals, st.areas, settings,
-                                                st.curvatures, st.corner_record);
+                                                st.curvatures, st.corner_record, &st.records_shared_across_edges);
 }
 
 // What the free functions of the steps after G1 share: the state of a mesh whose patches are

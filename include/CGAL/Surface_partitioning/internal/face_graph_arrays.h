@@ -26,6 +26,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/enumerable_thread_specific.h>
+#include <tbb/task_arena.h>
 #endif
 
 #include <algorithm>
@@ -142,24 +143,57 @@ void for_each_index_with_scratch(std::size_t n, const Function& f)
   for_each_index<ConcurrencyTag>(n, [&](std::size_t b, std::size_t e) { f(b, e, scratch); });
 }
 
+// The threads that parallel work may use here (1 without TBB).
+inline std::size_t number_of_threads()
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  return std::size_t((std::max)(1, tbb::this_task_arena::max_concurrency()));
+#else
+  return 1;
+#endif
+}
+
+// One `Scratch` per thread, kept across calls of for_each_task_with_scratch() (the G2
+// recursion's scratch is face-sized: one per call and generation would fill it again).
+template <typename Scratch>
+class Scratch_per_thread
+{
+public:
+#ifdef CGAL_LINKED_WITH_TBB
+  Scratch& local() { return m_scratch.local(); }
+private:
+  tbb::enumerable_thread_specific<Scratch> m_scratch;
+#else
+  Scratch& local() { return m_scratch; }
+private:
+  Scratch m_scratch;
+#endif
+};
+
 // f(i, scratch) for each of n independent tasks of uneven size (the G2 domains), in parallel
 // with one `Scratch` per thread when ConcurrencyTag is Parallel_tag and TBB is there. Tasks
 // must write disjoint data, so that results do not depend on the schedule.
 template <typename ConcurrencyTag, typename Scratch, typename Function>
-void for_each_task_with_scratch(std::size_t n, const Function& f)
+void for_each_task_with_scratch(std::size_t n, const Function& f, Scratch_per_thread<Scratch>& scratch)
 {
 #ifdef CGAL_LINKED_WITH_TBB
   if(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value && n > 1)
   {
-    tbb::enumerable_thread_specific<Scratch> scratch;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& r) {
       for(std::size_t i = r.begin(); i < r.end(); ++i) f(i, scratch.local());
     });
     return;
   }
 #endif
-  Scratch scratch;
-  for(std::size_t i = 0; i < n; ++i) f(i, scratch);
+  Scratch& local = scratch.local();
+  for(std::size_t i = 0; i < n; ++i) f(i, local);
+}
+
+template <typename ConcurrencyTag, typename Scratch, typename Function>
+void for_each_task_with_scratch(std::size_t n, const Function& f)
+{
+  Scratch_per_thread<Scratch> scratch;
+  for_each_task_with_scratch<ConcurrencyTag>(n, f, scratch);
 }
 
 // Builds the arrays; throws Invalid_input on an empty mesh or a non-finite coordinate.

@@ -29,6 +29,9 @@ struct Mesh_state
   Patch_curvatures curvatures;
   std::vector<char> barrier_corner;          // the edge (c, c+1) is sharp, border or non-manifold
   std::vector<std::uint32_t> corner_record; // record of the corner's vertex sector (vertex_curvatures.h)
+  // faces across each edge that is no barrier have the same records at its two ends, as
+  // sectors make them (checked, not assumed: see records_shared_across_edges())
+  bool records_shared_across_edges = false;
 
   const Curvature_record& corner(std::size_t c) const { return curvatures.m_records[corner_record[c]]; }
 };

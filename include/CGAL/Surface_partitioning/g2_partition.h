@@ -805,7 +805,9 @@ inline Type_trial try_curvature_type(const Mesh_state& st, const G2_settings& s,
 
 // The trials in the order of s.automatic_types. With `types_in_parallel`, as many types as
 // there are threads are tried at once, and the first that splits wins as it would in turn:
-// more work, but a large patch alone in its generation no longer leaves threads idle.
+// more work, but a large patch alone in its generation no longer leaves threads idle. A trial
+// runs no parallel loop of its own, so no thread leaves one half-way for a task that would
+// share its scratch.
 inline Automatic_choice choose_automatic_split(const Mesh_state& st, const G2_settings& s,
                                                const std::array<double, 5>& peak_separation,
                                                const std::vector<Index>& labels, const std::vector<Index>& faces,

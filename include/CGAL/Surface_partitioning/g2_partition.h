@@ -1048,7 +1048,7 @@ inline std::vector<std::pair<Index, Index>> neighbouring_patches(const Mesh_stat
 // primitive. Planar regions (ids below `first_domain`) and the patches of G1 patches with
 // user markers are kept as they are.
 inline void merge_patches_on_one_primitive(const Mesh_state& st, const G2_settings& s, Patch_set& patches,
-                                           std::size_t first_domain, G2_scratch& scratch)
+                                           std::size_t first_domain)
 {
   std::vector<std::pair<Index, Index>> pairs = neighbouring_patches(st, s, patches, first_domain);
   if(pairs.empty()) return;
@@ -1059,22 +1059,31 @@ inline void merge_patches_on_one_primitive(const Mesh_state& st, const G2_settin
   // once they are spent, only pairs already fitted may still merge. On ../shared/data the
   // bound is never reached (the scores are the same without it).
   std::size_t fits_left = 8 * pairs.size() + 64;
+  // The fits of one round are independent: they run in parallel, the same pairs as in turn (the
+  // first ones not fitted yet, as many as are left). On the 20k torus the merge was 2/3 of the
+  // G2 stage.
+  Scratch_per_thread<std::vector<char>> node_seen;
+  std::vector<std::pair<Index, Index>> to_fit;
+  std::vector<double> residual;
   while(true)
   {
+    to_fit.clear();
+    for(const auto& pq : pairs)
+      if(to_fit.size() < fits_left && union_residual.find(pq) == union_residual.end()) to_fit.push_back(pq);
+    fits_left -= to_fit.size();
+    residual.assign(to_fit.size(), 0.);
+    for_each_task_with_scratch<CGAL::Parallel_if_available_tag>(to_fit.size(), [&](std::size_t i, std::vector<char>& seen) {
+      if(seen.size() != st.arrays.number_of_vertices) seen.assign(st.arrays.number_of_vertices, 0);
+      residual[i] = union_primitive_residual_per_edge(st, patches.faces[to_fit[i].first], patches.faces[to_fit[i].second],
+                                                      seen, s.primitive_sample_faces);
+    }, node_seen);
+    for(std::size_t i = 0; i < to_fit.size(); ++i) union_residual.emplace(to_fit[i], residual[i]);
     std::pair<Index, Index> best{NO_FACE, NO_FACE};
     double best_residual = std::numeric_limits<double>::infinity();
     for(const auto& pq : pairs)
     {
-      auto it = union_residual.find(pq);
-      if(it == union_residual.end())
-      {
-        if(fits_left == 0) continue;
-        --fits_left;
-        it = union_residual
-               .emplace(pq, union_primitive_residual_per_edge(st, patches.faces[pq.first], patches.faces[pq.second],
-                                                              scratch.node_seen, s.primitive_sample_faces))
-               .first;
-      }
+      const auto it = union_residual.find(pq);
+      if(it == union_residual.end()) continue; // no fits left for it
       const double r = it->second;
       if(r <= s.maximum_merge_residual && r < best_residual)
       {
@@ -1368,10 +1377,10 @@ inline void run_g2_stage(const Mesh_state& st, const G2_settings& s, const std::
   }
   if(s.mode == G2_mode::AUTOMATIC && s.merge_on_one_primitive)
   {
-    merge_patches_on_one_primitive(st, s, patches, first_domain, scratch);
+    merge_patches_on_one_primitive(st, s, patches, first_domain);
     // the growth makes neighbours of pieces of one surface that a misfit kept apart
     if(s.grow_primitives && grow_primitives_into_misfits(st, s, patches, first_domain, scratch))
-      merge_patches_on_one_primitive(st, s, patches, first_domain, scratch);
+      merge_patches_on_one_primitive(st, s, patches, first_domain);
   }
   if(s.mode != G2_mode::OFF) split_at_creases(st, patches); // numbers them by their smallest face
   else patches.renumber();

@@ -18,6 +18,7 @@
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 #endif
 
 namespace SP = CGAL::Surface_partitioning;
@@ -784,6 +785,22 @@ TEST_CASE("growth by one region per face equals the growth by corners, and the r
   CHECK_FALSE(I::records_shared_across_edges<CGAL::Sequential_tag>(st));
   CHECK_FALSE(I::records_shared_across_edges<CGAL::Parallel_if_available_tag>(st));
 }
+
+#ifdef CGAL_LINKED_WITH_TBB
+TEST_CASE("the threads that the G2 stage counts on respect a tbb::global_control", "[g2][automatic]")
+{
+  // A large patch tries its types in parallel only when there are threads for it: under a
+  // limit of one thread, the arena still reports every core, and the speculative trials ran
+  // one after the other (extra work, and a one-thread timing that flattered the speed-up).
+  const std::size_t all = SP::internal::number_of_threads();
+  CHECK(all == std::size_t(tbb::this_task_arena::max_concurrency()));
+  {
+    tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+    CHECK(SP::internal::number_of_threads() == 1);
+  }
+  CHECK(SP::internal::number_of_threads() == all);
+}
+#endif
 
 TEST_CASE("the recursion by generations gives the patches, ids and histograms of the depth-first recursion", "[g2][automatic]")
 {

@@ -26,6 +26,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/enumerable_thread_specific.h>
+#include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 #endif
 
@@ -143,11 +144,14 @@ void for_each_index_with_scratch(std::size_t n, const Function& f)
   for_each_index<ConcurrencyTag>(n, [&](std::size_t b, std::size_t e) { f(b, e, scratch); });
 }
 
-// The threads that parallel work may use here (1 without TBB).
+// The threads that parallel work may use here (1 without TBB): the arena's, within the limit
+// of a tbb::global_control, which the arena's own count does not show.
 inline std::size_t number_of_threads()
 {
 #ifdef CGAL_LINKED_WITH_TBB
-  return std::size_t((std::max)(1, tbb::this_task_arena::max_concurrency()));
+  const std::size_t arena = std::size_t((std::max)(1, tbb::this_task_arena::max_concurrency()));
+  const std::size_t allowed = tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+  return (std::max)(std::size_t(1), (std::min)(arena, allowed));
 #else
   return 1;
 #endif

@@ -22,7 +22,6 @@
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/global_control.h>
-#include <tbb/task_arena.h>
 #endif
 
 #include <malloc.h>
@@ -346,7 +345,7 @@ int main(int argc, char** argv)
       }
       row(c.name, "pipeline (auto), 1 thread", nf, "faces", t_one, t_hybrid, "all threads");
       std::printf("%-22s %-34s %8.2fx one thread, on %d threads (goal >= 1.6x on 2)\n", c.name.c_str(),
-                  "pipeline speed-up on all threads", t_one / t_hybrid, tbb::this_task_arena::max_concurrency());
+                  "pipeline speed-up on all threads", t_one / t_hybrid, int(SP::internal::number_of_threads()));
     }
 #endif
     per_face.push_back({c.name, t_g1only / double(nf) * 1e9, t_hybrid / double(nf) * 1e9, keep->number_of_patches()});

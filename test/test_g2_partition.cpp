@@ -775,7 +775,7 @@ TEST_CASE("growth by one region per face equals the growth by corners, and the r
   CHECK(split > 10); // the markers do split
   CHECK(differences == 0);
 
-  // a record that differs across an edge is seen, and the growth then tests corners
+  // the oracle sees a record that differs across an edge
   Mesh m = capsule();
   auto g1 = m.add_property_map<Mesh::Face_index, std::size_t>("f:g1", 0).first;
   I::Mesh_state st;

@@ -715,6 +715,18 @@ TEST_CASE("the growth's cached corner regions equal the directional test, for ev
   CHECK(mismatches == 0);
 }
 
+// The state of separate parts in one mesh, each part one G1 patch (hence one G2 domain).
+void build_state_of_parts(const std::vector<Mesh>& parts, SP::internal::Mesh_state& st)
+{
+  Mesh all;
+  for(const Mesh& p : parts) all += p;
+  auto g1 = all.add_property_map<Mesh::Face_index, std::size_t>("f:part", 0).first;
+  std::size_t f = 0;
+  for(std::size_t i = 0; i < parts.size(); ++i)
+    for(std::size_t k = 0; k < num_faces(parts[i]); ++k) g1[Mesh::Face_index(Mesh::size_type(f++))] = i;
+  SP::internal::build_state_from_patches<CGAL::Sequential_tag>(all, g1, SP::parameters::default_values(), st);
+}
+
 TEST_CASE("growth by one region per face equals the growth by corners, and the records it relies on are checked", "[g2]")
 {
   // Across an edge that is no barrier, two faces share their records at the edge's ends (the
@@ -809,15 +821,9 @@ TEST_CASE("the recursion by generations gives the patches, ids and histograms of
   // must agree exactly, deep splits included.
   const std::vector<Mesh> parts{capsule(), rounded_edge(), plane_and_cylinder(), sheet_with_partial_fillet(),
                                 to_mesh(torus_soup(3., 1., 60, 24))};
-  Mesh all;
-  for(const Mesh& p : parts) all += p;
-  auto g1 = all.add_property_map<Mesh::Face_index, std::size_t>("f:part", 0).first;
-  std::size_t f = 0;
-  for(std::size_t i = 0; i < parts.size(); ++i)
-    for(std::size_t k = 0; k < num_faces(parts[i]); ++k) g1[Mesh::Face_index(Mesh::size_type(f++))] = i;
   namespace I = SP::internal;
   I::Mesh_state st;
-  I::build_state_from_patches<CGAL::Sequential_tag>(all, g1, SP::parameters::default_values(), st);
+  build_state_of_parts(parts, st);
   // guard 3 off too: more pieces split again, and sibling pieces both (the order of their ids)
   auto run = [&](bool by_generations, std::size_t maximum_depth, double minimum_separability) {
     SP::G2_settings s = I::g2_settings_from(SP::parameters::default_values());
@@ -927,15 +933,9 @@ TEST_CASE("domains split out of order and committed in order number their patche
   // The merge after the recursion breaks ties by patch id, so the parallel recursion must give
   // the ids of the sequential one: domain by domain, each new patch at the end.
   const std::vector<Mesh> parts{capsule(), rounded_edge(), plane_and_cylinder()};
-  Mesh all;
-  for(const Mesh& p : parts) all += p;
-  auto g1 = all.add_property_map<Mesh::Face_index, std::size_t>("f:part", 0).first;
-  std::size_t f = 0;
-  for(std::size_t i = 0; i < parts.size(); ++i)
-    for(std::size_t k = 0; k < num_faces(parts[i]); ++k) g1[Mesh::Face_index(Mesh::size_type(f++))] = i;
   namespace I = SP::internal;
   I::Mesh_state st;
-  I::build_state_from_patches<CGAL::Sequential_tag>(all, g1, SP::parameters::default_values(), st);
+  build_state_of_parts(parts, st);
   const SP::G2_settings s = I::g2_settings_from(SP::parameters::default_values());
   const std::array<double, 5> separation = I::automatic_peak_separations(st, s);
   auto run = [&](bool out_of_order) {

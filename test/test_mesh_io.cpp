@@ -417,3 +417,31 @@ TEST_CASE("a summary without its input geometry still maps labels back, and refu
     CHECK_THROWS_WITH(SP::IO::write_partitioned_mesh(out, "ply", s, before), Catch::Contains("released"));
   }
 }
+
+TEST_CASE("the radix ranks of the local order equal the order of std::sort on (key, index)", "[io]")
+{
+  // keys with many ties, with 16-bit digits that all keys share (skipped passes) and that vary,
+  // and keys that use the top bits
+  std::mt19937_64 random(5);
+  for(int variant = 0; variant < 4; ++variant)
+  {
+    INFO("variant " << variant);
+    std::vector<std::uint64_t> keys(70000);
+    for(std::uint64_t& k : keys)
+    {
+      const std::uint64_t r = random();
+      k = variant == 0 ? r % 50                                 // ties; three passes skipped
+        : variant == 1 ? (r % 300) << 40 | 0x1234                 // the low digit shared
+        : variant == 2 ? r                                        // every bit
+                       : (r & 0xffff0000ffff0000ULL) | (r % 3);   // two digits, ties
+    }
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> reference(keys.size());
+    for(std::size_t i = 0; i < keys.size(); ++i) reference[i] = {keys[i], std::uint32_t(i)};
+    std::sort(reference.begin(), reference.end());
+    const std::vector<std::uint32_t> rank = SP::IO::internal::ranks_of_keys(keys);
+    bool same = rank.size() == keys.size();
+    for(std::size_t r = 0; r < reference.size() && same; ++r) same = rank[reference[r].second] == r;
+    CHECK(same);
+  }
+  CHECK(SP::IO::internal::ranks_of_keys({}).empty());
+}

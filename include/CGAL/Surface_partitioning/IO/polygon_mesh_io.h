@@ -339,21 +339,27 @@ void build_mesh_from_topology(const std::vector<Point>& points, const Soup_topol
   typedef typename SM::Face_index F;
   typedef typename SM::size_type S;
   const std::size_t nc = t.corner_vertex.size(), nf = t.corner_start.size() - 1;
+  // Every element at once, as add_vertex(), add_edge() and add_face() would number them: one
+  // resize of each property container instead of a push_back per element into each of its
+  // arrays (the build of the 2M torus: 99 -> 64 ms).
   mesh.clear();
-  mesh.reserve(S(points.size()), S(t.number_of_edges), S(nf));
-  for(std::size_t v = 0; v < points.size(); ++v) mesh.add_vertex(points[point_of_vertex ? (*point_of_vertex)[v] : v]);
+  mesh.resize(S(points.size()), S(t.number_of_edges), S(nf));
+  for(std::size_t v = 0; v < points.size(); ++v) mesh.point(V(S(v))) = points[point_of_vertex ? (*point_of_vertex)[v] : v];
   std::vector<H> corner_halfedge(nc);
-  for(std::size_t c = 0; c < nc; ++c)
   {
-    const std::uint32_t o = t.opposite[c];
-    if(o != Soup_topology::NO_CORNER && o < c) continue; // made with its opposite
-    const H h = mesh.add_edge();
-    corner_halfedge[c] = h;
-    if(o != Soup_topology::NO_CORNER) corner_halfedge[o] = mesh.opposite(h);
+    S next_halfedge = 0; // edge e has halfedges 2e and 2e + 1, made for the first of its corners
+    for(std::size_t c = 0; c < nc; ++c)
+    {
+      const std::uint32_t o = t.opposite[c];
+      if(o != Soup_topology::NO_CORNER && o < c) continue; // made with its opposite
+      corner_halfedge[c] = H(next_halfedge);
+      if(o != Soup_topology::NO_CORNER) corner_halfedge[o] = H(next_halfedge + 1);
+      next_halfedge += 2;
+    }
   }
   for(std::size_t f = 0; f < nf; ++f)
   {
-    const F face = mesh.add_face();
+    const F face = F(S(f));
     for(std::uint32_t c = t.corner_start[f]; c < t.corner_start[f + 1]; ++c)
     {
       const H h = corner_halfedge[c];
@@ -413,6 +419,28 @@ inline bool is_far_from_local(std::size_t number_of_points, const Polygon_list& 
   return gaps[gaps.size() / 2] > number_of_points / 256;
 }
 
+// The rank of each key in the order of std::sort on the pairs (key, index): by key, ties by
+// index. A stable radix sort (16 bits a pass) from the index order gives that order
+// (morton_ranks() on the 983k points of the 2M part: 92 -> 41 ms).
+inline std::vector<std::uint32_t> ranks_of_keys(const std::vector<std::uint64_t>& keys)
+{
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(keys.size()), sorted(keys.size());
+  for(std::size_t i = 0; i < keys.size(); ++i) keyed[i] = {keys[i], std::uint32_t(i)};
+  std::vector<std::size_t> start(65537);
+  for(int shift = 0; shift < 64; shift += 16)
+  {
+    std::fill(start.begin(), start.end(), 0);
+    for(const auto& k : keyed) ++start[((k.first >> shift) & 0xffff) + 1];
+    if(std::find(start.begin(), start.end(), keyed.size()) != start.end()) continue; // one digit for all
+    for(std::size_t d = 0; d < 65536; ++d) start[d + 1] += start[d];
+    for(const auto& k : keyed) sorted[start[(k.first >> shift) & 0xffff]++] = k;
+    keyed.swap(sorted);
+  }
+  std::vector<std::uint32_t> rank(keys.size());
+  for(std::size_t i = 0; i < keyed.size(); ++i) rank[keyed[i].second] = std::uint32_t(i);
+  return rank;
+}
+
 // The rank of each point along a Morton (Z-order) curve through the bounding box.
 template <typename Point>
 std::vector<std::uint32_t> morton_ranks(const std::vector<Point>& points)
@@ -431,7 +459,7 @@ std::vector<std::uint32_t> morton_ranks(const std::vector<Point>& points)
     x = (x | x << 2) & 0x1249249249249249ULL;
     return x;
   };
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
+  std::vector<std::uint64_t> keys(points.size());
   for(std::size_t v = 0; v < points.size(); ++v)
   {
     std::uint64_t key = 0;
@@ -440,12 +468,9 @@ std::vector<std::uint32_t> morton_ranks(const std::vector<Point>& points)
       const double t = (std::min)((std::max)((CGAL::to_double(points[v][i]) - lo[i]) / extent, 0.), 1.);
       key |= spread(std::uint64_t(t * 2097151.)) << i;
     }
-    keyed[v] = {key, std::uint32_t(v)};
+    keys[v] = key;
   }
-  std::sort(keyed.begin(), keyed.end());
-  std::vector<std::uint32_t> rank(points.size());
-  for(std::size_t i = 0; i < keyed.size(); ++i) rank[keyed[i].second] = std::uint32_t(i);
-  return rank;
+  return ranks_of_keys(keys);
 }
 
 // The mesh of a soup without defects, with its vertices along a Morton curve and its faces by

@@ -445,3 +445,105 @@ TEST_CASE("the radix ranks of the local order equal the order of std::sort on (k
   }
   CHECK(SP::IO::internal::ranks_of_keys({}).empty());
 }
+
+namespace {
+
+// The sequential OFF reader against the one by lines, on one text: the same points and
+// polygons, or the same error. Returns whether the read by lines took the text (for chunks of
+// `chunk_bytes`).
+bool by_lines_equals_sequential(const std::string& text, std::size_t chunk_bytes)
+{
+  const std::string path = write("sp_test_by_lines.off", text);
+  std::vector<K::Point_3> points, points_by_lines;
+  SP::IO::Polygon_list polygons, polygons_by_lines;
+  std::string error, error_by_lines;
+  bool taken = false;
+  try { SP::IO::internal::read_off_soup(path, points, polygons, 0); } catch(const SP::Invalid_input& e) { error = e.what(); }
+  try { taken = SP::IO::internal::read_off_soup(path, points_by_lines, polygons_by_lines, chunk_bytes); }
+  catch(const SP::Invalid_input& e) { error_by_lines = e.what(); }
+  std::remove(path.c_str());
+  CHECK(error == error_by_lines);
+  if(error.empty())
+  {
+    CHECK(points == points_by_lines);
+    CHECK(polygons == polygons_by_lines);
+  }
+  return taken;
+}
+
+} // namespace
+
+TEST_CASE("the OFF read by lines in chunks gives the sequential read's points, polygons and errors", "[io][bad-input]")
+{
+  const std::string P = tetra_points;
+  // texts the read by lines takes: one record per line, with blank and comment lines between
+  const std::vector<std::pair<std::string, std::string>> taken = {
+    {"tetrahedron", "OFF\n4 4 0\n" + P + tetra_faces},
+    {"comments, blank lines, indents, tabs, CRLF",
+     "OFF\r\n# c\r\n4 4 0 # counts\r\n\r\n  0 0 0\r\n# between\n1\t0 0 extra\n\n0 1 0\n 0 0 1\n\t3 0 2 1 255 0 0\r\n3 0 1 3\n#\n3 1 2 3\n   \n3 0 3 2"},
+    {"no final newline", "OFF\n4 4 0\n" + P + "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2"},
+    {"records after the last face, and garbage", "OFF\n4 4 0\n" + P + tetra_faces + "3 0 1 2\nnot a record\n"},
+    {"a comment in a byte above 127", "OFF\n4 4 0\n# \xc3\xa9t\xc3\xa9\n" + P + tetra_faces},
+    {"inf", "OFF\n3 1 0\n0 0 0\ninf 1 0\n0 1 0\n3 0 1 2\n"},
+    {"quads and a pentagon", "OFF\n6 2 0\n0 0 0\n1 0 0\n1 1 0\n0.5 1.5 0\n0 1 0\n9 9 9\n5 0 1 2 3 4\n3 0 4 1\n"},
+    {"exponents", "OFF\n3 1 0\n1e-3 2E2 -0.5\n1 0 0\n0 1 0\n3 0 1 2\n"},
+  };
+  // texts it leaves to the sequential read, which reads them or names their error
+  const std::vector<std::pair<std::string, std::string>> declined = {
+    {"a face over two lines", "OFF\n4 4 0\n" + P + "3\n0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n"},
+    {"a vertex over two lines", "OFF\n4 4 0\n0 0\n0\n1 0 0\n0 1 0\n0 0 1\n" + tetra_faces},
+    {"a comment inside a record", "OFF\n4 4 0\n0 0 # c\n0\n1 0 0\n0 1 0\n0 0 1\n" + tetra_faces},
+    {"a vertex on the counts' line", "OFF 4 4 0 0 0 0\n1 0 0\n0 1 0\n0 0 1\n" + tetra_faces + "3 0 1 2\n"}, // a line more than its records
+    {"a plus sign", "OFF\n4 4 0\n+0 0 0\n1 0 0\n0 1 0\n0 0 1\n" + tetra_faces},
+    {"carriage returns only", "OFF\r4 4 0\r0 0 0\r1 0 0\r0 1 0\r0 0 1\r3 0 2 1\r3 0 1 3\r3 1 2 3\r3 0 3 2\r"},
+    {"truncated", "OFF\n4 4 0\n" + P + "3 0 2 1\n3 0 1 3\n"},
+    {"negative index", "OFF\n4 4 0\n" + P + "3 0 2 -1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n"},
+    {"index beyond 32 bits", "OFF\n4 1 0\n" + P + "3 0 2 5000000000\n"},
+    {"a face of too many vertices", "OFF\n4 1 0\n" + P + "2000000 0 2 1\n"},
+    {"out of range", "OFF\n3 1 0\n0 0 0\n1e999 1 0\n0 1 0\n3 0 1 2\n"},
+    {"malformed coordinate", "OFF\n3 1 0\n0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n"},
+    {"nan spelled for strtod", "OFF\n3 1 0\n0 0 0\n1 0x1p3 0\n0 1 0\n3 0 1 2\n"},
+    {"a face size glued to a letter", "OFF\n4 4 0\n" + P + "3x 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n"},
+  };
+  for(std::size_t chunk_bytes : {std::size_t(1), std::size_t(5), std::size_t(16), std::size_t(40), std::size_t(1) << 20})
+  {
+    INFO("chunk bytes " << chunk_bytes);
+    for(const auto& c : taken)
+    {
+      INFO(c.first);
+      CHECK(by_lines_equals_sequential(c.second, chunk_bytes));
+    }
+    for(const auto& c : declined)
+    {
+      INFO(c.first);
+      CHECK_FALSE(by_lines_equals_sequential(c.second, chunk_bytes));
+    }
+  }
+  // a torus of 20k faces with comment and blank lines, indents and colours put in at random:
+  // many chunks, records split among them anywhere
+  const sp_test::Soup torus = sp_test::torus_soup(3., 1., 100, 100, 0.2, 3);
+  std::mt19937 random(7);
+  for(int odd_lines = 0; odd_lines < 2; ++odd_lines)
+  {
+    std::ostringstream off;
+    off.precision(17);
+    off << "OFF\n" << torus.points.size() << ' ' << torus.faces.size() << " 0\n";
+    auto maybe_odd_line = [&] {
+      if(odd_lines && random() % 50 == 0) off << (random() % 2 ? "# a comment\n" : " \t\n");
+      if(odd_lines && random() % 50 == 0) off << "  ";
+    };
+    for(const auto& p : torus.points) { maybe_odd_line(); off << p << '\n'; }
+    for(const auto& f : torus.faces)
+    {
+      maybe_odd_line();
+      off << f.size();
+      for(auto v : f) off << ' ' << v;
+      off << (random() % 10 == 0 ? " 255 128 0\n" : "\n");
+    }
+    INFO("odd lines " << odd_lines);
+    for(std::size_t chunk_bytes : {std::size_t(1000), std::size_t(4093), std::size_t(65536)})
+      CHECK(by_lines_equals_sequential(off.str(), chunk_bytes));
+    CHECK(by_lines_equals_sequential(off.str(), SP::IO::internal::off_chunk_bytes(off.str().size())) ==
+          (SP::IO::internal::off_chunk_bytes(off.str().size()) != 0));
+  }
+}

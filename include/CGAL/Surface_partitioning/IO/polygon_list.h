@@ -105,6 +105,20 @@ public:
     return list;
   }
 
+  /// the polygons of the two arrays (moved in): `starts` from 0, never decreasing, and ending
+  /// with the number of `corners`
+  /// \throws Invalid_input if `starts` is not such a sequence
+  static Polygon_list from_arrays(std::vector<Index> starts, std::vector<Index> corners)
+  {
+    bool ok = !starts.empty() && starts.front() == 0 && starts.back() == corners.size();
+    for(std::size_t i = 0; ok && i + 1 < starts.size(); ++i) ok = starts[i] <= starts[i + 1];
+    if(!ok) throw Invalid_input("polygon starts that do not fit their corners");
+    Polygon_list list;
+    list.m_start = std::move(starts);
+    list.m_corners = std::move(corners);
+    return list;
+  }
+
   std::size_t size() const { return m_start.size() - 1; } ///< the number of polygons
   bool empty() const { return size() == 0; }             ///< no polygon
   /// polygon `i`

@@ -157,6 +157,23 @@ inline std::size_t number_of_threads()
 #endif
 }
 
+// f(i) for each of n independent tasks (the chunks of a file), in parallel when
+// ConcurrencyTag is Parallel_tag and TBB is there. Tasks must write disjoint data.
+template <typename ConcurrencyTag, typename Function>
+void for_each_task(std::size_t n, const Function& f)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value && n > 1)
+  {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+      for(std::size_t i = r.begin(); i < r.end(); ++i) f(i);
+    });
+    return;
+  }
+#endif
+  for(std::size_t i = 0; i < n; ++i) f(i);
+}
+
 // One `Scratch` per thread, kept across calls of for_each_task_with_scratch() (the G2
 // recursion's scratch is face-sized: one per call and generation would fill it again).
 template <typename Scratch>

@@ -547,3 +547,33 @@ TEST_CASE("the OFF read by lines in chunks gives the sequential read's points, p
           (SP::IO::internal::off_chunk_bytes(off.str().size()) != 0));
   }
 }
+
+TEST_CASE("the soup's defects: one fan per vertex, found by walks around the vertices", "[io][bad-input]")
+{
+  typedef std::vector<std::vector<std::size_t>> Faces;
+  auto non_manifold_vertices = [](std::size_t points, const Faces& faces) {
+    return SP::IO::internal::soup_defects(points, SP::IO::Polygon_list::from(faces)).non_manifold_vertices;
+  };
+  const Faces tetrahedron = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+  CHECK(SP::IO::internal::soup_defects(4, SP::IO::Polygon_list::from(tetrahedron)).none());
+  CHECK(non_manifold_vertices(5, {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}}) == 0); // one open fan
+  CHECK(non_manifold_vertices(5, {{0, 1, 2}, {0, 3, 4}}) == 1);            // a bowtie: two open fans
+  CHECK(non_manifold_vertices(7, {{0, 1, 2}, {0, 3, 4}, {0, 5, 6}}) == 1); // three open fans, one vertex
+  // two closed tetrahedra sharing vertex 0: two closed fans, and no border to tell
+  Faces two_closed = tetrahedron;
+  for(const auto& f : tetrahedron)
+  {
+    std::vector<std::size_t> g;
+    for(std::size_t v : f) g.push_back(v == 0 ? 0 : v + 3);
+    two_closed.push_back(g);
+  }
+  CHECK(non_manifold_vertices(7, two_closed) == 1);
+  // a closed tetrahedron and a triangle at its vertex 0: a closed fan and an open one
+  Faces closed_and_open = tetrahedron;
+  closed_and_open.push_back({0, 4, 5});
+  CHECK(non_manifold_vertices(6, closed_and_open) == 1);
+  // an open fan whose border edges are both into and out of vertex 0, with a second open fan
+  CHECK(non_manifold_vertices(7, {{0, 1, 2}, {0, 2, 3}, {4, 0, 5}, {5, 0, 6}}) == 1);
+  // an isolated point is no defect
+  CHECK(non_manifold_vertices(6, {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}}) == 0);
+}

@@ -28,6 +28,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -442,15 +443,20 @@ inline Soup_topology soup_topology(std::size_t number_of_points, std::vector<std
   t.corner_start = std::move(corner_start);
   t.corner_vertex = std::move(corner_vertex);
   const I nc = I(t.corner_vertex.size());
+  const std::size_t nf = t.corner_start.size() - 1;
+  namespace SPI = CGAL::Surface_partitioning::internal;
+  typedef CGAL::Parallel_if_available_tag Tag;
   t.next.resize(nc);
-  for(std::size_t f = 0; f + 1 < t.corner_start.size(); ++f)
-  {
-    const I first = t.corner_start[f];
-    if(first == t.corner_start[f + 1]) continue;
-    const I last = t.corner_start[f + 1] - 1;
-    for(I c = first; c < last; ++c) t.next[c] = c + 1;
-    t.next[last] = first;
-  }
+  SPI::for_each_index<Tag>(nf, [&](std::size_t b, std::size_t e) {
+    for(std::size_t f = b; f < e; ++f)
+    {
+      const I first = t.corner_start[f];
+      if(first == t.corner_start[f + 1]) continue;
+      const I last = t.corner_start[f + 1] - 1;
+      for(I c = first; c < last; ++c) t.next[c] = c + 1;
+      t.next[last] = first;
+    }
+  });
   const std::vector<I>& cv = t.corner_vertex;
   // directed edge (u -> v) of corner c: bucket by the smaller end
   std::vector<I> start(number_of_points + 1, 0);
@@ -465,47 +471,92 @@ inline Soup_topology soup_topology(std::size_t number_of_points, std::vector<std
       bucket[fill[std::min(u, v)]++] = {std::max(u, v), c};
     }
   }
-  // union-find over corners: two faces sharing edge (u, v) join their corners at u and at v
-  std::vector<I> parent(nc);
-  for(I c = 0; c < nc; ++c) parent[c] = c;
-  auto find = [&](I x) { while(parent[x] != x) { parent[x] = parent[parent[x]]; x = parent[x]; } return x; };
-  auto unite = [&](I a, I b) { a = find(a); b = find(b); if(a != b) parent[a] = b; };
+  // The edges of each bucket, in parallel: a bucket's pairs write their own corners only.
   t.opposite.assign(nc, Soup_topology::NO_CORNER);
-  Soup_defects& d = t.defects;
-  for(std::size_t u = 0; u < number_of_points; ++u)
-  {
-    auto b = bucket.begin() + std::ptrdiff_t(start[u]), e = bucket.begin() + std::ptrdiff_t(start[u + 1]);
-    std::sort(b, e);
-    for(auto it = b; it != e;)
+  std::atomic<std::size_t> edges(0), non_manifold_edges(0), inconsistent_edges(0);
+  SPI::for_each_index<Tag>(number_of_points, [&](std::size_t first_vertex, std::size_t last_vertex) {
+    std::size_t block_edges = 0, block_non_manifold = 0, block_inconsistent = 0;
+    for(std::size_t u = first_vertex; u < last_vertex; ++u)
     {
-      auto jt = it;
-      while(jt != e && jt->first == it->first) ++jt;
-      const std::ptrdiff_t uses = jt - it;
-      ++t.number_of_edges;
-      if(uses > 2) ++d.non_manifold_edges;
-      else if(uses == 2)
+      auto b = bucket.begin() + std::ptrdiff_t(start[u]), e = bucket.begin() + std::ptrdiff_t(start[u + 1]);
+      std::sort(b, e);
+      for(auto it = b; it != e;)
       {
-        const I c1 = it->second, c2 = (it + 1)->second;
-        if(cv[c1] == cv[c2]) { ++d.inconsistent_edges; it = jt; continue; } // same direction
-        t.opposite[c1] = c2;
-        t.opposite[c2] = c1;
-        // c1 goes a -> b, c2 goes b -> a: corner c1 (at a) joins next(c2) (at a), and so on
-        unite(c1, t.next[c2]);
-        unite(t.next[c1], c2);
+        auto jt = it;
+        while(jt != e && jt->first == it->first) ++jt;
+        const std::ptrdiff_t uses = jt - it;
+        ++block_edges;
+        if(uses > 2) ++block_non_manifold;
+        else if(uses == 2)
+        {
+          const I c1 = it->second, c2 = (it + 1)->second;
+          if(cv[c1] == cv[c2]) ++block_inconsistent; // same direction
+          else
+          {
+            t.opposite[c1] = c2;
+            t.opposite[c2] = c1;
+          }
+        }
+        it = jt;
       }
-      it = jt;
     }
-  }
+    edges += block_edges;
+    non_manifold_edges += block_non_manifold;
+    inconsistent_edges += block_inconsistent;
+  });
+  std::vector<std::pair<I, I>>().swap(bucket);
+  std::vector<I>().swap(start);
+  t.number_of_edges = edges;
+  Soup_defects& d = t.defects;
+  d.non_manifold_edges = non_manifold_edges;
+  d.inconsistent_edges = inconsistent_edges;
   if(d.non_manifold_edges || d.inconsistent_edges) return t;
-  // one fan per vertex
-  std::vector<I> fan(number_of_points, Soup_topology::NO_CORNER);
-  std::vector<char> counted(number_of_points, 0);
+
+  // One fan per vertex. Every edge now has at most two faces, in opposite directions, so the
+  // corners at a vertex form fans, joined across its interior edges: corner c (edge v -> w) and
+  // next(opposite(c)), the corner at v of the face across v -> w. Walk that way from the start of
+  // the vertex's fan: the corner after a border edge into v if there is one, else any corner.
+  // The vertex has one fan if the walk meets all of its corners and it has at most one such
+  // border edge. This replaced a union-find over the corners; with the buckets paired in
+  // parallel, the topology of the 2M part (renumbered) fell from 135 to 72 ms.
+  std::vector<I> corners_at(number_of_points, 0), borders_into(number_of_points, 0);
+  std::vector<I> walk_start(number_of_points, Soup_topology::NO_CORNER);
   for(I c = 0; c < nc; ++c)
   {
-    const I v = cv[c], r = find(c);
-    if(fan[v] == Soup_topology::NO_CORNER) fan[v] = r;
-    else if(fan[v] != r && !counted[v]) { counted[v] = 1; ++d.non_manifold_vertices; }
+    const I v = cv[c];
+    ++corners_at[v];
+    if(walk_start[v] == Soup_topology::NO_CORNER) walk_start[v] = c;
+    if(t.opposite[c] == Soup_topology::NO_CORNER) // a border edge v -> w: the walk's start at w
+    {
+      const I w = cv[t.next[c]];
+      if(borders_into[w]++ == 0) walk_start[w] = t.next[c];
+    }
   }
+  std::atomic<std::size_t> non_manifold_vertices(0);
+  SPI::for_each_index<Tag>(number_of_points, [&](std::size_t first_vertex, std::size_t last_vertex) {
+    std::size_t block_non_manifold = 0;
+    for(std::size_t v = first_vertex; v < last_vertex; ++v)
+    {
+      if(corners_at[v] == 0) continue;
+      bool one_fan = borders_into[v] <= 1;
+      if(one_fan)
+      {
+        const I first = walk_start[v];
+        I c = first, walked = 0;
+        do
+        {
+          ++walked;
+          const I o = t.opposite[c];
+          if(o == Soup_topology::NO_CORNER) break;
+          c = t.next[o];
+        } while(c != first && walked <= corners_at[v]);
+        one_fan = walked == corners_at[v];
+      }
+      block_non_manifold += !one_fan;
+    }
+    non_manifold_vertices += block_non_manifold;
+  });
+  d.non_manifold_vertices = non_manifold_vertices;
   return t;
 }
 
@@ -688,30 +739,41 @@ bool build_mesh_in_local_order(const std::vector<Point>& points, const Polygon_l
   typedef Polygon_list::Index I;
   const std::size_t nv = points.size(), nf = kept.size();
   std::vector<I> rank = morton_ranks(points);
-  // faces by the smallest rank of their vertices: a stable counting sort. Each array is freed
-  // as soon as it is used, for the peak of the read.
+  namespace SPI = CGAL::Surface_partitioning::internal;
+  typedef CGAL::Parallel_if_available_tag Tag;
+  // The corners by rank, in the file's order: independent loads, in parallel. Then faces by the
+  // smallest rank of their vertices (a stable counting sort), and their ranked corners gathered
+  // a face at a time. Gathering rank[v] through the face order chained three random loads per
+  // corner (the 2M part's reordering: 130 -> 54 ms). Each array is freed as soon as it is used,
+  // for the peak of the read.
+  const std::vector<I>& old_start = kept.starts();
+  std::vector<I> ranked(kept.number_of_corners());
+  SPI::for_each_index<Tag>(ranked.size(), [&](std::size_t b, std::size_t e) {
+    for(std::size_t c = b; c < e; ++c) ranked[c] = rank[kept.corners()[c]];
+  });
   std::vector<I> new_face(nf);
   Polygon_list reordered;
   {
     std::vector<I> old_face(nf);
     {
-      std::vector<I> start(nv + 1, 0), key(nf);
-      for(std::size_t f = 0; f < nf; ++f)
-      {
-        I k = std::numeric_limits<I>::max();
-        for(std::size_t v : kept[f]) k = (std::min)(k, rank[v]);
-        key[f] = k;
-        ++start[k + 1];
-      }
+      std::vector<I> key(nf);
+      SPI::for_each_index<Tag>(nf, [&](std::size_t b, std::size_t e) {
+        for(std::size_t f = b; f < e; ++f)
+          key[f] = *std::min_element(ranked.begin() + old_start[f], ranked.begin() + old_start[f + 1]);
+      });
+      std::vector<I> start(nv + 1, 0);
+      for(std::size_t f = 0; f < nf; ++f) ++start[key[f] + 1];
       for(std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
       for(std::size_t f = 0; f < nf; ++f) { new_face[f] = start[key[f]]++; old_face[new_face[f]] = I(f); }
     }
-    reordered.reserve(nf, kept.number_of_corners());
-    for(std::size_t j = 0; j < nf; ++j)
-    {
-      for(std::size_t v : kept[old_face[j]]) reordered.push_corner(rank[v]);
-      reordered.end_polygon();
-    }
+    std::vector<I> new_start(nf + 1, 0), new_corners(ranked.size());
+    for(std::size_t j = 0; j < nf; ++j) new_start[j + 1] = new_start[j] + (old_start[old_face[j] + 1] - old_start[old_face[j]]);
+    SPI::for_each_index<Tag>(nf, [&](std::size_t b, std::size_t e) {
+      for(std::size_t j = b; j < e; ++j)
+        std::copy(ranked.begin() + old_start[old_face[j]], ranked.begin() + old_start[old_face[j] + 1], new_corners.begin() + new_start[j]);
+    });
+    std::vector<I>().swap(ranked);
+    reordered = Polygon_list::from_arrays(std::move(new_start), std::move(new_corners));
   }
   const Soup_topology topology = soup_topology(nv, std::move(reordered));
   if(!topology.defects.none()) return false;

@@ -577,3 +577,110 @@ TEST_CASE("the soup's defects: one fan per vertex, found by walks around the ver
   // an isolated point is no defect
   CHECK(non_manifold_vertices(6, {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}}) == 0);
 }
+
+namespace {
+
+// The direct build as it was before it ran in parallel: element by element with add_vertex(),
+// add_edge() and add_face(), every write in corner order. The reference for the halfedge
+// numbering, the vertices' and faces' halfedges, and the border cycles.
+void build_element_by_element(const std::vector<K::Point_3>& points, const SP::IO::internal::Soup_topology& t, Mesh& mesh)
+{
+  typedef Mesh::Halfedge_index H;
+  typedef Mesh::Vertex_index V;
+  const std::uint32_t none = SP::IO::internal::Soup_topology::NO_CORNER;
+  const std::size_t nc = t.corner_vertex.size(), nf = t.corner_start.size() - 1;
+  mesh.clear();
+  for(const auto& p : points) mesh.add_vertex(p);
+  std::vector<H> corner_halfedge(nc);
+  for(std::size_t c = 0; c < nc; ++c)
+  {
+    const std::uint32_t o = t.opposite[c];
+    if(o != none && o < c) continue;
+    const H h = mesh.add_edge();
+    corner_halfedge[c] = h;
+    if(o != none) corner_halfedge[o] = mesh.opposite(h);
+  }
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    const Mesh::Face_index face = mesh.add_face();
+    for(std::uint32_t c = t.corner_start[f]; c < t.corner_start[f + 1]; ++c)
+    {
+      const H h = corner_halfedge[c];
+      const V target(Mesh::size_type(t.corner_vertex[t.next[c]]));
+      mesh.set_target(h, target);
+      mesh.set_face(h, face);
+      mesh.set_next(h, corner_halfedge[t.next[c]]);
+      mesh.set_halfedge(target, h);
+    }
+    mesh.set_halfedge(face, corner_halfedge[t.corner_start[f + 1] - 1]);
+  }
+  std::vector<H> border_leaving(points.size());
+  for(std::size_t c = 0; c < nc; ++c)
+    if(t.opposite[c] == none)
+    {
+      const H b = mesh.opposite(corner_halfedge[c]);
+      mesh.set_target(b, V(Mesh::size_type(t.corner_vertex[c])));
+      mesh.set_face(b, Mesh::null_face());
+      border_leaving[t.corner_vertex[t.next[c]]] = b;
+    }
+  for(std::size_t c = 0; c < nc; ++c)
+    if(t.opposite[c] == none)
+    {
+      const H b = mesh.opposite(corner_halfedge[c]);
+      mesh.set_next(b, border_leaving[t.corner_vertex[c]]);
+      mesh.set_halfedge(V(Mesh::size_type(t.corner_vertex[c])), b);
+    }
+}
+
+} // namespace
+
+TEST_CASE("the direct build, in parallel, gives the element-by-element build halfedge for halfedge", "[io]")
+{
+  // a torus of 80k faces with manifold holes cut (border cycles), in grid order and shuffled,
+  // and a mixed quad and triangle strip
+  const sp_test::Soup torus = sp_test::torus_soup(3., 1., 200, 200, 0.2, 9);
+  std::vector<std::vector<std::size_t>> holed;
+  {
+    std::vector<char> touched(torus.points.size(), 0);
+    for(std::size_t i = 0; i < torus.faces.size(); ++i)
+    {
+      bool free = i % 89 == 0;
+      for(auto v : torus.faces[i]) free = free && !touched[v];
+      if(!free) { holed.emplace_back(torus.faces[i].begin(), torus.faces[i].end()); continue; }
+      for(auto v : torus.faces[i]) touched[v] = 1;
+    }
+  }
+  std::vector<std::vector<std::size_t>> shuffled = holed;
+  std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937(3));
+  std::vector<K::Point_3> torus_points(torus.points.begin(), torus.points.end());
+  const std::vector<K::Point_3> strip_points = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 1, 0}, {1, 1, 0}, {2, 1, 0.3}};
+  const std::vector<std::vector<std::size_t>> strip = {{0, 1, 4, 3}, {1, 2, 5}, {1, 5, 4}};
+  const std::vector<std::pair<const std::vector<K::Point_3>*, const std::vector<std::vector<std::size_t>>*>> soups = {
+    {&torus_points, &holed}, {&torus_points, &shuffled}, {&strip_points, &strip}};
+  for(const auto& soup : soups)
+  {
+    const SP::IO::internal::Soup_topology t = SP::IO::internal::soup_topology(soup.first->size(), SP::IO::Polygon_list::from(*soup.second));
+    REQUIRE(t.defects.none());
+    Mesh direct, reference;
+    SP::IO::internal::build_mesh_from_topology(*soup.first, t, direct);
+    build_element_by_element(*soup.first, t, reference);
+    REQUIRE(direct.is_valid(false));
+    REQUIRE(num_halfedges(direct) == num_halfedges(reference));
+    REQUIRE(num_vertices(direct) == num_vertices(reference));
+    REQUIRE(num_faces(direct) == num_faces(reference));
+    bool same_halfedges = true, same_vertices = true, same_faces = true;
+    std::size_t borders = 0;
+    for(auto h : reference.halfedges())
+    {
+      same_halfedges = same_halfedges && direct.next(h) == reference.next(h) && direct.prev(h) == reference.prev(h) &&
+                       direct.target(h) == reference.target(h) && direct.face(h) == reference.face(h);
+      borders += reference.is_border(h);
+    }
+    for(auto v : reference.vertices()) same_vertices = same_vertices && direct.halfedge(v) == reference.halfedge(v) && direct.point(v) == reference.point(v);
+    for(auto f : reference.faces()) same_faces = same_faces && direct.halfedge(f) == reference.halfedge(f);
+    CHECK(same_halfedges);
+    CHECK(same_vertices);
+    CHECK(same_faces);
+    CHECK(borders > 0);
+  }
+}

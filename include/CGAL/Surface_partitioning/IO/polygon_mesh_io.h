@@ -595,55 +595,82 @@ void build_mesh_from_topology(const std::vector<Point>& points, const Soup_topol
   typedef typename SM::Face_index F;
   typedef typename SM::size_type S;
   const std::size_t nc = t.corner_vertex.size(), nf = t.corner_start.size() - 1;
+  namespace SPI = CGAL::Surface_partitioning::internal;
+  typedef CGAL::Parallel_if_available_tag Tag;
   // Every element at once, as add_vertex(), add_edge() and add_face() would number them: one
   // resize of each property container instead of a push_back per element into each of its
-  // arrays (the build of the 2M torus: 99 -> 64 ms).
+  // arrays (the build of the 2M torus: 99 -> 64 ms). Then every loop that writes each element
+  // once runs in parallel (the 2M part: 57 -> 41 ms). The vertices' halfedges, which many
+  // corners write, are set in one sequential pass, in the order of the former build (tested).
   mesh.clear();
   mesh.resize(S(points.size()), S(t.number_of_edges), S(nf));
-  for(std::size_t v = 0; v < points.size(); ++v) mesh.point(V(S(v))) = points[point_of_vertex ? (*point_of_vertex)[v] : v];
+  SPI::for_each_index<Tag>(points.size(), [&](std::size_t b, std::size_t e) {
+    for(std::size_t v = b; v < e; ++v) mesh.point(V(S(v))) = points[point_of_vertex ? (*point_of_vertex)[v] : v];
+  });
+  // Edge e has halfedges 2e and 2e + 1, made for the first of its corners: the edges are
+  // numbered by a prefix sum over blocks of corners.
   std::vector<H> corner_halfedge(nc);
   {
-    S next_halfedge = 0; // edge e has halfedges 2e and 2e + 1, made for the first of its corners
-    for(std::size_t c = 0; c < nc; ++c)
-    {
+    auto first_of_its_edge = [&](std::size_t c) {
       const std::uint32_t o = t.opposite[c];
-      if(o != Soup_topology::NO_CORNER && o < c) continue; // made with its opposite
-      corner_halfedge[c] = H(next_halfedge);
-      if(o != Soup_topology::NO_CORNER) corner_halfedge[o] = H(next_halfedge + 1);
-      next_halfedge += 2;
-    }
+      return o == Soup_topology::NO_CORNER || o > c;
+    };
+    const std::size_t blocks = (std::min)(nc, std::size_t(64)), block_size = blocks ? (nc + blocks - 1) / blocks : 0;
+    std::vector<S> first_halfedge(blocks + 1, 0);
+    SPI::for_each_task<Tag>(blocks, [&](std::size_t k) {
+      S edges = 0;
+      for(std::size_t c = k * block_size; c < (std::min)(nc, (k + 1) * block_size); ++c) edges += first_of_its_edge(c);
+      first_halfedge[k + 1] = 2 * edges;
+    });
+    for(std::size_t k = 0; k < blocks; ++k) first_halfedge[k + 1] += first_halfedge[k];
+    SPI::for_each_task<Tag>(blocks, [&](std::size_t k) {
+      S next_halfedge = first_halfedge[k];
+      for(std::size_t c = k * block_size; c < (std::min)(nc, (k + 1) * block_size); ++c)
+      {
+        if(!first_of_its_edge(c)) continue; // made with its opposite
+        corner_halfedge[c] = H(next_halfedge);
+        if(t.opposite[c] != Soup_topology::NO_CORNER) corner_halfedge[t.opposite[c]] = H(next_halfedge + 1);
+        next_halfedge += 2;
+      }
+    });
   }
-  for(std::size_t f = 0; f < nf; ++f)
-  {
-    const F face = F(S(f));
-    for(std::uint32_t c = t.corner_start[f]; c < t.corner_start[f + 1]; ++c)
+  SPI::for_each_index<Tag>(nf, [&](std::size_t b, std::size_t e) {
+    for(std::size_t f = b; f < e; ++f)
     {
-      const H h = corner_halfedge[c];
-      const V target(S(t.corner_vertex[t.next[c]]));
-      mesh.set_target(h, target);
-      mesh.set_face(h, face);
-      mesh.set_next(h, corner_halfedge[t.next[c]]);
-      mesh.set_halfedge(target, h);
+      const F face = F(S(f));
+      for(std::uint32_t c = t.corner_start[f]; c < t.corner_start[f + 1]; ++c)
+      {
+        const H h = corner_halfedge[c];
+        mesh.set_target(h, V(S(t.corner_vertex[t.next[c]])));
+        mesh.set_face(h, face);
+        mesh.set_next(h, corner_halfedge[t.next[c]]);
+      }
+      mesh.set_halfedge(face, corner_halfedge[t.corner_start[f + 1] - 1]);
     }
-    mesh.set_halfedge(face, corner_halfedge[t.corner_start[f + 1] - 1]);
-  }
-  // border halfedges: opposite to a corner without an opposite corner
+  });
+  for(std::size_t c = 0; c < nc; ++c) mesh.set_halfedge(V(S(t.corner_vertex[t.next[c]])), corner_halfedge[c]);
+  // Border halfedges: opposite to a corner without an opposite corner. One fan per vertex: one
+  // border halfedge leaves a vertex, and one enters it.
   std::vector<H> border_leaving(points.size());
-  for(std::size_t c = 0; c < nc; ++c)
-    if(t.opposite[c] == Soup_topology::NO_CORNER)
-    {
-      const H b = mesh.opposite(corner_halfedge[c]);
-      mesh.set_target(b, V(S(t.corner_vertex[c])));
-      mesh.set_face(b, SM::null_face());
-      border_leaving[t.corner_vertex[t.next[c]]] = b;
-    }
-  for(std::size_t c = 0; c < nc; ++c)
-    if(t.opposite[c] == Soup_topology::NO_CORNER)
-    {
-      const H b = mesh.opposite(corner_halfedge[c]);
-      mesh.set_next(b, border_leaving[t.corner_vertex[c]]); // one fan per vertex: one border halfedge leaves it
-      mesh.set_halfedge(V(S(t.corner_vertex[c])), b);
-    }
+  SPI::for_each_index<Tag>(nc, [&](std::size_t b, std::size_t e) {
+    for(std::size_t c = b; c < e; ++c)
+      if(t.opposite[c] == Soup_topology::NO_CORNER)
+      {
+        const H border = mesh.opposite(corner_halfedge[c]);
+        mesh.set_target(border, V(S(t.corner_vertex[c])));
+        mesh.set_face(border, SM::null_face());
+        border_leaving[t.corner_vertex[t.next[c]]] = border;
+      }
+  });
+  SPI::for_each_index<Tag>(nc, [&](std::size_t b, std::size_t e) {
+    for(std::size_t c = b; c < e; ++c)
+      if(t.opposite[c] == Soup_topology::NO_CORNER)
+      {
+        const H border = mesh.opposite(corner_halfedge[c]);
+        mesh.set_next(border, border_leaving[t.corner_vertex[c]]);
+        mesh.set_halfedge(V(S(t.corner_vertex[c])), border);
+      }
+  });
 }
 
 } // namespace internal

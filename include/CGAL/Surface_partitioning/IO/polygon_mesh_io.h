@@ -704,7 +704,8 @@ inline bool is_far_from_local(std::size_t number_of_points, const Polygon_list& 
 
 // The rank of each key in the order of std::sort on the pairs (key, index): by key, ties by
 // index. A stable radix sort (16 bits a pass) from the index order gives that order
-// (morton_ranks() on the 983k points of the 2M part: 92 -> 41 ms).
+// (morton_ranks() on the 983k points of the 2M part: 92 -> 41 ms). Scattering by the top 16
+// bits and sorting each bucket in parallel took as long, and one crowded bucket would be slow.
 inline std::vector<std::uint32_t> ranks_of_keys(const std::vector<std::uint64_t>& keys)
 {
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(keys.size()), sorted(keys.size());
@@ -728,10 +729,25 @@ inline std::vector<std::uint32_t> ranks_of_keys(const std::vector<std::uint64_t>
 template <typename Point>
 std::vector<std::uint32_t> morton_ranks(const std::vector<Point>& points)
 {
+  namespace SPI = CGAL::Surface_partitioning::internal;
+  typedef CGAL::Parallel_if_available_tag Tag;
+  // the bounding box, by blocks in parallel
+  const std::size_t blocks = 64, block_size = (points.size() + blocks - 1) / blocks;
+  std::vector<std::array<double, 6>> block_box(blocks);
+  SPI::for_each_task<Tag>(blocks, [&](std::size_t k) {
+    std::array<double, 6>& box = block_box[k];
+    for(int i = 0; i < 3; ++i) { box[i] = std::numeric_limits<double>::infinity(); box[i + 3] = -box[i]; }
+    for(std::size_t v = k * block_size; v < (std::min)(points.size(), (k + 1) * block_size); ++v)
+      for(int i = 0; i < 3; ++i)
+      {
+        box[i] = (std::min)(box[i], CGAL::to_double(points[v][i]));
+        box[i + 3] = (std::max)(box[i + 3], CGAL::to_double(points[v][i]));
+      }
+  });
   double lo[3], hi[3];
   for(int i = 0; i < 3; ++i) { lo[i] = std::numeric_limits<double>::infinity(); hi[i] = -lo[i]; }
-  for(const Point& p : points)
-    for(int i = 0; i < 3; ++i) { lo[i] = (std::min)(lo[i], CGAL::to_double(p[i])); hi[i] = (std::max)(hi[i], CGAL::to_double(p[i])); }
+  for(const std::array<double, 6>& box : block_box)
+    for(int i = 0; i < 3; ++i) { lo[i] = (std::min)(lo[i], box[i]); hi[i] = (std::max)(hi[i], box[i + 3]); }
   const double extent = (std::max)({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-300});
   auto spread = [](std::uint64_t x) { // the 21 bits of x to every third bit
     x &= 0x1fffff;
@@ -743,16 +759,18 @@ std::vector<std::uint32_t> morton_ranks(const std::vector<Point>& points)
     return x;
   };
   std::vector<std::uint64_t> keys(points.size());
-  for(std::size_t v = 0; v < points.size(); ++v)
-  {
-    std::uint64_t key = 0;
-    for(int i = 0; i < 3; ++i)
+  SPI::for_each_index<Tag>(points.size(), [&](std::size_t b, std::size_t e) {
+    for(std::size_t v = b; v < e; ++v)
     {
-      const double t = (std::min)((std::max)((CGAL::to_double(points[v][i]) - lo[i]) / extent, 0.), 1.);
-      key |= spread(std::uint64_t(t * 2097151.)) << i;
+      std::uint64_t key = 0;
+      for(int i = 0; i < 3; ++i)
+      {
+        const double t = (std::min)((std::max)((CGAL::to_double(points[v][i]) - lo[i]) / extent, 0.), 1.);
+        key |= spread(std::uint64_t(t * 2097151.)) << i;
+      }
+      keys[v] = key;
     }
-    keys[v] = key;
-  }
+  });
   return ranks_of_keys(keys);
 }
 

@@ -458,19 +458,39 @@ inline Soup_topology soup_topology(std::size_t number_of_points, std::vector<std
     }
   });
   const std::vector<I>& cv = t.corner_vertex;
-  // directed edge (u -> v) of corner c: bucket by the smaller end
+  // The directed edge (u -> v) of corner c, bucketed by its smaller end: a counting sort, with
+  // one count per vertex for each of a few ranges of corners, so that the ranges count and
+  // fill in parallel. Range r's corners of a bucket follow those of the ranges before it: the
+  // order of a sequential fill.
+  const std::size_t ranges = (std::min)(SPI::number_of_threads(), std::size_t(8)), range_size = (nc + ranges - 1) / ranges;
+  std::vector<std::vector<I>> range_fill(ranges);
+  SPI::for_each_task<Tag>(ranges, [&](std::size_t r) {
+    std::vector<I>& count = range_fill[r];
+    count.assign(number_of_points, 0);
+    for(std::size_t c = r * range_size; c < (std::min)(std::size_t(nc), (r + 1) * range_size); ++c) ++count[std::min(cv[c], cv[t.next[c]])];
+  });
   std::vector<I> start(number_of_points + 1, 0);
-  for(I c = 0; c < nc; ++c) ++start[std::min(cv[c], cv[t.next[c]]) + 1];
-  for(std::size_t i = 0; i < number_of_points; ++i) start[i + 1] += start[i];
-  std::vector<std::pair<I, I>> bucket(nc); // (other end, corner)
+  for(std::size_t u = 0; u < number_of_points; ++u)
   {
-    std::vector<I> fill(start.begin(), start.end() - 1);
-    for(I c = 0; c < nc; ++c)
+    I at = start[u];
+    for(std::size_t r = 0; r < ranges; ++r)
+    {
+      const I count = range_fill[r][u];
+      range_fill[r][u] = at; // becomes where range r fills bucket u
+      at += count;
+    }
+    start[u + 1] = at;
+  }
+  std::vector<std::pair<I, I>> bucket(nc); // (other end, corner)
+  SPI::for_each_task<Tag>(ranges, [&](std::size_t r) {
+    std::vector<I>& fill = range_fill[r];
+    for(std::size_t c = r * range_size; c < (std::min)(std::size_t(nc), (r + 1) * range_size); ++c)
     {
       const I u = cv[c], v = cv[t.next[c]];
-      bucket[fill[std::min(u, v)]++] = {std::max(u, v), c};
+      bucket[fill[std::min(u, v)]++] = {std::max(u, v), I(c)};
     }
-  }
+    std::vector<I>().swap(fill);
+  });
   // The edges of each bucket, in parallel: a bucket's pairs write their own corners only.
   t.opposite.assign(nc, Soup_topology::NO_CORNER);
   std::atomic<std::size_t> edges(0), non_manifold_edges(0), inconsistent_edges(0);
@@ -515,10 +535,48 @@ inline Soup_topology soup_topology(std::size_t number_of_points, std::vector<std
   // One fan per vertex. Every edge now has at most two faces, in opposite directions, so the
   // corners at a vertex form fans, joined across its interior edges: corner c (edge v -> w) and
   // next(opposite(c)), the corner at v of the face across v -> w. Walk that way from the start of
-  // the vertex's fan: the corner after a border edge into v if there is one, else any corner.
-  // The vertex has one fan if the walk meets all of its corners and it has at most one such
-  // border edge. This replaced a union-find over the corners; with the buckets paired in
-  // parallel, the topology of the 2M part (renumbered) fell from 135 to 72 ms.
+  // a fan: the corner after a border edge into v if there is one (a walk from there ends at a
+  // border edge out of v), else any corner (the walk comes back to it). Each walk stays in one
+  // fan, so the walks meet all corners exactly when every vertex has one fan. This replaced a
+  // union-find over the corners; with the buckets paired in parallel, the topology of the 2M
+  // part (renumbered) fell from 135 to 50 ms, and its buckets from 30 to 22 ms.
+  auto walk_length = [&](I first) {
+    I c = first, walked = 0;
+    do
+    {
+      ++walked;
+      const I o = t.opposite[c];
+      if(o == Soup_topology::NO_CORNER) break;
+      c = t.next[o];
+    } while(c != first && walked <= nc);
+    return walked;
+  };
+  {
+    // The starts, in parallel: any corner, then the one after a border edge. Several writers of
+    // one vertex leave any of their corners, which is all the walk needs.
+    std::vector<std::atomic<I>> walk_start(number_of_points);
+    SPI::for_each_index<Tag>(number_of_points, [&](std::size_t b, std::size_t e) {
+      for(std::size_t v = b; v < e; ++v) walk_start[v].store(Soup_topology::NO_CORNER, std::memory_order_relaxed);
+    });
+    SPI::for_each_index<Tag>(nc, [&](std::size_t b, std::size_t e) {
+      for(std::size_t c = b; c < e; ++c) walk_start[cv[c]].store(I(c), std::memory_order_relaxed);
+    });
+    SPI::for_each_index<Tag>(nc, [&](std::size_t b, std::size_t e) {
+      for(std::size_t c = b; c < e; ++c)
+        if(t.opposite[c] == Soup_topology::NO_CORNER) walk_start[cv[t.next[c]]].store(t.next[c], std::memory_order_relaxed);
+    });
+    std::atomic<std::size_t> walked(0);
+    SPI::for_each_index<Tag>(number_of_points, [&](std::size_t b, std::size_t e) {
+      std::size_t block_walked = 0;
+      for(std::size_t v = b; v < e; ++v)
+        if(walk_start[v].load(std::memory_order_relaxed) != Soup_topology::NO_CORNER)
+          block_walked += walk_length(walk_start[v].load(std::memory_order_relaxed));
+      walked += block_walked;
+    });
+    if(walked == nc) return t; // no non-manifold vertex
+  }
+  // Some vertex has more than one fan: count them. A vertex has one fan if it has at most one
+  // border edge into it and the walk from the start above meets all of its corners.
   std::vector<I> corners_at(number_of_points, 0), borders_into(number_of_points, 0);
   std::vector<I> walk_start(number_of_points, Soup_topology::NO_CORNER);
   for(I c = 0; c < nc; ++c)
@@ -532,30 +590,9 @@ inline Soup_topology soup_topology(std::size_t number_of_points, std::vector<std
       if(borders_into[w]++ == 0) walk_start[w] = t.next[c];
     }
   }
-  std::atomic<std::size_t> non_manifold_vertices(0);
-  SPI::for_each_index<Tag>(number_of_points, [&](std::size_t first_vertex, std::size_t last_vertex) {
-    std::size_t block_non_manifold = 0;
-    for(std::size_t v = first_vertex; v < last_vertex; ++v)
-    {
-      if(corners_at[v] == 0) continue;
-      bool one_fan = borders_into[v] <= 1;
-      if(one_fan)
-      {
-        const I first = walk_start[v];
-        I c = first, walked = 0;
-        do
-        {
-          ++walked;
-          const I o = t.opposite[c];
-          if(o == Soup_topology::NO_CORNER) break;
-          c = t.next[o];
-        } while(c != first && walked <= corners_at[v]);
-        one_fan = walked == corners_at[v];
-      }
-      block_non_manifold += !one_fan;
-    }
-    non_manifold_vertices += block_non_manifold;
-  });
+  std::size_t non_manifold_vertices = 0;
+  for(std::size_t v = 0; v < number_of_points; ++v)
+    non_manifold_vertices += corners_at[v] != 0 && (borders_into[v] > 1 || walk_length(walk_start[v]) != corners_at[v]);
   d.non_manifold_vertices = non_manifold_vertices;
   return t;
 }

@@ -859,11 +859,15 @@ bool build_mesh_in_local_order(const std::vector<Point>& points, const Polygon_l
   }
   const Soup_topology topology = soup_topology(nv, std::move(reordered));
   if(!topology.defects.none()) return false;
-  for(long& f : s.face_of_polygon)
-    if(f >= 0) f = long(new_face[std::size_t(f)]);
+  SPI::for_each_index<Tag>(s.face_of_polygon.size(), [&](std::size_t b, std::size_t e) {
+    for(std::size_t i = b; i < e; ++i)
+      if(s.face_of_polygon[i] >= 0) s.face_of_polygon[i] = long(new_face[std::size_t(s.face_of_polygon[i])]);
+  });
   std::vector<I>().swap(new_face);
   std::vector<I> point_of_vertex(nv);
-  for(std::size_t v = 0; v < nv; ++v) point_of_vertex[rank[v]] = I(v);
+  SPI::for_each_index<Tag>(nv, [&](std::size_t b, std::size_t e) { // rank is a permutation: one writer each
+    for(std::size_t v = b; v < e; ++v) point_of_vertex[rank[v]] = I(v);
+  });
   build_mesh_from_topology(points, topology, mesh, &point_of_vertex);
   s.vertex_of_point = std::move(rank);
   return true;
@@ -1047,18 +1051,26 @@ void soup_to_mesh_in_order(const std::string& path, std::vector<Point> points, P
   build_mesh_of_clean_soup(path, points, faces, mesh, s, local_order);
 
   // The summary's copies, made after the mesh so that they do not add to the read's peak.
+  typedef CGAL::Parallel_if_available_tag Tag;
+  namespace SPI = CGAL::Surface_partitioning::internal;
   s.points.resize(s.number_of_points);
-  for(std::size_t i = 0; i < s.number_of_points; ++i)
-    s.points[i] = {CGAL::to_double(points[i].x()), CGAL::to_double(points[i].y()), CGAL::to_double(points[i].z())};
+  SPI::for_each_index<Tag>(s.number_of_points, [&](std::size_t b, std::size_t e) {
+    for(std::size_t i = b; i < e; ++i)
+      s.points[i] = {CGAL::to_double(points[i].x()), CGAL::to_double(points[i].y()), CGAL::to_double(points[i].z())};
+  });
   if(s.point_ids.empty()) // surface formats: ids from 1, as the FE formats number their nodes
   {
     s.point_ids.resize(s.number_of_points);
-    for(std::size_t i = 0; i < s.number_of_points; ++i) s.point_ids[i] = (long long)i + 1;
+    SPI::for_each_index<Tag>(s.number_of_points, [&](std::size_t b, std::size_t e) {
+      for(std::size_t i = b; i < e; ++i) s.point_ids[i] = (long long)i + 1;
+    });
   }
   if(s.polygon_element_ids.empty())
   {
     s.polygon_element_ids.resize(s.number_of_polygons);
-    for(std::size_t i = 0; i < s.number_of_polygons; ++i) s.polygon_element_ids[i] = (long long)i + 1;
+    SPI::for_each_index<Tag>(s.number_of_polygons, [&](std::size_t b, std::size_t e) {
+      for(std::size_t i = b; i < e; ++i) s.polygon_element_ids[i] = (long long)i + 1;
+    });
     s.polygon_local_faces.assign(s.number_of_polygons, std::int8_t(-1));
   }
 }

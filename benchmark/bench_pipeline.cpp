@@ -157,7 +157,12 @@ bool run_cli(const std::string& tool, const std::string& input, double& seconds,
           static_cast<char*>(nullptr));
     _exit(127);
   }
-  const std::string status_file = "/proc/" + std::to_string(pid) + "/status";
+  const std::string status_file = "/proc/" + std::to_string(pid) + "/status", exe_link = "/proc/" + std::to_string(pid) + "/exe";
+  // Until its exec, the child is a copy of this process, and its VmHWM counts the pages it
+  // shares with it: a sample taken then read 721 MB for a tool whose peak is 365 MB. Samples
+  // count only once the child runs the tool.
+  char tool_path[4096] = {0};
+  if(!::realpath(tool.c_str(), tool_path)) return false;
   peak_mb = 0.;
   int status = 0;
   for(;;)
@@ -165,6 +170,9 @@ bool run_cli(const std::string& tool, const std::string& input, double& seconds,
     const pid_t done = waitpid(pid, &status, WNOHANG);
     if(done == pid) break;
     if(done < 0) return false;
+    char exe[4096] = {0};
+    const ssize_t length = ::readlink(exe_link.c_str(), exe, sizeof exe - 1);
+    if(length <= 0 || std::string(exe, std::size_t(length)) != tool_path) { usleep(200); continue; }
     std::ifstream in(status_file);
     for(std::string line; std::getline(in, line);)
       if(line.compare(0, 6, "VmHWM:") == 0) peak_mb = std::max(peak_mb, std::atof(line.c_str() + 6) / 1024.);

@@ -50,6 +50,19 @@ void read_fails(const std::string& text, const std::string& message)
 const std::string tetra_faces = "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
 const std::string tetra_points = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
 
+// The read's loops in parallel from `items` items (0: all of them), for the life of the guard.
+// The tests' meshes are small, and the read runs them sequentially by default.
+struct Read_in_parallel_from
+{
+  explicit Read_in_parallel_from(std::size_t items) : before(SP::IO::internal::read_in_parallel_from())
+  {
+    SP::IO::internal::read_in_parallel_from() = items;
+  }
+  ~Read_in_parallel_from() { SP::IO::internal::read_in_parallel_from() = before; }
+  std::size_t before;
+};
+const std::size_t default_parallel_from = SP::IO::internal::read_in_parallel_from();
+
 } // namespace
 
 TEST_CASE("input order, comments and colours", "[io]")
@@ -294,9 +307,11 @@ TEST_CASE("the flat read gives the reference reader's mesh, repairs and errors o
     {"no face of 3 distinct vertices", "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 0 0\n"},
     {"binary garbage", std::string("\x7f\x45\x4c\x46\x02\x01\x01\x00garbage", 16)},
   };
+  for(std::size_t parallel_from : {default_parallel_from, std::size_t(0)})
   for(const auto& c : catalogue)
   {
-    INFO(c.first);
+    const Read_in_parallel_from parallel(parallel_from);
+    INFO(c.first << ", in parallel from " << parallel_from << " items");
     const std::string path = write("sp_test_catalogue.off", c.second);
     std::string error, reference_error;
     Mesh fast, local, reference;
@@ -343,9 +358,11 @@ TEST_CASE("a shuffled file read in local order: the same surface, renumbered, ma
   std::mt19937 random(11);
   std::shuffle(vertex_perm.begin(), vertex_perm.end(), random); // input point vertex_perm[v] is torus point v
   std::shuffle(face_perm.begin(), face_perm.end(), random);
-  for(int shuffled = 0; shuffled < 2; ++shuffled)
+  for(int run = 0; run < 4; ++run)
   {
-    INFO("shuffled " << shuffled);
+    const int shuffled = run % 2;
+    const Read_in_parallel_from parallel(run < 2 ? default_parallel_from : 0);
+    INFO("shuffled " << shuffled << ", every loop in parallel " << (run >= 2));
     std::vector<K::Point_3> points(torus.points.size());
     for(std::size_t v = 0; v < points.size(); ++v) points[shuffled ? vertex_perm[v] : v] = torus.points[v];
     std::ostringstream off;
@@ -475,6 +492,7 @@ bool by_lines_equals_sequential(const std::string& text, std::size_t chunk_bytes
 
 TEST_CASE("the OFF read by lines in chunks gives the sequential read's points, polygons and errors", "[io][bad-input]")
 {
+  const Read_in_parallel_from parallel(0); // the chunks in parallel too
   const std::string P = tetra_points;
   // texts the read by lines takes: one record per line, with blank and comment lines between
   const std::vector<std::pair<std::string, std::string>> taken = {
@@ -550,6 +568,7 @@ TEST_CASE("the OFF read by lines in chunks gives the sequential read's points, p
 
 TEST_CASE("the soup's defects: one fan per vertex, found by walks around the vertices", "[io][bad-input]")
 {
+  const Read_in_parallel_from parallel(0);
   typedef std::vector<std::vector<std::size_t>> Faces;
   auto non_manifold_vertices = [](std::size_t points, const Faces& faces) {
     return SP::IO::internal::soup_defects(points, SP::IO::Polygon_list::from(faces)).non_manifold_vertices;
@@ -657,8 +676,11 @@ TEST_CASE("the direct build, in parallel, gives the element-by-element build hal
   const std::vector<std::vector<std::size_t>> strip = {{0, 1, 4, 3}, {1, 2, 5}, {1, 5, 4}};
   const std::vector<std::pair<const std::vector<K::Point_3>*, const std::vector<std::vector<std::size_t>>*>> soups = {
     {&torus_points, &holed}, {&torus_points, &shuffled}, {&strip_points, &strip}};
+  for(std::size_t parallel_from : {default_parallel_from, std::size_t(0)})
   for(const auto& soup : soups)
   {
+    const Read_in_parallel_from parallel(parallel_from);
+    INFO("in parallel from " << parallel_from << " items");
     const SP::IO::internal::Soup_topology t = SP::IO::internal::soup_topology(soup.first->size(), SP::IO::Polygon_list::from(*soup.second));
     REQUIRE(t.defects.none());
     Mesh direct, reference;

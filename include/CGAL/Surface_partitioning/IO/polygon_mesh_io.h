@@ -125,6 +125,33 @@ namespace internal {
 // "OFF" header, counts, nv lines "x y z [extra]", nf lines "k i0 .. ik-1 [colour]".
 // Comments (#) and blank lines are skipped. Throws Invalid_input on anything else,
 // including counts that the file is too small to hold (no giant allocation first).
+// The read's loops run in parallel (with TBB) on soups of at least this many items; below, a
+// parallel loop's start costs more than the loop gains (the 20k torus's read: 2.2 -> 2.0 ms,
+// the minimum of six alternated runs of 200 reads).
+// Results never depend on it; the tests set it to 0, to run every loop in parallel.
+inline std::size_t& read_in_parallel_from()
+{
+  static std::size_t items = std::size_t(1) << 17;
+  return items;
+}
+
+// f(begin, end) over [0, n), in parallel blocks for large n
+template <typename Function>
+void read_loop(std::size_t n, const Function& f)
+{
+  if(n < read_in_parallel_from()) f(std::size_t(0), n);
+  else CGAL::Surface_partitioning::internal::for_each_index<CGAL::Parallel_if_available_tag>(n, f);
+}
+
+// f(i) for each of `tasks` independent tasks over `items` items in all, in parallel for many items
+template <typename Function>
+void read_tasks(std::size_t tasks, std::size_t items, const Function& f)
+{
+  if(items < read_in_parallel_from())
+    for(std::size_t i = 0; i < tasks; ++i) f(i);
+  else CGAL::Surface_partitioning::internal::for_each_task<CGAL::Parallel_if_available_tag>(tasks, f);
+}
+
 // The lines of [b, e) (the last one may lack its newline), and whether one of them starts with
 // a blank, a control character, a byte above 127, or '#', or is empty: a line that may not be a
 // record. 16 bytes a step with SSE2 (a byte loop was 47 % of the read by lines); the newlines
@@ -219,7 +246,7 @@ bool read_off_records_by_lines(const char* p, const char* end, std::size_t nv, s
   // blank or '#', or is empty: counting newlines and such line starts is one pass that the
   // compiler vectorizes; only a chunk with such lines is looked at line by line.
   std::vector<std::size_t> first_record(n_chunks + 1, 0);
-  CGAL::Surface_partitioning::internal::for_each_task<CGAL::Parallel_if_available_tag>(n_chunks, [&](std::size_t c) {
+  read_tasks(n_chunks, nv + nf, [&](std::size_t c) {
     const char* b = chunk_begin[c];
     const char* e = chunk_begin[c + 1];
     if(b == e) return;
@@ -239,7 +266,7 @@ bool read_off_records_by_lines(const char* p, const char* end, std::size_t nv, s
   points.assign(nv, Point());
   std::vector<std::vector<I>> chunk_corners(n_chunks), chunk_ends(n_chunks);
   std::vector<char> taken(n_chunks, 1);
-  CGAL::Surface_partitioning::internal::for_each_task<CGAL::Parallel_if_available_tag>(n_chunks, [&](std::size_t c) {
+  read_tasks(n_chunks, nv + nf, [&](std::size_t c) {
     std::size_t r = first_record[c];
     if(r >= nv + nf) return;
     const char* const e = chunk_begin[c + 1];
@@ -300,7 +327,7 @@ bool read_off_records_by_lines(const char* p, const char* end, std::size_t nv, s
   for(std::size_t c = 0; c < n_chunks; ++c) first_corner[c + 1] = first_corner[c] + chunk_corners[c].size();
   if(first_corner[n_chunks] > Polygon_list::MAX_INDEX) return false;
   std::vector<I> starts(nf + 1, 0), corners(first_corner[n_chunks]);
-  CGAL::Surface_partitioning::internal::for_each_task<CGAL::Parallel_if_available_tag>(n_chunks, [&](std::size_t c) {
+  read_tasks(n_chunks, nv + nf, [&](std::size_t c) {
     std::copy(chunk_corners[c].begin(), chunk_corners[c].end(), corners.begin() + std::ptrdiff_t(first_corner[c]));
     const std::size_t first_face = first_record[c] > nv ? first_record[c] - nv : 0;
     for(std::size_t i = 0; i < chunk_ends[c].size(); ++i) starts[first_face + i + 1] = I(first_corner[c] + chunk_ends[c][i]);
@@ -444,10 +471,8 @@ inline Soup_topology soup_topology(std::size_t number_of_points, std::vector<std
   t.corner_vertex = std::move(corner_vertex);
   const I nc = I(t.corner_vertex.size());
   const std::size_t nf = t.corner_start.size() - 1;
-  namespace SPI = CGAL::Surface_partitioning::internal;
-  typedef CGAL::Parallel_if_available_tag Tag;
   t.next.resize(nc);
-  SPI::for_each_index<Tag>(nf, [&](std::size_t b, std::size_t e) {
+  read_loop(nf, [&](std::size_t b, std::size_t e) {
     for(std::size_t f = b; f < e; ++f)
     {
       const I first = t.corner_start[f];
@@ -462,9 +487,10 @@ inline Soup_topology soup_topology(std::size_t number_of_points, std::vector<std
   // one count per vertex for each of a few ranges of corners, so that the ranges count and
   // fill in parallel. Range r's corners of a bucket follow those of the ranges before it: the
   // order of a sequential fill.
-  const std::size_t ranges = (std::min)(SPI::number_of_threads(), std::size_t(8)), range_size = (nc + ranges - 1) / ranges;
+  const std::size_t ranges = nc < read_in_parallel_from() ? 1 : (std::min)(CGAL::Surface_partitioning::internal::number_of_threads(), std::size_t(8));
+  const std::size_t range_size = (nc + ranges - 1) / ranges;
   std::vector<std::vector<I>> range_fill(ranges);
-  SPI::for_each_task<Tag>(ranges, [&](std::size_t r) {
+  read_tasks(ranges, nc, [&](std::size_t r) {
     std::vector<I>& count = range_fill[r];
     count.assign(number_of_points, 0);
     for(std::size_t c = r * range_size; c < (std::min)(std::size_t(nc), (r + 1) * range_size); ++c) ++count[std::min(cv[c], cv[t.next[c]])];
@@ -482,7 +508,7 @@ inline Soup_topology soup_topology(std::size_t number_of_points, std::vector<std
     start[u + 1] = at;
   }
   std::vector<std::pair<I, I>> bucket(nc); // (other end, corner)
-  SPI::for_each_task<Tag>(ranges, [&](std::size_t r) {
+  read_tasks(ranges, nc, [&](std::size_t r) {
     std::vector<I>& fill = range_fill[r];
     for(std::size_t c = r * range_size; c < (std::min)(std::size_t(nc), (r + 1) * range_size); ++c)
     {
@@ -494,7 +520,7 @@ inline Soup_topology soup_topology(std::size_t number_of_points, std::vector<std
   // The edges of each bucket, in parallel: a bucket's pairs write their own corners only.
   t.opposite.assign(nc, Soup_topology::NO_CORNER);
   std::atomic<std::size_t> edges(0), non_manifold_edges(0), inconsistent_edges(0);
-  SPI::for_each_index<Tag>(number_of_points, [&](std::size_t first_vertex, std::size_t last_vertex) {
+  read_loop(number_of_points, [&](std::size_t first_vertex, std::size_t last_vertex) {
     std::size_t block_edges = 0, block_non_manifold = 0, block_inconsistent = 0;
     for(std::size_t u = first_vertex; u < last_vertex; ++u)
     {
@@ -555,18 +581,18 @@ inline Soup_topology soup_topology(std::size_t number_of_points, std::vector<std
     // The starts, in parallel: any corner, then the one after a border edge. Several writers of
     // one vertex leave any of their corners, which is all the walk needs.
     std::vector<std::atomic<I>> walk_start(number_of_points);
-    SPI::for_each_index<Tag>(number_of_points, [&](std::size_t b, std::size_t e) {
+    read_loop(number_of_points, [&](std::size_t b, std::size_t e) {
       for(std::size_t v = b; v < e; ++v) walk_start[v].store(Soup_topology::NO_CORNER, std::memory_order_relaxed);
     });
-    SPI::for_each_index<Tag>(nc, [&](std::size_t b, std::size_t e) {
+    read_loop(nc, [&](std::size_t b, std::size_t e) {
       for(std::size_t c = b; c < e; ++c) walk_start[cv[c]].store(I(c), std::memory_order_relaxed);
     });
-    SPI::for_each_index<Tag>(nc, [&](std::size_t b, std::size_t e) {
+    read_loop(nc, [&](std::size_t b, std::size_t e) {
       for(std::size_t c = b; c < e; ++c)
         if(t.opposite[c] == Soup_topology::NO_CORNER) walk_start[cv[t.next[c]]].store(t.next[c], std::memory_order_relaxed);
     });
     std::atomic<std::size_t> walked(0);
-    SPI::for_each_index<Tag>(number_of_points, [&](std::size_t b, std::size_t e) {
+    read_loop(number_of_points, [&](std::size_t b, std::size_t e) {
       std::size_t block_walked = 0;
       for(std::size_t v = b; v < e; ++v)
         if(walk_start[v].load(std::memory_order_relaxed) != Soup_topology::NO_CORNER)
@@ -632,8 +658,6 @@ void build_mesh_from_topology(const std::vector<Point>& points, const Soup_topol
   typedef typename SM::Face_index F;
   typedef typename SM::size_type S;
   const std::size_t nc = t.corner_vertex.size(), nf = t.corner_start.size() - 1;
-  namespace SPI = CGAL::Surface_partitioning::internal;
-  typedef CGAL::Parallel_if_available_tag Tag;
   // Every element at once, as add_vertex(), add_edge() and add_face() would number them: one
   // resize of each property container instead of a push_back per element into each of its
   // arrays (the build of the 2M torus: 99 -> 64 ms). Then every loop that writes each element
@@ -641,7 +665,7 @@ void build_mesh_from_topology(const std::vector<Point>& points, const Soup_topol
   // corners write, are set in one sequential pass, in the order of the former build (tested).
   mesh.clear();
   mesh.resize(S(points.size()), S(t.number_of_edges), S(nf));
-  SPI::for_each_index<Tag>(points.size(), [&](std::size_t b, std::size_t e) {
+  read_loop(points.size(), [&](std::size_t b, std::size_t e) {
     for(std::size_t v = b; v < e; ++v) mesh.point(V(S(v))) = points[point_of_vertex ? (*point_of_vertex)[v] : v];
   });
   // Edge e has halfedges 2e and 2e + 1, made for the first of its corners: the edges are
@@ -654,13 +678,13 @@ void build_mesh_from_topology(const std::vector<Point>& points, const Soup_topol
     };
     const std::size_t blocks = (std::min)(nc, std::size_t(64)), block_size = blocks ? (nc + blocks - 1) / blocks : 0;
     std::vector<S> first_halfedge(blocks + 1, 0);
-    SPI::for_each_task<Tag>(blocks, [&](std::size_t k) {
+    read_tasks(blocks, nc, [&](std::size_t k) {
       S edges = 0;
       for(std::size_t c = k * block_size; c < (std::min)(nc, (k + 1) * block_size); ++c) edges += first_of_its_edge(c);
       first_halfedge[k + 1] = 2 * edges;
     });
     for(std::size_t k = 0; k < blocks; ++k) first_halfedge[k + 1] += first_halfedge[k];
-    SPI::for_each_task<Tag>(blocks, [&](std::size_t k) {
+    read_tasks(blocks, nc, [&](std::size_t k) {
       S next_halfedge = first_halfedge[k];
       for(std::size_t c = k * block_size; c < (std::min)(nc, (k + 1) * block_size); ++c)
       {
@@ -671,7 +695,7 @@ void build_mesh_from_topology(const std::vector<Point>& points, const Soup_topol
       }
     });
   }
-  SPI::for_each_index<Tag>(nf, [&](std::size_t b, std::size_t e) {
+  read_loop(nf, [&](std::size_t b, std::size_t e) {
     for(std::size_t f = b; f < e; ++f)
     {
       const F face = F(S(f));
@@ -689,7 +713,7 @@ void build_mesh_from_topology(const std::vector<Point>& points, const Soup_topol
   // Border halfedges: opposite to a corner without an opposite corner. One fan per vertex: one
   // border halfedge leaves a vertex, and one enters it.
   std::vector<H> border_leaving(points.size());
-  SPI::for_each_index<Tag>(nc, [&](std::size_t b, std::size_t e) {
+  read_loop(nc, [&](std::size_t b, std::size_t e) {
     for(std::size_t c = b; c < e; ++c)
       if(t.opposite[c] == Soup_topology::NO_CORNER)
       {
@@ -699,7 +723,7 @@ void build_mesh_from_topology(const std::vector<Point>& points, const Soup_topol
         border_leaving[t.corner_vertex[t.next[c]]] = border;
       }
   });
-  SPI::for_each_index<Tag>(nc, [&](std::size_t b, std::size_t e) {
+  read_loop(nc, [&](std::size_t b, std::size_t e) {
     for(std::size_t c = b; c < e; ++c)
       if(t.opposite[c] == Soup_topology::NO_CORNER)
       {
@@ -766,12 +790,10 @@ inline std::vector<std::uint32_t> ranks_of_keys(const std::vector<std::uint64_t>
 template <typename Point>
 std::vector<std::uint32_t> morton_ranks(const std::vector<Point>& points)
 {
-  namespace SPI = CGAL::Surface_partitioning::internal;
-  typedef CGAL::Parallel_if_available_tag Tag;
   // the bounding box, by blocks in parallel
   const std::size_t blocks = 64, block_size = (points.size() + blocks - 1) / blocks;
   std::vector<std::array<double, 6>> block_box(blocks);
-  SPI::for_each_task<Tag>(blocks, [&](std::size_t k) {
+  read_tasks(blocks, points.size(), [&](std::size_t k) {
     std::array<double, 6>& box = block_box[k];
     for(int i = 0; i < 3; ++i) { box[i] = std::numeric_limits<double>::infinity(); box[i + 3] = -box[i]; }
     for(std::size_t v = k * block_size; v < (std::min)(points.size(), (k + 1) * block_size); ++v)
@@ -796,7 +818,7 @@ std::vector<std::uint32_t> morton_ranks(const std::vector<Point>& points)
     return x;
   };
   std::vector<std::uint64_t> keys(points.size());
-  SPI::for_each_index<Tag>(points.size(), [&](std::size_t b, std::size_t e) {
+  read_loop(points.size(), [&](std::size_t b, std::size_t e) {
     for(std::size_t v = b; v < e; ++v)
     {
       std::uint64_t key = 0;
@@ -821,8 +843,6 @@ bool build_mesh_in_local_order(const std::vector<Point>& points, const Polygon_l
   typedef Polygon_list::Index I;
   const std::size_t nv = points.size(), nf = kept.size();
   std::vector<I> rank = morton_ranks(points);
-  namespace SPI = CGAL::Surface_partitioning::internal;
-  typedef CGAL::Parallel_if_available_tag Tag;
   // The corners by rank, in the file's order: independent loads, in parallel. Then faces by the
   // smallest rank of their vertices (a stable counting sort), and their ranked corners gathered
   // a face at a time. Gathering rank[v] through the face order chained three random loads per
@@ -830,7 +850,7 @@ bool build_mesh_in_local_order(const std::vector<Point>& points, const Polygon_l
   // for the peak of the read.
   const std::vector<I>& old_start = kept.starts();
   std::vector<I> ranked(kept.number_of_corners());
-  SPI::for_each_index<Tag>(ranked.size(), [&](std::size_t b, std::size_t e) {
+  read_loop(ranked.size(), [&](std::size_t b, std::size_t e) {
     for(std::size_t c = b; c < e; ++c) ranked[c] = rank[kept.corners()[c]];
   });
   std::vector<I> new_face(nf);
@@ -839,7 +859,7 @@ bool build_mesh_in_local_order(const std::vector<Point>& points, const Polygon_l
     std::vector<I> old_face(nf);
     {
       std::vector<I> key(nf);
-      SPI::for_each_index<Tag>(nf, [&](std::size_t b, std::size_t e) {
+      read_loop(nf, [&](std::size_t b, std::size_t e) {
         for(std::size_t f = b; f < e; ++f)
           key[f] = *std::min_element(ranked.begin() + old_start[f], ranked.begin() + old_start[f + 1]);
       });
@@ -850,7 +870,7 @@ bool build_mesh_in_local_order(const std::vector<Point>& points, const Polygon_l
     }
     std::vector<I> new_start(nf + 1, 0), new_corners(ranked.size());
     for(std::size_t j = 0; j < nf; ++j) new_start[j + 1] = new_start[j] + (old_start[old_face[j] + 1] - old_start[old_face[j]]);
-    SPI::for_each_index<Tag>(nf, [&](std::size_t b, std::size_t e) {
+    read_loop(nf, [&](std::size_t b, std::size_t e) {
       for(std::size_t j = b; j < e; ++j)
         std::copy(ranked.begin() + old_start[old_face[j]], ranked.begin() + old_start[old_face[j] + 1], new_corners.begin() + new_start[j]);
     });
@@ -859,13 +879,13 @@ bool build_mesh_in_local_order(const std::vector<Point>& points, const Polygon_l
   }
   const Soup_topology topology = soup_topology(nv, std::move(reordered));
   if(!topology.defects.none()) return false;
-  SPI::for_each_index<Tag>(s.face_of_polygon.size(), [&](std::size_t b, std::size_t e) {
+  read_loop(s.face_of_polygon.size(), [&](std::size_t b, std::size_t e) {
     for(std::size_t i = b; i < e; ++i)
       if(s.face_of_polygon[i] >= 0) s.face_of_polygon[i] = long(new_face[std::size_t(s.face_of_polygon[i])]);
   });
   std::vector<I>().swap(new_face);
   std::vector<I> point_of_vertex(nv);
-  SPI::for_each_index<Tag>(nv, [&](std::size_t b, std::size_t e) { // rank is a permutation: one writer each
+  read_loop(nv, [&](std::size_t b, std::size_t e) { // rank is a permutation: one writer each
     for(std::size_t v = b; v < e; ++v) point_of_vertex[rank[v]] = I(v);
   });
   build_mesh_from_topology(points, topology, mesh, &point_of_vertex);
@@ -941,7 +961,7 @@ inline bool polygons_are_clean(const Polygon_list& polygons, std::size_t number_
   std::atomic<std::size_t> triangles(0), quads(0);
   const std::vector<Polygon_list::Index>& starts = polygons.starts();
   const std::vector<Polygon_list::Index>& corners = polygons.corners();
-  CGAL::Surface_partitioning::internal::for_each_index<CGAL::Parallel_if_available_tag>(
+  read_loop(
     polygons.size(), [&](std::size_t b, std::size_t e) {
       std::size_t block_triangles = 0, block_quads = 0;
       bool block_clean = true;
@@ -984,7 +1004,7 @@ void soup_to_mesh_in_order(const std::string& path, std::vector<Point> points, P
            std::isfinite(CGAL::to_double(points[i].z()));
   };
   std::atomic<bool> all_finite(true);
-  CGAL::Surface_partitioning::internal::for_each_index<CGAL::Parallel_if_available_tag>(points.size(), [&](std::size_t b, std::size_t e) {
+  read_loop(points.size(), [&](std::size_t b, std::size_t e) {
     for(std::size_t i = b; i < e; ++i)
       if(!finite(i)) { all_finite = false; return; }
   });
@@ -1001,7 +1021,7 @@ void soup_to_mesh_in_order(const std::string& path, std::vector<Point> points, P
   s.face_of_polygon.assign(polygons.size(), -1);
   if(polygons_are_clean(polygons, points.size(), s))
   {
-    CGAL::Surface_partitioning::internal::for_each_index<CGAL::Parallel_if_available_tag>(
+    read_loop(
       polygons.size(), [&](std::size_t b, std::size_t e) { for(std::size_t i = b; i < e; ++i) s.face_of_polygon[i] = long(i); });
     number_kept = polygons.size();
   }
@@ -1051,24 +1071,22 @@ void soup_to_mesh_in_order(const std::string& path, std::vector<Point> points, P
   build_mesh_of_clean_soup(path, points, faces, mesh, s, local_order);
 
   // The summary's copies, made after the mesh so that they do not add to the read's peak.
-  typedef CGAL::Parallel_if_available_tag Tag;
-  namespace SPI = CGAL::Surface_partitioning::internal;
   s.points.resize(s.number_of_points);
-  SPI::for_each_index<Tag>(s.number_of_points, [&](std::size_t b, std::size_t e) {
+  read_loop(s.number_of_points, [&](std::size_t b, std::size_t e) {
     for(std::size_t i = b; i < e; ++i)
       s.points[i] = {CGAL::to_double(points[i].x()), CGAL::to_double(points[i].y()), CGAL::to_double(points[i].z())};
   });
   if(s.point_ids.empty()) // surface formats: ids from 1, as the FE formats number their nodes
   {
     s.point_ids.resize(s.number_of_points);
-    SPI::for_each_index<Tag>(s.number_of_points, [&](std::size_t b, std::size_t e) {
+    read_loop(s.number_of_points, [&](std::size_t b, std::size_t e) {
       for(std::size_t i = b; i < e; ++i) s.point_ids[i] = (long long)i + 1;
     });
   }
   if(s.polygon_element_ids.empty())
   {
     s.polygon_element_ids.resize(s.number_of_polygons);
-    SPI::for_each_index<Tag>(s.number_of_polygons, [&](std::size_t b, std::size_t e) {
+    read_loop(s.number_of_polygons, [&](std::size_t b, std::size_t e) {
       for(std::size_t i = b; i < e; ++i) s.polygon_element_ids[i] = (long long)i + 1;
     });
     s.polygon_local_faces.assign(s.number_of_polygons, std::int8_t(-1));

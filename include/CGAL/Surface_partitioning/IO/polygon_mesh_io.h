@@ -121,10 +121,6 @@ struct Input_summary
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-// A strict, fast OFF reader (measured 2.4 s -> 0.3 s for 2M faces against CGAL::IO's):
-// "OFF" header, counts, nv lines "x y z [extra]", nf lines "k i0 .. ik-1 [colour]".
-// Comments (#) and blank lines are skipped. Throws Invalid_input on anything else,
-// including counts that the file is too small to hold (no giant allocation first).
 // The read's loops run in parallel (with TBB) on soups of at least this many items; below, a
 // parallel loop's start costs more than the loop gains (the 20k torus's read: 2.2 -> 2.0 ms,
 // the minimum of six alternated runs of 200 reads).
@@ -233,18 +229,15 @@ bool read_off_records_by_lines(const char* p, const char* end, std::size_t nv, s
   const std::size_t n_chunks = (std::max)(std::size_t(1), (std::min)(length / (std::max)(chunk_bytes, std::size_t(1)), std::size_t(4096)));
   std::vector<const char*> chunk_begin(n_chunks + 1, end);
   chunk_begin[0] = p;
-  for(std::size_t i = 1; i < n_chunks; ++i)
-  {
-    chunk_begin[i] = next_line((std::max)(chunk_begin[i - 1], p + length / n_chunks * i));
-  }
+  for(std::size_t i = 1; i < n_chunks; ++i) chunk_begin[i] = next_line((std::max)(chunk_begin[i - 1], p + length / n_chunks * i));
   // the first non-blank character of a record line, or null for a blank or comment line
   auto record_start = [&](const char* q, const char* nl) -> const char* {
     while(q < nl && is_blank(*q)) ++q;
     return (q == nl || *q == '#') ? nullptr : q;
   };
-  // pass 1: the records of each chunk. Every line is a record unless a line starts with a
-  // blank or '#', or is empty: counting newlines and such line starts is one pass that the
-  // compiler vectorizes; only a chunk with such lines is looked at line by line.
+  // pass 1: the records of each chunk. Every line is a record unless it starts with a blank or
+  // '#', or is empty: count_lines() counts the lines and sees such starts; only a chunk with
+  // such lines is looked at line by line.
   std::vector<std::size_t> first_record(n_chunks + 1, 0);
   read_tasks(n_chunks, nv + nf, [&](std::size_t c) {
     const char* b = chunk_begin[c];
@@ -345,6 +338,10 @@ inline std::size_t off_chunk_bytes(std::size_t file_size)
   return (std::max)(std::size_t(1) << 16, file_size / (8 * CGAL::Surface_partitioning::internal::number_of_threads()));
 }
 
+// A strict, fast OFF reader (measured 2.4 s -> 0.3 s for 2M faces against CGAL::IO's):
+// "OFF" header, counts, nv lines "x y z [extra]", nf lines "k i0 .. ik-1 [colour]".
+// Comments (#) and blank lines are skipped. Throws Invalid_input on anything else,
+// including counts that the file is too small to hold (no giant allocation first).
 // `chunk_bytes`: 0 reads the records sequentially, any other size tries
 // read_off_records_by_lines() with it first; by default off_chunk_bytes(). Returns whether
 // the records were read by lines.
@@ -961,26 +958,25 @@ inline bool polygons_are_clean(const Polygon_list& polygons, std::size_t number_
   std::atomic<std::size_t> triangles(0), quads(0);
   const std::vector<Polygon_list::Index>& starts = polygons.starts();
   const std::vector<Polygon_list::Index>& corners = polygons.corners();
-  read_loop(
-    polygons.size(), [&](std::size_t b, std::size_t e) {
-      std::size_t block_triangles = 0, block_quads = 0;
-      bool block_clean = true;
-      for(std::size_t i = b; i < e && block_clean; ++i)
+  read_loop(polygons.size(), [&](std::size_t b, std::size_t e) {
+    std::size_t block_triangles = 0, block_quads = 0;
+    bool block_clean = true;
+    for(std::size_t i = b; i < e && block_clean; ++i)
+    {
+      const std::size_t first = starts[i], k = starts[i + 1] - first;
+      block_clean = k >= 3 && k <= 8;
+      for(std::size_t j = 0; j < k && block_clean; ++j)
       {
-        const std::size_t first = starts[i], k = starts[i + 1] - first;
-        block_clean = k >= 3 && k <= 8;
-        for(std::size_t j = 0; j < k && block_clean; ++j)
-        {
-          block_clean = corners[first + j] < number_of_points;
-          for(std::size_t l = j + 1; l < k && block_clean; ++l) block_clean = corners[first + j] != corners[first + l];
-        }
-        block_triangles += k == 3;
-        block_quads += k == 4;
+        block_clean = corners[first + j] < number_of_points;
+        for(std::size_t l = j + 1; l < k && block_clean; ++l) block_clean = corners[first + j] != corners[first + l];
       }
-      if(!block_clean) clean = false;
-      triangles += block_triangles;
-      quads += block_quads;
-    });
+      block_triangles += k == 3;
+      block_quads += k == 4;
+    }
+    if(!block_clean) clean = false;
+    triangles += block_triangles;
+    quads += block_quads;
+  });
   if(!clean) return false;
   s.number_of_triangles = triangles;
   s.number_of_quads = quads;
@@ -1021,8 +1017,9 @@ void soup_to_mesh_in_order(const std::string& path, std::vector<Point> points, P
   s.face_of_polygon.assign(polygons.size(), -1);
   if(polygons_are_clean(polygons, points.size(), s))
   {
-    read_loop(
-      polygons.size(), [&](std::size_t b, std::size_t e) { for(std::size_t i = b; i < e; ++i) s.face_of_polygon[i] = long(i); });
+    read_loop(polygons.size(), [&](std::size_t b, std::size_t e) {
+      for(std::size_t i = b; i < e; ++i) s.face_of_polygon[i] = long(i);
+    });
     number_kept = polygons.size();
   }
   else

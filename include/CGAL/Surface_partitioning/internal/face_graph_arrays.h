@@ -157,8 +157,8 @@ inline std::size_t number_of_threads()
 #endif
 }
 
-// f(i) for each of n independent tasks (the chunks of a file), in parallel when
-// ConcurrencyTag is Parallel_tag and TBB is there. Tasks must write disjoint data.
+// f(i) for each of n independent tasks (the G2 domains, the chunks of a file), in parallel
+// when ConcurrencyTag is Parallel_tag and TBB is there. Tasks must write disjoint data.
 template <typename ConcurrencyTag, typename Function>
 void for_each_task(std::size_t n, const Function& f)
 {
@@ -197,17 +197,7 @@ private:
 template <typename ConcurrencyTag, typename Scratch, typename Function>
 void for_each_task_with_scratch(std::size_t n, const Function& f, Scratch_per_thread<Scratch>& scratch)
 {
-#ifdef CGAL_LINKED_WITH_TBB
-  if(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value && n > 1)
-  {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-      for(std::size_t i = r.begin(); i < r.end(); ++i) f(i, scratch.local());
-    });
-    return;
-  }
-#endif
-  Scratch& local = scratch.local();
-  for(std::size_t i = 0; i < n; ++i) f(i, local);
+  for_each_task<ConcurrencyTag>(n, [&](std::size_t i) { f(i, scratch.local()); });
 }
 
 template <typename ConcurrencyTag, typename Scratch, typename Function>

@@ -13,6 +13,7 @@
 #include <functional>
 #include <map>
 #include <numeric>
+#include <random>
 #include <set>
 #include <string>
 
@@ -367,6 +368,35 @@ TEST_CASE("fitted primitives: distances and normals off the fitted points", "[g2
           CHECK(std::abs(f.normal(x).dot(surface.normal(u, v))) > 1. - 1e-6);
         }
   }
+}
+
+TEST_CASE("the worse group's RMS gives up only when it would reach the bound", "[g2][primitive]")
+{
+  // Distances growing along the points, so that a group's partial RMS first stays below and
+  // then crosses a bound; two groups of unequal sizes, and one group.
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> uniform(0., 1.);
+  for(std::size_t n : {std::size_t(10), std::size_t(700), std::size_t(5000)})
+    for(bool two_groups : {false, true})
+    {
+      std::vector<double> distance(n);
+      std::vector<unsigned char> group(two_groups ? n : 0);
+      for(std::size_t i = 0; i < n; ++i)
+      {
+        distance[i] = uniform(random) * double(i) / double(n);
+        if(two_groups) group[i] = uniform(random) < 0.2;
+      }
+      auto d = [&](std::size_t i) { return distance[i]; };
+      const double whole = SP::internal::worst_group_rms(n, group, d);
+      REQUIRE(std::isfinite(whole));
+      for(double bound : {0.25 * whole, 0.9 * whole, whole, 1.1 * whole, 4. * whole})
+      {
+        INFO("n " << n << ", two groups " << two_groups << ", bound / whole " << bound / whole);
+        const double given_up = SP::internal::worst_group_rms(n, group, d, bound);
+        if(whole < bound) CHECK(given_up == whole);
+        else CHECK(given_up >= bound);
+      }
+    }
 }
 
 TEST_CASE("fillets two elements wide on a coarse box: the planes come apart", "[g2][automatic][primitive]")

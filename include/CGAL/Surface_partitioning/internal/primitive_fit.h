@@ -30,41 +30,68 @@ namespace CGAL {
 namespace Surface_partitioning {
 namespace internal {
 
+// M += x y^T, element by element. Eigen's `M += x * y.transpose()` on fixed sizes was a call
+// with a temporary per point: 9 % of the 20k torus's whole pipeline. The same products and
+// sums, so the same results.
+template <int Dim>
+inline void add_outer_product(Eigen::Matrix<double, Dim, Dim>& M, const Eigen::Matrix<double, Dim, 1>& x,
+                              const Eigen::Matrix<double, Dim, 1>& y)
+{
+  for(int j = 0; j < Dim; ++j)
+    for(int i = 0; i < Dim; ++i) M(i, j) += x[i] * y[j];
+}
+
 // The RMS of `distance(i)` over the points of each group (`group[i]` is 0 or 1; empty: one
 // group), the larger of the two: a union fits one primitive only if each of its parts does,
-// however unequal their sizes.
+// however unequal their sizes. Infinity as soon as the result is sure to be `give_up_at` or
+// more: the sums only grow, so a candidate that loses to the best fit so far is known to lose
+// after a fraction of the points (the RMS computations were 28 % of a fit of 8000 points).
 template <typename Distance>
-double worst_group_rms(std::size_t n, const std::vector<unsigned char>& group, const Distance& distance)
+double worst_group_rms(std::size_t n, const std::vector<unsigned char>& group, const Distance& distance,
+                       double give_up_at = std::numeric_limits<double>::infinity())
 {
+  std::size_t count[2] = {n, 0};
+  if(!group.empty())
+  {
+    count[1] = std::size_t(std::count_if(group.begin(), group.begin() + std::ptrdiff_t(n), [](unsigned char g) { return g != 0; }));
+    count[0] = n - count[1];
+  }
+  auto rms = [&](const double* sum, int g) { return std::sqrt(sum[g] / double(count[g])); };
   double sum[2] = {0., 0.};
-  std::size_t count[2] = {0, 0};
   for(std::size_t i = 0; i < n; ++i)
   {
     const int g = group.empty() ? 0 : int(group[i] != 0);
     const double d = distance(i);
     sum[g] += d * d;
-    ++count[g];
+    if(i % 256 == 255 && (rms(sum, g) >= give_up_at)) return std::numeric_limits<double>::infinity();
   }
   double worst = 0.;
   for(int g = 0; g < 2; ++g)
-    if(count[g] > 0) worst = (std::max)(worst, std::sqrt(sum[g] / double(count[g])));
+    if(count[g] > 0) worst = (std::max)(worst, rms(sum, g));
   return std::isfinite(worst) ? worst : std::numeric_limits<double>::infinity();
 }
 
 // The algebraic least-squares circle (Dim 2) or sphere (Dim 3) through points x:
 // |x|^2 = 2 c . x + d, linear in (c, d), with r^2 = d + |c|^2. False without a real radius.
+// By its normal equations, a (Dim + 1)-square system summed in one pass: a Householder QR of
+// the n x (Dim + 1) system was 55 % of a fit of 8000 points. The points are centred and scaled
+// (fit_primitive), which keeps the system well conditioned where a sphere fits at all; where it
+// does not (nearly flat points), the fit is judged by its true distances all the same.
 template <int Dim>
 bool fit_circle_or_sphere(const std::vector<Eigen::Matrix<double, Dim, 1>>& x, Eigen::Matrix<double, Dim, 1>& centre,
                           double& radius)
 {
-  Eigen::MatrixXd A(Eigen::Index(x.size()), Dim + 1);
-  Eigen::VectorXd b(static_cast<Eigen::Index>(x.size()));
-  for(std::size_t i = 0; i < x.size(); ++i)
+  typedef Eigen::Matrix<double, Dim + 1, 1> Row;
+  Eigen::Matrix<double, Dim + 1, Dim + 1> normal_matrix = Eigen::Matrix<double, Dim + 1, Dim + 1>::Zero();
+  Row right_side = Row::Zero();
+  for(const Eigen::Matrix<double, Dim, 1>& p : x)
   {
-    A.row(Eigen::Index(i)) << 2. * x[i].transpose(), 1.;
-    b[Eigen::Index(i)] = x[i].squaredNorm();
+    Row row;
+    row << 2. * p, 1.;
+    add_outer_product(normal_matrix, row, row);
+    right_side += p.squaredNorm() * row;
   }
-  const Eigen::Matrix<double, Dim + 1, 1> s = A.colPivHouseholderQr().solve(b);
+  const Row s = normal_matrix.colPivHouseholderQr().solve(right_side);
   centre = s.template head<Dim>();
   const double r2 = s[Dim] + centre.squaredNorm();
   if(!(r2 > 0. && std::isfinite(r2))) return false;
@@ -135,7 +162,8 @@ inline void keep_better_fit(Fitted_primitive& best, Fitted_primitive candidate, 
                             const std::vector<unsigned char>& group)
 {
   candidate.relative_residual =
-    worst_group_rms(q.size(), group, [&](std::size_t i) { return candidate.scaled_distance(q[i]); });
+    worst_group_rms(q.size(), group, [&](std::size_t i) { return candidate.scaled_distance(q[i]); },
+                    best.relative_residual);
   if(candidate.relative_residual < best.relative_residual) best = candidate;
 }
 
@@ -153,9 +181,9 @@ inline void fit_revolution(const std::vector<Eigen::Vector3d>& q, const std::vec
   {
     const Eigen::Vector3d& n = normals[i];
     const Eigen::Vector3d m = q[i].cross(n);
-    A += m * m.transpose();
-    B += m * n.transpose();
-    C += n * n.transpose();
+    add_outer_product(A, m, m);
+    add_outer_product(B, m, n);
+    add_outer_product(C, n, n);
   }
   // C is singular on planes and cylinders (the normals span a line or a plane): pseudo-inverse
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> c_eigen(C);
@@ -186,7 +214,7 @@ inline void fit_revolution(const std::vector<Eigen::Vector3d>& q, const std::vec
   for(Eigen::Vector2d& x : profile) x -= f.mean2;
   // a line: the smallest eigenvector of the profile's covariance is its normal
   Eigen::Matrix2d S = Eigen::Matrix2d::Zero();
-  for(const Eigen::Vector2d& x : profile) S += x * x.transpose();
+  for(const Eigen::Vector2d& x : profile) add_outer_product(S, x, x);
   f.normal2 = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(S).eigenvectors().col(0);
   f.kind = Fitted_primitive::REVOLVED_LINE;
   keep_better_fit(best, f, q, group);
@@ -229,7 +257,7 @@ inline Fitted_primitive fit_primitive(const std::vector<Eigen::Vector3d>& points
 
   // plane: the smallest eigenvector of the covariance is its normal
   Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-  for(const Eigen::Vector3d& p : q) C += p * p.transpose();
+  for(const Eigen::Vector3d& p : q) add_outer_product(C, p, p);
   f.kind = Fitted_primitive::PLANE;
   f.a = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(C).eigenvectors().col(0);
   keep_better_fit(best, f, q, group);
@@ -242,7 +270,7 @@ inline Fitted_primitive fit_primitive(const std::vector<Eigen::Vector3d>& points
   if(normals.size() >= 3)
   {
     Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
-    for(const Eigen::Vector3d& m : normals) N += m * m.transpose();
+    for(const Eigen::Vector3d& m : normals) add_outer_product(N, m, m);
     const Eigen::Vector3d axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(N).eigenvectors().col(0);
     f.kind = Fitted_primitive::CYLINDER;
     f.a = axis.unitOrthogonal();

@@ -457,6 +457,75 @@ struct Soup_topology
   Soup_defects defects;
 };
 
+// The corners met by a walk around a vertex from its corner `first`, across the interior
+// edges at the vertex: from corner c (edge v -> w) to next(opposite(c)), the corner at v of the
+// face across v -> w (see soup_topology()). Every edge must have at most two corners, in
+// opposite directions. At most one more than all the corners.
+inline std::size_t walk_length(const Soup_topology& t, std::uint32_t first)
+{
+  const std::size_t nc = t.corner_vertex.size();
+  std::uint32_t c = first;
+  std::size_t walked = 0;
+  do
+  {
+    ++walked;
+    const std::uint32_t o = t.opposite[c];
+    if(o == Soup_topology::NO_CORNER) break;
+    c = t.next[o];
+  } while(c != first && walked <= nc);
+  return walked;
+}
+
+// The sum of walk_length() from `start_of(v)` over the vertices v in [b, e) that have a start
+// (start_of(v) != NO_CORNER). A step of a walk is two dependent loads, at random places when
+// the file is shuffled, so one walk at a time waits for memory at every step: here 16 walks go
+// at once, a step of each in turn, and their loads overlap (the 2M part's walks in file order:
+// 105 -> 66 ms).
+template <typename StartOf>
+std::size_t walk_lengths(const Soup_topology& t, const StartOf& start_of, std::size_t b, std::size_t e)
+{
+  typedef std::uint32_t I;
+  constexpr int lanes = 16; // 8: 82 ms, 32: 66 ms
+  const std::size_t nc = t.corner_vertex.size();
+  I first[lanes], at[lanes];
+  std::size_t length[lanes];
+  std::size_t v = b, walked = 0;
+  auto start_lane = [&](int k) { // on the next vertex with a start; false when there is none
+    for(; v < e; ++v)
+    {
+      const I c = start_of(v);
+      if(c == Soup_topology::NO_CORNER) continue;
+      first[k] = at[k] = c;
+      length[k] = 0;
+      ++v;
+      return true;
+    }
+    return false;
+  };
+  int active = 0;
+  while(active < lanes && start_lane(active)) ++active;
+  while(active > 0)
+    for(int k = 0; k < active;)
+    {
+      ++length[k];
+      const I o = t.opposite[at[k]];
+      bool done = o == Soup_topology::NO_CORNER;
+      if(!done)
+      {
+        at[k] = t.next[o];
+        done = at[k] == first[k] || length[k] > nc;
+      }
+      if(!done) { ++k; continue; }
+      walked += length[k];
+      if(start_lane(k)) continue;
+      --active; // the last lane takes this one's place
+      first[k] = first[active];
+      at[k] = at[active];
+      length[k] = length[active];
+    }
+  return walked;
+}
+
 // The topology of the polygons given by their starts and corners (moved in).
 inline Soup_topology soup_topology(std::size_t number_of_points, std::vector<std::uint32_t> corner_start,
                                    std::vector<std::uint32_t> corner_vertex)
@@ -514,6 +583,21 @@ inline Soup_topology soup_topology(std::size_t number_of_points, std::vector<std
     }
     std::vector<I>().swap(fill);
   });
+  // Whether corner c's edge leaves the smaller end, one bit a corner: the pairs below compare
+  // those bits (750 kB on the 2M part, in cache) instead of the two corners' vertices, loads at
+  // random places in the 24 MB of corners when the file is shuffled (the 2M part in file
+  // order: the pairing, 72 -> 40 ms).
+  std::vector<std::uint64_t> leaves_smaller_end((std::size_t(nc) + 63) / 64);
+  read_loop(leaves_smaller_end.size(), [&](std::size_t b, std::size_t e) {
+    for(std::size_t w = b; w < e; ++w)
+    {
+      std::uint64_t bits = 0;
+      for(std::size_t c = 64 * w; c < (std::min)(std::size_t(nc), 64 * w + 64); ++c)
+        bits |= std::uint64_t(cv[c] < cv[t.next[c]]) << (c % 64);
+      leaves_smaller_end[w] = bits;
+    }
+  });
+  auto leaves_smaller = [&](I c) { return (leaves_smaller_end[c / 64] >> (c % 64)) & 1; };
   // The edges of each bucket, in parallel: a bucket's pairs write their own corners only.
   t.opposite.assign(nc, Soup_topology::NO_CORNER);
   std::atomic<std::size_t> edges(0), non_manifold_edges(0), inconsistent_edges(0);
@@ -533,7 +617,7 @@ inline Soup_topology soup_topology(std::size_t number_of_points, std::vector<std
         else if(uses == 2)
         {
           const I c1 = it->second, c2 = (it + 1)->second;
-          if(cv[c1] == cv[c2]) ++block_inconsistent; // same direction
+          if(leaves_smaller(c1) == leaves_smaller(c2)) ++block_inconsistent; // same direction
           else
           {
             t.opposite[c1] = c2;
@@ -563,17 +647,6 @@ inline Soup_topology soup_topology(std::size_t number_of_points, std::vector<std
   // fan, so the walks meet all corners exactly when every vertex has one fan. This replaced a
   // union-find over the corners; with the buckets paired in parallel, the topology of the 2M
   // part (renumbered) fell from 135 to 50 ms, and its buckets from 30 to 22 ms.
-  auto walk_length = [&](I first) {
-    I c = first, walked = 0;
-    do
-    {
-      ++walked;
-      const I o = t.opposite[c];
-      if(o == Soup_topology::NO_CORNER) break;
-      c = t.next[o];
-    } while(c != first && walked <= nc);
-    return walked;
-  };
   {
     // The starts, in parallel: any corner, then the one after a border edge. Several writers of
     // one vertex leave any of their corners, which is all the walk needs.
@@ -590,11 +663,7 @@ inline Soup_topology soup_topology(std::size_t number_of_points, std::vector<std
     });
     std::atomic<std::size_t> walked(0);
     read_loop(number_of_points, [&](std::size_t b, std::size_t e) {
-      std::size_t block_walked = 0;
-      for(std::size_t v = b; v < e; ++v)
-        if(walk_start[v].load(std::memory_order_relaxed) != Soup_topology::NO_CORNER)
-          block_walked += walk_length(walk_start[v].load(std::memory_order_relaxed));
-      walked += block_walked;
+      walked += walk_lengths(t, [&](std::size_t v) { return walk_start[v].load(std::memory_order_relaxed); }, b, e);
     });
     if(walked == nc) return t; // no non-manifold vertex
   }
@@ -615,7 +684,7 @@ inline Soup_topology soup_topology(std::size_t number_of_points, std::vector<std
   }
   std::size_t non_manifold_vertices = 0;
   for(std::size_t v = 0; v < number_of_points; ++v)
-    non_manifold_vertices += corners_at[v] != 0 && (borders_into[v] > 1 || walk_length(walk_start[v]) != corners_at[v]);
+    non_manifold_vertices += corners_at[v] != 0 && (borders_into[v] > 1 || walk_length(t, walk_start[v]) != corners_at[v]);
   d.non_manifold_vertices = non_manifold_vertices;
   return t;
 }

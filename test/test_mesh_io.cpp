@@ -603,57 +603,72 @@ TEST_CASE("the soup's defects: one fan per vertex, found by walks around the ver
 
 TEST_CASE("the walks around the vertices, 16 at a time, sum the lengths of the walks one by one", "[io][bad-input]")
 {
-  // A shuffled closed torus; then with vertices glued in pairs (two closed fans each); then
-  // with faces removed as well (open fans, starts after border edges).
-  const sp_test::Soup torus = sp_test::torus_soup(3., 1., 40, 24, 0., 0);
-  const std::size_t nv = torus.points.size();
-  std::mt19937 random(7);
-  std::vector<std::size_t> vertex_perm(nv);
-  std::iota(vertex_perm.begin(), vertex_perm.end(), std::size_t(0));
-  std::shuffle(vertex_perm.begin(), vertex_perm.end(), random);
-  std::vector<std::vector<std::size_t>> faces;
-  for(const auto& f : torus.faces)
+  // A shuffled closed torus of triangles, of quads, of both; then with vertices glued in pairs
+  // (two closed fans each); then with faces removed as well (open fans, starts after border
+  // edges). The walks take the next corner without its load on triangles and on quads.
+  for(int kind = 0; kind < 3; ++kind)
   {
-    std::vector<std::size_t> g;
-    for(std::size_t v : f) g.push_back(vertex_perm[v]);
-    faces.push_back(g);
-  }
-  std::shuffle(faces.begin(), faces.end(), random);
-  for(int variant = 0; variant < 3; ++variant)
-  {
-    INFO("variant " << variant);
-    std::vector<std::vector<std::size_t>> soup = faces;
-    std::size_t glued = 0;
-    if(variant >= 1) // grid vertex (i + 20, 12) onto (i, 0): far apart, no common neighbour
-      for(std::size_t i = 0; i < 40; i += 4, ++glued)
-        for(auto& f : soup)
-          for(std::size_t& v : f)
-            if(v == vertex_perm[12 * 40 + (i + 20) % 40]) v = vertex_perm[i];
-    if(variant == 2)
-      for(std::size_t k = 0; k < 30; ++k) soup.erase(soup.begin() + std::ptrdiff_t(k * 61));
-    const SP::IO::internal::Soup_topology t = SP::IO::internal::soup_topology(nv, SP::IO::Polygon_list::from(soup));
-    REQUIRE(t.defects.non_manifold_edges == 0);
-    REQUIRE(t.defects.inconsistent_edges == 0);
-    if(variant == 1) CHECK(t.defects.non_manifold_vertices == glued);
-    if(variant == 0) CHECK(t.defects.none());
-    // starts: a vertex's first corner, or the corner after a border edge into it
-    std::vector<std::uint32_t> start(nv, SP::IO::internal::Soup_topology::NO_CORNER);
-    for(std::uint32_t c = 0; c < t.corner_vertex.size(); ++c)
-      if(start[t.corner_vertex[c]] == SP::IO::internal::Soup_topology::NO_CORNER) start[t.corner_vertex[c]] = c;
-    for(std::uint32_t c = 0; c < t.corner_vertex.size(); ++c)
-      if(t.opposite[c] == SP::IO::internal::Soup_topology::NO_CORNER) start[t.corner_vertex[t.next[c]]] = t.next[c];
-    auto start_of = [&](std::size_t v) { return start[v]; };
-    for(std::size_t b : {std::size_t(0), std::size_t(5), nv / 2})
-      for(std::size_t e : {nv / 2 + 3, nv})
-      {
-        std::size_t one_by_one = 0;
-        for(std::size_t v = b; v < e; ++v)
-          if(start[v] != SP::IO::internal::Soup_topology::NO_CORNER) one_by_one += SP::IO::internal::walk_length(t, start[v]);
-        CHECK(SP::IO::internal::walk_lengths(t, start_of, b, e) == one_by_one);
-      }
-    const std::size_t all = SP::IO::internal::walk_lengths(t, start_of, 0, nv);
-    if(variant == 0) CHECK(all == t.corner_vertex.size());
-    else CHECK(all < t.corner_vertex.size()); // the glued vertices' second fans are not walked
+    INFO("triangles, quads, both: " << kind);
+    sp_test::Soup torus = sp_test::grid_soup(40, 24, true, true, [](double u, double v) {
+      const double a = 2. * CGAL_PI * u, b = 2. * CGAL_PI * v;
+      return sp_test::Point((3. + std::cos(b)) * std::cos(a), (3. + std::cos(b)) * std::sin(a), std::sin(b));
+    }, 0., 0, kind > 0);
+    if(kind == 2) // one quad in two triangles
+    {
+      const std::vector<std::size_t> q = torus.faces[100];
+      torus.faces[100] = {q[0], q[1], q[2]};
+      torus.faces.push_back({q[0], q[2], q[3]});
+    }
+    const std::size_t nv = torus.points.size();
+    std::mt19937 random(7);
+    std::vector<std::size_t> vertex_perm(nv);
+    std::iota(vertex_perm.begin(), vertex_perm.end(), std::size_t(0));
+    std::shuffle(vertex_perm.begin(), vertex_perm.end(), random);
+    std::vector<std::vector<std::size_t>> faces;
+    for(const auto& f : torus.faces)
+    {
+      std::vector<std::size_t> g;
+      for(std::size_t v : f) g.push_back(vertex_perm[v]);
+      faces.push_back(g);
+    }
+    std::shuffle(faces.begin(), faces.end(), random);
+    for(int variant = 0; variant < 3; ++variant)
+    {
+      INFO("variant " << variant);
+      std::vector<std::vector<std::size_t>> soup = faces;
+      std::size_t glued = 0;
+      if(variant >= 1) // grid vertex (i + 20, 12) onto (i, 0): far apart, no common neighbour
+        for(std::size_t i = 0; i < 40; i += 4, ++glued)
+          for(auto& f : soup)
+            for(std::size_t& v : f)
+              if(v == vertex_perm[12 * 40 + (i + 20) % 40]) v = vertex_perm[i];
+      if(variant == 2)
+        for(std::size_t k = 0; k < 30; ++k) soup.erase(soup.begin() + std::ptrdiff_t(k * 61));
+      const SP::IO::internal::Soup_topology t = SP::IO::internal::soup_topology(nv, SP::IO::Polygon_list::from(soup));
+      CHECK(t.corners_per_polygon == (kind == 0 ? 3u : kind == 1 ? 4u : 0u));
+      REQUIRE(t.defects.non_manifold_edges == 0);
+      REQUIRE(t.defects.inconsistent_edges == 0);
+      if(variant == 1) CHECK(t.defects.non_manifold_vertices == glued);
+      if(variant == 0) CHECK(t.defects.none());
+      // starts: a vertex's first corner, or the corner after a border edge into it
+      std::vector<std::uint32_t> start(nv, SP::IO::internal::Soup_topology::NO_CORNER);
+      for(std::uint32_t c = 0; c < t.corner_vertex.size(); ++c)
+        if(start[t.corner_vertex[c]] == SP::IO::internal::Soup_topology::NO_CORNER) start[t.corner_vertex[c]] = c;
+      for(std::uint32_t c = 0; c < t.corner_vertex.size(); ++c)
+        if(t.opposite[c] == SP::IO::internal::Soup_topology::NO_CORNER) start[t.corner_vertex[t.next[c]]] = t.next[c];
+      auto start_of = [&](std::size_t v) { return start[v]; };
+      for(std::size_t b : {std::size_t(0), std::size_t(5), nv / 2})
+        for(std::size_t e : {nv / 2 + 3, nv})
+        {
+          std::size_t one_by_one = 0;
+          for(std::size_t v = b; v < e; ++v)
+            if(start[v] != SP::IO::internal::Soup_topology::NO_CORNER) one_by_one += SP::IO::internal::walk_length(t, start[v]);
+          CHECK(SP::IO::internal::walk_lengths(t, start_of, b, e) == one_by_one);
+        }
+      const std::size_t all = SP::IO::internal::walk_lengths(t, start_of, 0, nv);
+      if(variant == 0) CHECK(all == t.corner_vertex.size());
+      else CHECK(all < t.corner_vertex.size()); // the glued vertices' second fans are not walked
+    }
   }
 }
 

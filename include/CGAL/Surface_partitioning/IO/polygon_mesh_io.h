@@ -453,6 +453,7 @@ struct Soup_topology
   std::vector<std::uint32_t> corner_vertex;
   std::vector<std::uint32_t> next;          // the next corner in the polygon
   std::vector<std::uint32_t> opposite;      // the corner of the same edge in the other direction, or NO_CORNER
+  std::uint32_t corners_per_polygon = 0;    // k if every polygon has k corners, else 0
   std::size_t number_of_edges = 0;
   Soup_defects defects;
 };
@@ -474,6 +475,19 @@ inline std::size_t walk_length(const Soup_topology& t, std::uint32_t first)
     c = t.next[o];
   } while(c != first && walked <= nc);
   return walked;
+}
+
+// next[c], without its load when every polygon is a triangle or a quad (nearly every FE mesh):
+// in a shuffled file, that load is a cache miss at each step of a walk (the 2M part's walks in
+// file order: 66 -> 30 ms).
+inline std::uint32_t corner_after(const Soup_topology& t, std::uint32_t c)
+{
+  switch(t.corners_per_polygon)
+  {
+  case 3: return c % 3 == 2 ? c - 2 : c + 1;
+  case 4: return c % 4 == 3 ? c - 3 : c + 1;
+  default: return t.next[c];
+  }
 }
 
 // The sum of walk_length() from `start_of(v)` over the vertices v in [b, e) that have a start
@@ -512,7 +526,7 @@ std::size_t walk_lengths(const Soup_topology& t, const StartOf& start_of, std::s
       bool done = o == Soup_topology::NO_CORNER;
       if(!done)
       {
-        at[k] = t.next[o];
+        at[k] = corner_after(t, o);
         done = at[k] == first[k] || length[k] > nc;
       }
       if(!done) { ++k; continue; }
@@ -538,16 +552,22 @@ inline Soup_topology soup_topology(std::size_t number_of_points, std::vector<std
   const I nc = I(t.corner_vertex.size());
   const std::size_t nf = t.corner_start.size() - 1;
   t.next.resize(nc);
+  const I first_size = nf > 0 ? t.corner_start[1] - t.corner_start[0] : 0;
+  std::atomic<bool> uniform(nf > 0 && t.corner_start[0] == 0);
   read_loop(nf, [&](std::size_t b, std::size_t e) {
+    bool block_uniform = true;
     for(std::size_t f = b; f < e; ++f)
     {
       const I first = t.corner_start[f];
+      block_uniform = block_uniform && t.corner_start[f + 1] - first == first_size;
       if(first == t.corner_start[f + 1]) continue;
       const I last = t.corner_start[f + 1] - 1;
       for(I c = first; c < last; ++c) t.next[c] = c + 1;
       t.next[last] = first;
     }
+    if(!block_uniform) uniform = false;
   });
+  if(uniform) t.corners_per_polygon = first_size;
   const std::vector<I>& cv = t.corner_vertex;
   // The directed edge (u -> v) of corner c, bucketed by its smaller end: a counting sort, with
   // one count per vertex for each of a few ranges of corners, so that the ranges count and

@@ -609,10 +609,7 @@ TEST_CASE("the walks around the vertices, 16 at a time, sum the lengths of the w
   for(int kind = 0; kind < 3; ++kind)
   {
     INFO("triangles, quads, both: " << kind);
-    sp_test::Soup torus = sp_test::grid_soup(40, 24, true, true, [](double u, double v) {
-      const double a = 2. * CGAL_PI * u, b = 2. * CGAL_PI * v;
-      return sp_test::Point((3. + std::cos(b)) * std::cos(a), (3. + std::cos(b)) * std::sin(a), std::sin(b));
-    }, 0., 0, kind > 0);
+    sp_test::Soup torus = sp_test::torus_soup(3., 1., 40, 24, 0., 0, kind > 0);
     if(kind == 2) // one quad in two triangles
     {
       const std::vector<std::size_t> q = torus.faces[100];

@@ -136,12 +136,12 @@ inline Soup cylinder_soup(double r, double h, int nu, int nv, double jitter = 0.
 }
 
 // Torus of major radius R and minor radius r around z; outward normals.
-inline Soup torus_soup(double R, double r, int nu, int nv, double jitter = 0., unsigned seed = 0)
+inline Soup torus_soup(double R, double r, int nu, int nv, double jitter = 0., unsigned seed = 0, bool quads = false)
 {
   return grid_soup(nu, nv, true, true, [R, r](double u, double v) {
     const double a = 2. * CGAL_PI * u, b = 2. * CGAL_PI * v;
     return Point((R + r * std::cos(b)) * std::cos(a), (R + r * std::cos(b)) * std::sin(a), r * std::sin(b));
-  }, jitter, seed);
+  }, jitter, seed, quads);
 }
 
 // z = (x^2 - y^2) / 2 over [-s, s]^2, normals up.

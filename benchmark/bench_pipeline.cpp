@@ -4,7 +4,7 @@
 //
 //   build/bin/bench_pipeline [--quick] [--large PATH.off(.gz)] [--threads N]
 //
-// Prints, per mesh and stage: median wall time over repetitions, items per second, the
+// Prints, per mesh and stage: the best wall time over repetitions (best_time()), items per second, the
 // process's peak resident memory after the stage, and the ratio to the peer. Run it as
 // `GLIBC_TUNABLES=glibc.malloc.hugetlb=1 build/bin/bench_pipeline` for the allocator of the
 // command line (which sets it itself).
@@ -40,6 +40,7 @@
 #include <iostream>
 #include <iterator>
 #include <limits>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -78,19 +79,23 @@ double stage_memory_mb(const std::function<void()>& f)
   return std::max(0., status_mb("VmHWM:") - before);
 }
 
-double median_time(int reps, const std::function<void()>& f)
+// The fastest of at least `reps` runs, and of more while they take under a quarter of a second in
+// all (at most 50): the minimum is the statistic least moved by other load, and millisecond
+// stages get enough runs for it (the 20k torus's floor moved by 15 % between binaries with a
+// median of 3). Every ratio of the bench compares the same statistic.
+double best_time(int reps, const std::function<void()>& f)
 {
-  std::vector<double> t;
-  for(int i = 0; i < reps; ++i)
+  double best = std::numeric_limits<double>::infinity(), total = 0.;
+  for(int i = 0; i < reps || (total < 0.25 && i < 50); ++i)
   {
     CGAL::Real_timer timer;
     timer.start();
     f();
     timer.stop();
-    t.push_back(timer.time());
+    best = std::min(best, timer.time());
+    total += timer.time();
   }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
+  return best;
 }
 
 void row(const std::string& mesh, const std::string& stage, std::size_t items, const char* unit, double seconds,
@@ -254,7 +259,7 @@ int main(int argc, char** argv)
                                        SP::Curvature_estimator::QUARTIC, SP::Curvature_estimator::JET4})
       {
         SP::Patch_curvatures c;
-        const double t = median_time(1, [&] {
+        const double t = best_time(1, [&] {
           c = SP::estimate_patch_vertex_curvatures<CGAL::Sequential_tag>(m, one, SP::parameters::curvature_estimator(e)); });
         double se = 0., mx = 0.;
         std::size_t k = 0;
@@ -275,27 +280,27 @@ int main(int argc, char** argv)
     std::printf("\n");
   }
 
-  std::printf("%-22s %-34s %11s %14s %11s   %s\n", "mesh", "stage", "median", "rate", "peak RSS", "ratio to peer");
+  std::printf("%-22s %-34s %11s %14s %11s   %s\n", "mesh", "stage", "best", "rate", "peak RSS", "ratio to peer");
   struct Scaling { std::string mesh; double g2_off_ns, full_ns; std::size_t patches; };
   std::vector<Scaling> per_face;
   for(const Case& c : cases)
   {
     Mesh mesh;
-    const int reps = quick ? 3 : 3;
-    const double t_cgal_read = median_time(reps, [&] { Mesh m; CGAL::Polygon_mesh_processing::IO::read_polygon_mesh(c.path, m); });
+    const int reps = 3;
+    const double t_cgal_read = best_time(reps, [&] { Mesh m; CGAL::Polygon_mesh_processing::IO::read_polygon_mesh(c.path, m); });
     SP::IO::Input_summary in;
-    const double t_read = median_time(reps, [&] { Mesh m; in = SP::IO::read_polygon_mesh_in_order(c.path, m); mesh = std::move(m); });
+    const double t_read = best_time(reps, [&] { Mesh m; in = SP::IO::read_polygon_mesh_in_order(c.path, m); mesh = std::move(m); });
     const std::size_t nf = num_faces(mesh), nv = num_vertices(mesh);
     row(c.name, "peer: PMP::IO::read_polygon_mesh", nf, "faces", t_cgal_read);
     row(c.name, "read (ours: + order, repair map)", nf, "faces", t_read, t_cgal_read, "CGAL read");
     std::vector<double> floor_points;
     std::vector<std::uint32_t> floor_corners, floor_offsets;
-    const double t_floor = median_time(reps, [&] { parse_off_floor(c.path, floor_points, floor_corners, floor_offsets); });
+    const double t_floor = best_time(reps, [&] { parse_off_floor(c.path, floor_points, floor_corners, floor_offsets); });
     row(c.name, "floor: tokenize into flat arrays", nf, "faces", t_floor, t_read, "our read");
     std::printf("%-22s %-34s %8.1fx the floor (goal <= 3x)\n", c.name.c_str(), "read / floor", t_read / t_floor);
     // the command line's read: a shuffled file renumbered along a space-filling curve
     bool renumbered = false;
-    const double t_local = median_time(reps, [&] {
+    const double t_local = best_time(reps, [&] {
       Mesh m;
       renumbered = !SP::IO::read_polygon_mesh_in_local_order(c.path, m).vertex_of_point.empty();
     });
@@ -305,23 +310,23 @@ int main(int argc, char** argv)
 
     auto pid = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:pid", 0).first;
     auto eif = mesh.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
-    const double t_sharp = median_time(reps, [&] { PMP::sharp_edges_segmentation(mesh, 30., eif, pid); });
-    const double t_g1_seq = median_time(reps, [&] { SP::g1_partition<CGAL::Sequential_tag>(mesh, pid); });
-    const double t_g1 = median_time(reps, [&] { SP::g1_partition(mesh, pid); });
+    const double t_sharp = best_time(reps, [&] { PMP::sharp_edges_segmentation(mesh, 30., eif, pid); });
+    const double t_g1_seq = best_time(reps, [&] { SP::g1_partition<CGAL::Sequential_tag>(mesh, pid); });
+    const double t_g1 = best_time(reps, [&] { SP::g1_partition(mesh, pid); });
     row(c.name, "peer: PMP::sharp_edges_segmentation", nf, "faces", t_sharp);
     row(c.name, "G1 partition (30 deg), 1 thread", nf, "faces", t_g1_seq, t_sharp, "sharp_edges_segmentation");
     row(c.name, "G1 partition (30 deg), all threads", nf, "faces", t_g1, t_sharp, "sharp_edges_segmentation");
 
-    const double t_q1 = median_time(reps, [&] { SP::estimate_patch_vertex_curvatures<CGAL::Sequential_tag>(mesh, pid); });
-    const double t_qp = median_time(reps, [&] { SP::estimate_patch_vertex_curvatures<CGAL::Parallel_if_available_tag>(mesh, pid); });
-    const double t_4 = median_time(1, [&] {
+    const double t_q1 = best_time(reps, [&] { SP::estimate_patch_vertex_curvatures<CGAL::Sequential_tag>(mesh, pid); });
+    const double t_qp = best_time(reps, [&] { SP::estimate_patch_vertex_curvatures<CGAL::Parallel_if_available_tag>(mesh, pid); });
+    const double t_4 = best_time(1, [&] {
       SP::estimate_patch_vertex_curvatures<CGAL::Sequential_tag>(mesh, pid, SP::parameters::curvature_estimator(SP::Curvature_estimator::QUARTIC)); });
     double t_j2 = 0., t_j4 = 0.;
     if(nv <= 120000)
     {
-      t_j2 = median_time(1, [&] {
+      t_j2 = best_time(1, [&] {
         SP::estimate_patch_vertex_curvatures<CGAL::Sequential_tag>(mesh, pid, SP::parameters::curvature_estimator(SP::Curvature_estimator::JET2)); });
-      t_j4 = median_time(1, [&] {
+      t_j4 = best_time(1, [&] {
         SP::estimate_patch_vertex_curvatures<CGAL::Sequential_tag>(mesh, pid, SP::parameters::curvature_estimator(SP::Curvature_estimator::JET4)); });
       row(c.name, "peer: jet2 (Monge 2/2, 1 thread)", nv, "vert", t_j2);
       row(c.name, "peer: jet4 (Monge 4/4, 1 thread)", nv, "vert", t_j4);
@@ -332,10 +337,10 @@ int main(int argc, char** argv)
 
     SP::Hybrid_partitioner* keep = nullptr;
     std::unique_ptr<SP::Hybrid_partitioner> hp;
-    const double t_g1only = median_time(reps, [&] { hp.reset(new SP::Hybrid_partitioner(mesh, SP::parameters::g2_mode(SP::G2_mode::OFF))); });
-    const double t_hybrid = median_time(reps, [&] { hp.reset(new SP::Hybrid_partitioner(mesh)); });
+    const double t_g1only = best_time(reps, [&] { hp.reset(new SP::Hybrid_partitioner(mesh, SP::parameters::g2_mode(SP::G2_mode::OFF))); });
+    const double t_hybrid = best_time(reps, [&] { hp.reset(new SP::Hybrid_partitioner(mesh)); });
     keep = hp.get();
-    const double t_planar = median_time(1, [&] {
+    const double t_planar = best_time(1, [&] {
       SP::Hybrid_partitioner p(mesh, SP::parameters::use_planar_regions(true)); });
     row(c.name, "pipeline G1+curvatures (G2 off)", nf, "faces", t_g1only, t_cgal_read, "CGAL read");
     row(c.name, "  histograms+markers+G2 (auto-off)", nf, "faces", std::max(1e-9, t_hybrid - t_g1only));
@@ -343,13 +348,33 @@ int main(int argc, char** argv)
     row(c.name, "pipeline with planar regions", nf, "faces", t_planar, t_hybrid, "pipeline without");
     std::printf("%-22s %-34s %8.2fx G1+curvatures (goal <= 1x)\n", c.name.c_str(), "automatic G2 / (G1+curvatures)",
                 std::max(1e-9, t_hybrid - t_g1only) / t_g1only);
+    { // the same, stage by stage within the fastest automatic run (the stages the command line reports)
+      std::map<std::string, double> fastest;
+      double fastest_total = std::numeric_limits<double>::infinity();
+      best_time(reps, [&] {
+        std::map<std::string, double> stage_seconds;
+        std::string stage;
+        CGAL::Real_timer clock;
+        clock.start();
+        double last = 0.;
+        SP::Hybrid_partitioner p(mesh, SP::parameters::stage_callback([&](const char* next) {
+          if(!stage.empty()) stage_seconds[stage] += clock.time() - last;
+          last = clock.time();
+          stage = next;
+        }));
+        if(clock.time() < fastest_total) { fastest_total = clock.time(); fastest = stage_seconds; }
+      });
+      std::printf("%-22s %-34s %8.2fx the G1 and curvature stages (G1 %.4f s, curvatures %.4f s, G2 %.4f s)\n",
+                  c.name.c_str(), "G2 stage alone / (G1+curvatures)", fastest["G2"] / (fastest["G1"] + fastest["curvatures"]),
+                  fastest["G1"], fastest["curvatures"], fastest["G2"]);
+    }
 #ifdef CGAL_LINKED_WITH_TBB
     { // the same pipeline on one thread (issue 15: two threads at least 1.6x one)
       std::unique_ptr<SP::Hybrid_partitioner> one_thread_run;
       double t_one = 0.;
       {
         tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
-        t_one = median_time(reps, [&] { one_thread_run.reset(new SP::Hybrid_partitioner(mesh)); });
+        t_one = best_time(reps, [&] { one_thread_run.reset(new SP::Hybrid_partitioner(mesh)); });
       }
       row(c.name, "pipeline (auto), 1 thread", nf, "faces", t_one, t_hybrid, "all threads");
       std::printf("%-22s %-34s %8.2fx one thread, on %d threads (goal >= 1.6x on 2)\n", c.name.c_str(),
@@ -378,17 +403,17 @@ int main(int argc, char** argv)
       if(keep->faces_of(p).size() > keep->faces_of(largest).size()) largest = p;
     const std::size_t pf = keep->faces_of(largest).size();
     SP::Curvature_histogram h;
-    const double t_hist = median_time(reps, [&] { h = keep->histogram(largest, SP::Curvature_type::MEAN); });
+    const double t_hist = best_time(reps, [&] { h = keep->histogram(largest, SP::Curvature_type::MEAN); });
     std::vector<double> markers = h.markers;
     if(markers.empty()) markers = {0.5 * (h.minimum + h.maximum)};
-    const double t_prev = median_time(reps, [&] { keep->preview(largest, SP::Curvature_type::MEAN, markers); });
+    const double t_prev = best_time(reps, [&] { keep->preview(largest, SP::Curvature_type::MEAN, markers); });
     row(c.name, "histogram of the largest patch", pf, "faces", t_hist);
     row(c.name, "preview of the largest patch", pf, "faces", t_prev);
 
     std::vector<long> labels(nf);
     for(std::size_t f = 0; f < nf; ++f) labels[f] = long(keep->face_patches()[f]);
-    const double t_write = median_time(reps, [&] { SP::IO::write_labels("/tmp/sp_bench.labels", labels); });
-    const double t_ply = median_time(reps, [&] { SP::IO::write_partitioned_mesh("/tmp/sp_bench.ply", in, labels); });
+    const double t_write = best_time(reps, [&] { SP::IO::write_labels("/tmp/sp_bench.labels", labels); });
+    const double t_ply = best_time(reps, [&] { SP::IO::write_partitioned_mesh("/tmp/sp_bench.ply", in, labels); });
     row(c.name, "write labels", nf, "faces", t_write);
     row(c.name, "write PLY", nf, "faces", t_ply);
     const double t_cli = t_read + t_hybrid + t_write + t_ply;

@@ -10,6 +10,7 @@
 #define CGAL_SURFACE_PARTITIONING_SURFACE_CLASSIFICATION_H
 
 #include <CGAL/Surface_partitioning/internal/mesh_state.h>
+#include <CGAL/Surface_partitioning/internal/primitive_fit.h>
 #include <CGAL/Surface_partitioning/curvature_histogram.h>
 
 #include <Eigen/Dense>
@@ -17,6 +18,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <vector>
@@ -99,32 +101,82 @@ struct Patch_samples
   double rms_to(const std::function<double(const Vec3&)>& distance) const
   {
     double e = 0.;
-    for(const Vec3& p : points) e += distance(p) * distance(p);
+    for(const Vec3& p : points)
+    {
+      const double d = distance(p);
+      e += d * d;
+    }
     return std::sqrt(e / double(points.size()));
   }
 };
 
+// How gather_node_samples() finds a patch's distinct nodes and its faces: by sorting them, or
+// by marking them in bit sets of all the records and faces of the mesh. Both give the nodes
+// in the order of their records (records are numbered vertex by vertex), hence the same samples.
+enum class Node_gathering { AUTOMATIC, BY_SORTING, BY_MARKING };
+
 // Nodes of the patch, interior ones (all faces in the patch) preferred for the curvatures:
-// border nodes take in-between values.
-inline void gather_node_samples(const Mesh_state& st, const std::vector<Index>& faces, Patch_samples& out)
+// border nodes take in-between values. A patch with a good share of the mesh marks its records
+// and faces in bit sets; a small one sorts them, which costs nothing in the mesh's size (the
+// one patch of the 4M-face torus: sorting its corners and searching its faces took most of
+// the 2.8 s of its classification).
+inline void gather_node_samples(const Mesh_state& st, const std::vector<Index>& faces, Patch_samples& out,
+                                Node_gathering how = Node_gathering::AUTOMATIC)
 {
   const Face_graph_arrays& a = st.arrays;
-  std::vector<std::pair<Index, std::uint32_t>> node_records;
-  for(Index f : faces)
-    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
-      node_records.emplace_back(a.corner_vertex[c], st.corner_record[c]);
-  std::sort(node_records.begin(), node_records.end());
-  node_records.erase(std::unique(node_records.begin(), node_records.end()), node_records.end());
-  std::vector<Index> sorted_faces(faces.begin(), faces.end());
-  std::sort(sorted_faces.begin(), sorted_faces.end());
+  const std::vector<std::uint32_t>& record_start = st.curvatures.m_start;
+  const std::size_t number_of_records = st.curvatures.m_records.size();
+  std::size_t corners = 0;
+  for(Index f : faces) corners += a.face_start[f + 1] - a.face_start[f];
+  if(how == Node_gathering::AUTOMATIC)
+    how = 16 * corners >= number_of_records + a.number_of_faces ? Node_gathering::BY_MARKING : Node_gathering::BY_SORTING;
+
   std::vector<std::uint32_t> interior_records, border_records;
-  for(const auto& x : node_records)
+  auto add_node = [&](Index v, std::uint32_t record, bool interior) {
+    out.points.push_back(a.point(v));
+    (interior ? interior_records : border_records).push_back(record);
+  };
+  if(how == Node_gathering::BY_MARKING)
   {
-    bool interior = true;
-    for(std::size_t i = a.vertex_start[x.first]; i < a.vertex_start[x.first + 1] && interior; ++i)
-      interior = std::binary_search(sorted_faces.begin(), sorted_faces.end(), a.vertex_faces[i]);
-    out.points.push_back(a.point(x.first));
-    (interior ? interior_records : border_records).push_back(x.second);
+    std::vector<std::uint64_t> record_marked((number_of_records + 63) / 64, 0), face_marked((a.number_of_faces + 63) / 64, 0);
+    auto marked = [](const std::vector<std::uint64_t>& bits, std::size_t i) { return (bits[i / 64] >> (i % 64)) & 1u; };
+    for(Index f : faces)
+    {
+      face_marked[f / 64] |= std::uint64_t(1) << (f % 64);
+      for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+        record_marked[st.corner_record[c] / 64] |= std::uint64_t(1) << (st.corner_record[c] % 64);
+    }
+    Index v = 0; // the vertex of the records in turn
+    for(std::size_t word = 0; word < record_marked.size(); ++word)
+      for(std::size_t bit = 0; bit < 64 && (record_marked[word] >> bit) != 0; ++bit) // up to the highest bit set
+      {
+        if(((record_marked[word] >> bit) & 1u) == 0) continue;
+        const std::uint32_t r = std::uint32_t(64 * word + bit);
+        while(record_start[v + 1] <= r) ++v;
+        bool interior = true;
+        for(std::size_t i = a.vertex_start[v]; i < a.vertex_start[v + 1] && interior; ++i)
+          interior = marked(face_marked, a.vertex_faces[i]) != 0;
+        add_node(v, r, interior);
+      }
+  }
+  else
+  {
+    std::vector<std::pair<Index, std::uint32_t>> node_records;
+    node_records.reserve(corners);
+    for(Index f : faces)
+      for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+        node_records.emplace_back(a.corner_vertex[c], st.corner_record[c]);
+    std::sort(node_records.begin(), node_records.end());
+    node_records.erase(std::unique(node_records.begin(), node_records.end()), node_records.end());
+    std::vector<Index> sorted_faces(faces.begin(), faces.end());
+    std::sort(sorted_faces.begin(), sorted_faces.end());
+    for(const auto& x : node_records)
+    {
+      bool interior = true;
+      for(std::size_t i = a.vertex_start[x.first]; i < a.vertex_start[x.first + 1] && interior; ++i)
+        interior = std::binary_search(sorted_faces.begin(), sorted_faces.end(), a.vertex_faces[i]);
+      add_node(x.first, x.second, interior);
+    }
   }
   if(interior_records.size() < 6)
     interior_records.insert(interior_records.end(), border_records.begin(), border_records.end());
@@ -201,37 +253,45 @@ inline void fit_cone(const Patch_samples& x, const Vec3& axis, double normal_alo
 }
 
 // Torus: the centres p - n / tube of the tube circles lie on the spine circle. Its plane gives
-// the axis, its centre and mean radius the axis point and the major radius.
+// the axis, its centre and mean radius the axis point and the major radius. The centres are
+// computed where they are used: on the 4M-face torus they and the former n x 3 least-squares
+// system (now the circle fit's normal equations) took 200 MB.
 inline void fit_torus(const Patch_samples& x, double tube, Patch_surface& s)
 {
   s.type = Surface_type::TORUS;
   s.radius = 1. / std::abs(tube);
-  std::vector<Vec3> centres;
+  const std::size_t n = x.face_points.size();
+  auto centre = [&](std::size_t i) { return sub(x.face_points[i], scale(x.face_normals[i], 1. / tube)); };
   Vec3 cm{0., 0., 0.};
-  for(std::size_t i = 0; i < x.face_points.size(); ++i)
-  {
-    centres.push_back(sub(x.face_points[i], scale(x.face_normals[i], 1. / tube)));
-    cm = add(cm, centres.back());
-  }
-  cm = scale(cm, 1. / double(centres.size()));
+  for(std::size_t i = 0; i < n; ++i) cm = add(cm, centre(i));
+  cm = scale(cm, 1. / double(n));
   Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
-  for(const Vec3& c : centres) { const Eigen::Vector3d d = to_eigen(sub(c, cm)); S += d * d.transpose(); }
+  for(std::size_t i = 0; i < n; ++i) { const Eigen::Vector3d d = to_eigen(sub(centre(i), cm)); add_outer_product(S, d, d); }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> spine(S);
   s.axis = normalized(to_vec(spine.eigenvectors().col(0)));
-  // the spine circle's centre: least squares over |c - x|^2 = R^2 in the spine plane
-  Eigen::MatrixXd A(centres.size(), 3);
-  Eigen::VectorXd rhs(centres.size());
+  // the spine circle: the algebraic circle fit of the centres in the spine plane, in
+  // coordinates scaled to a unit RMS (as fit_primitive() scales them: a well-conditioned system)
   const Vec3 e1 = normalized(to_vec(spine.eigenvectors().col(2))), e2 = cross(s.axis, e1);
-  for(std::size_t i = 0; i < centres.size(); ++i)
+  std::vector<Eigen::Vector2d> in_plane(n);
+  double squares = 0.;
+  for(std::size_t i = 0; i < n; ++i)
   {
-    const Vec3 d = sub(centres[i], cm);
-    const double u = dot(d, e1), v = dot(d, e2);
-    A(Eigen::Index(i), 0) = 2. * u; A(Eigen::Index(i), 1) = 2. * v; A(Eigen::Index(i), 2) = 1.;
-    rhs[Eigen::Index(i)] = u * u + v * v;
+    const Vec3 d = sub(centre(i), cm);
+    in_plane[i] = Eigen::Vector2d(dot(d, e1), dot(d, e2));
+    squares += in_plane[i].squaredNorm();
   }
-  const Eigen::Vector3d sol = A.colPivHouseholderQr().solve(rhs);
-  s.point = add(cm, add(scale(e1, sol[0]), scale(e2, sol[1])));
-  s.major_radius = std::sqrt(std::max(0., sol[2] + sol[0] * sol[0] + sol[1] * sol[1]));
+  const double unit = squares > 0. ? std::sqrt(squares / double(n)) : 1.;
+  for(Eigen::Vector2d& q : in_plane) q /= unit;
+  Eigen::Vector2d spine_centre;
+  double spine_radius = 0.;
+  if(!fit_circle_or_sphere<2>(in_plane, spine_centre, spine_radius)) spine_radius = 0.;
+  s.point = add(cm, add(scale(e1, unit * spine_centre[0]), scale(e2, unit * spine_centre[1])));
+  s.major_radius = unit * spine_radius;
+  s.rms_residual = x.rms_to([&](const Vec3& p) {
+    const Vec3 d = sub(p, s.point);
+    const double along = dot(d, s.axis), across = norm(sub(d, scale(s.axis, along)));
+    return std::hypot(across - s.major_radius, along) - s.radius;
+  });
 }
 
 // Surfaces of revolution: the axis is the direction the normals vary least along (the
@@ -300,9 +360,10 @@ inline Patch_surface classify_patch(const Mesh_state& st, const std::vector<Inde
     }
     s.axis = axis;
   }
-  if(k1_const != k2_const)
+  if(k1_const != k2_const && !k1_zero && !k2_zero)
   {
-    // the tube curvature is constant, the other varies around the tube
+    // the tube curvature is constant, the other varies around the tube; a constant zero
+    // curvature is no tube's (an extrusion of a freeform profile)
     fit_torus(x, k1_const ? s.median_k1 : s.median_k2, s);
     return s;
   }

@@ -93,7 +93,7 @@ inline void write_report_surface(std::ostream& out, const Patch_surface& s)
   if(s.type == Surface_type::CONE) { out << ", \"axis\": "; vec(s.axis); out << ", \"apex\": "; vec(s.point); out << ", \"half_angle_deg\": "; num(s.half_angle); }
   if(s.type == Surface_type::SPHERE || s.type == Surface_type::CYLINDER || s.type == Surface_type::TORUS) { out << ", \"radius\": "; num(s.radius); }
   if(s.type == Surface_type::TORUS) { out << ", \"major_radius\": "; num(s.major_radius); }
-  if(s.type != Surface_type::FREEFORM && s.type != Surface_type::TORUS) { out << ", \"rms_residual\": "; num(s.rms_residual); }
+  if(s.type != Surface_type::FREEFORM) { out << ", \"rms_residual\": "; num(s.rms_residual); }
   out << '}';
 }
 

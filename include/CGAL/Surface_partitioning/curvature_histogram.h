@@ -290,15 +290,18 @@ Marker_settings marker_settings_from(const NamedParameters& np)
   return s;
 }
 
-// The q-quantile (nearest rank) of a copy of `v`; 0 for an empty `v`.
-// The same on `v` itself, whose order it changes (not its values): no copy.
-inline double quantile_in_place(std::vector<double>& v, double q)
+// The q-quantile (nearest rank) of the values in [first, last), whose order it changes (not
+// the values); 0 for an empty range. Below, the same on a vector, and on a copy of a vector.
+inline double quantile_in_place(double* first, double* last, double q)
 {
-  if(v.empty()) return 0.;
-  const std::size_t k = std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5));
-  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
-  return v[k];
+  if(first == last) return 0.;
+  const std::size_t n = std::size_t(last - first);
+  const std::size_t k = std::min(n - 1, std::size_t(q * double(n - 1) + 0.5));
+  std::nth_element(first, first + k, last);
+  return first[k];
 }
+
+inline double quantile_in_place(std::vector<double>& v, double q) { return quantile_in_place(v.data(), v.data() + v.size(), q); }
 
 inline double quantile(std::vector<double> v, double q) { return quantile_in_place(v, q); }
 

@@ -360,14 +360,16 @@ inline std::size_t g2_grow_domain(const Mesh_state& st, const std::vector<Index>
   return renumber_clusters(faces, next_id, cluster);
 }
 
-// Nodal values of the records used by a domain's faces (each record once).
-inline std::vector<double> domain_values(const Mesh_state& st, const std::vector<Index>& faces, Curvature_type type,
-                                         std::vector<char>& seen)
+// Nodal values of the records used by a domain's faces (each record once), into `values`;
+// `used` is scratch. Reused buffers keep their memory: on the 4M-face torus, each trial of the
+// automatic mode allocated 32 MB afresh here, and faulted it in.
+inline void domain_values(const Mesh_state& st, const std::vector<Index>& faces, Curvature_type type,
+                          std::vector<char>& seen, std::vector<std::uint32_t>& used, std::vector<double>& values)
 {
-  std::vector<double> values;
-  std::vector<std::uint32_t> used;
-  values.reserve(faces.size()); // about the records of a triangle mesh, half those of a quad mesh
-  used.reserve(faces.size());
+  values.clear();
+  used.clear();
+  values.reserve(faces.size()); // more than the records of a triangle mesh, about those of a quad mesh
+  used.reserve(faces.size());   // (reserved, not grown: growth faulted in each size it passed)
   for(Index f : faces)
     for(std::size_t c = st.arrays.face_start[f]; c < st.arrays.face_start[f + 1]; ++c)
     {
@@ -379,6 +381,14 @@ inline std::vector<double> domain_values(const Mesh_state& st, const std::vector
       values.push_back(rec.valid ? rec.value(type) : std::numeric_limits<double>::quiet_NaN());
     }
   for(std::uint32_t r : used) seen[r] = 0;
+}
+
+inline std::vector<double> domain_values(const Mesh_state& st, const std::vector<Index>& faces, Curvature_type type,
+                                         std::vector<char>& seen)
+{
+  std::vector<double> values;
+  std::vector<std::uint32_t> used;
+  domain_values(st, faces, type, seen, used, values);
   return values;
 }
 
@@ -596,6 +606,13 @@ struct G2_scratch
   std::vector<char> node_seen; // per vertex
   std::vector<std::uint8_t> region_of_record; // per curvature record, for Corner_regions
   std::vector<std::uint8_t> region_of_face;   // per face, for Corner_regions
+  // Buffers of the automatic mode's trials, as large as a patch, and kept between them: on the
+  // 4M-face torus, each trial allocated and faulted in its arrays of 16-32 MB afresh. Two
+  // buffers of values (nodal or per face), a patch's records, its faces by piece of a split.
+  std::vector<double> values, other_values;
+  std::vector<std::uint32_t> used_records;
+  std::vector<Index> faces_by_piece;
+  std::vector<std::size_t> piece_start;
   void resize(const Mesh_state& st)
   {
     cluster.assign(st.arrays.number_of_faces, NO_FACE);
@@ -639,22 +656,37 @@ inline Curvature_histogram patch_histogram(const Mesh_state& st, const std::vect
   return patch_histogram(domain_values(st, faces, type, scratch.seen), type, s, peak_separation);
 }
 
-// The split of the patch `faces` (labelled `id` in `labels`) by the markers; p.patch is `id`.
-inline G2_preview preview_split(const Mesh_state& st, const std::vector<Index>& faces, const std::vector<Index>& labels,
-                                Index id, Curvature_type type, const std::vector<double>& markers,
-                                const G2_growing_rules& rules, G2_scratch& scratch)
+// The pieces of a split as the automatic mode's guards read them, without a copy: the patch's
+// faces, and the piece of each face f in piece_of[f] (a G2_preview holds both as 64-bit copies:
+// 64 MB for the 4M-face torus, for each trial).
+struct Split_pieces
+{
+  const std::vector<Index>& faces;
+  const std::vector<Index>& piece_of;
+  std::size_t number_of_pieces;
+};
+
+inline G2_preview preview_of(const Split_pieces& split, Index id, Curvature_type type, const std::vector<double>& markers)
 {
   G2_preview p;
   p.patch = id;
   p.type = type;
   p.markers = markers;
-  p.number_of_sub_patches =
-    g2_grow_domain(st, faces, labels, id, type, markers, rules, scratch.cluster, scratch.region_of_record,
-                   scratch.region_of_face);
-  p.faces.assign(faces.begin(), faces.end());
-  p.sub_patch.reserve(faces.size());
-  for(Index f : faces) p.sub_patch.push_back(scratch.cluster[f]);
+  p.number_of_sub_patches = split.number_of_pieces;
+  p.faces.assign(split.faces.begin(), split.faces.end());
+  p.sub_patch.reserve(split.faces.size());
+  for(Index f : split.faces) p.sub_patch.push_back(split.piece_of[f]);
   return p;
+}
+
+// The split of the patch `faces` (labelled `id` in `labels`) by the markers; p.patch is `id`.
+inline G2_preview preview_split(const Mesh_state& st, const std::vector<Index>& faces, const std::vector<Index>& labels,
+                                Index id, Curvature_type type, const std::vector<double>& markers,
+                                const G2_growing_rules& rules, G2_scratch& scratch)
+{
+  const std::size_t pieces = g2_grow_domain(st, faces, labels, id, type, markers, rules, scratch.cluster,
+                                            scratch.region_of_record, scratch.region_of_face);
+  return preview_of(Split_pieces{faces, scratch.cluster, pieces}, id, type, markers);
 }
 
 inline G2_preview preview_split(const Mesh_state& st, const Patch_set& patches, std::size_t patch, Curvature_type type,
@@ -682,33 +714,57 @@ inline std::array<double, 5> automatic_peak_separations(const Mesh_state& st, co
   return separation;
 }
 
+// The faces of each piece of a split, in the order of split.faces, into scratch.faces_by_piece:
+// piece k's from scratch.piece_start[k] to scratch.piece_start[k + 1].
+inline void group_faces_by_piece(const Split_pieces& split, G2_scratch& scratch)
+{
+  std::vector<std::size_t>& start = scratch.piece_start;
+  start.assign(split.number_of_pieces + 1, 0);
+  for(Index f : split.faces) ++start[split.piece_of[f] + 1];
+  for(std::size_t k = 0; k < split.number_of_pieces; ++k) start[k + 1] += start[k];
+  std::vector<std::size_t> next(start.begin(), start.end() - 1);
+  scratch.faces_by_piece.resize(split.faces.size());
+  for(Index f : split.faces) scratch.faces_by_piece[next[split.piece_of[f]]++] = f;
+}
+
 // Between-piece share of the spread of the face values, robustly: the pieces' medians
 // against their median absolute deviations (scaled to standard deviations), so that the
 // in-between values the fits give next to a G2 boundary do not count as spread. Near 1 when
 // the pieces have distinct, nearly constant curvatures; 0.65 for a uniform ramp cut in two.
-inline double split_separability(const Mesh_state& st, const G2_preview& p, Curvature_type type)
+// A quantile is the value of a rank, whatever the order of the values: the finite face values
+// are taken piece by piece, and all of them (for the centre) are a copy.
+inline double split_separability(const Mesh_state& st, const Split_pieces& split, Curvature_type type, G2_scratch& scratch)
 {
-  std::vector<std::vector<double>> piece(p.number_of_sub_patches);
-  std::vector<double> all;
-  all.reserve(p.faces.size());
-  for(std::size_t i = 0; i < p.faces.size(); ++i)
+  group_faces_by_piece(split, scratch);
+  std::vector<double>& by_piece = scratch.values;
+  std::vector<double>& all = scratch.other_values;
+  std::vector<std::size_t> piece_end(split.number_of_pieces, 0);
+  by_piece.clear();
+  by_piece.reserve(split.faces.size());
+  for(std::size_t k = 0; k < split.number_of_pieces; ++k)
   {
-    const double v = face_value(st, Index(p.faces[i]), type);
-    if(!std::isfinite(v)) continue;
-    piece[p.sub_patch[i]].push_back(v);
-    all.push_back(v);
+    for(std::size_t i = scratch.piece_start[k]; i < scratch.piece_start[k + 1]; ++i)
+    {
+      const double v = face_value(st, scratch.faces_by_piece[i], type);
+      if(std::isfinite(v)) by_piece.push_back(v);
+    }
+    piece_end[k] = by_piece.size();
   }
-  if(all.size() < 2) return 0.;
-  const double center = quantile(std::move(all), 0.5);
+  if(by_piece.size() < 2) return 0.;
+  all.assign(by_piece.begin(), by_piece.end());
+  const double center = quantile_in_place(all, 0.5);
   double between = 0., within = 0.;
-  for(std::vector<double>& v : piece)
+  for(std::size_t k = 0; k < split.number_of_pieces; ++k)
   {
-    if(v.empty()) continue;
-    const double median = quantile_in_place(v, 0.5);
-    for(double& x : v) x = std::abs(x - median);
-    const double deviation = 1.4826 * quantile_in_place(v, 0.5);
-    between += double(v.size()) * (median - center) * (median - center);
-    within += double(v.size()) * deviation * deviation;
+    double* const b = by_piece.data() + (k == 0 ? 0 : piece_end[k - 1]);
+    double* const e = by_piece.data() + piece_end[k];
+    if(b == e) continue;
+    const double median = quantile_in_place(b, e, 0.5);
+    for(double* x = b; x != e; ++x) *x = std::abs(*x - median);
+    const double deviation = 1.4826 * quantile_in_place(b, e, 0.5);
+    const double size = double(e - b);
+    between += size * (median - center) * (median - center);
+    within += size * deviation * deviation;
   }
   return between + within > 0. ? between / (between + within) : 0.;
 }
@@ -716,18 +772,27 @@ inline double split_separability(const Mesh_state& st, const G2_preview& p, Curv
 // Whether the pieces of a split lie on primitives much better than the whole patch does
 // (issue 14 item 4; the manual, "Automatic mode", guard 3): the face-weighted mean of the
 // pieces' relative residuals against that of the whole.
-inline bool pieces_lie_on_primitives(const Mesh_state& st, const G2_preview& p, const G2_settings& s,
+inline bool pieces_lie_on_primitives(const Mesh_state& st, const Split_pieces& split, const G2_settings& s,
                                      G2_scratch& scratch)
 {
-  std::vector<std::vector<Index>> pieces(p.number_of_sub_patches);
-  for(std::size_t i = 0; i < p.faces.size(); ++i) pieces[p.sub_patch[i]].push_back(Index(p.faces[i]));
+  struct Faces_of_piece // what faces_primitive_residual() reads of a list of faces
+  {
+    const Index* first;
+    std::size_t n;
+    std::size_t size() const { return n; }
+    Index operator[](std::size_t i) const { return first[i]; }
+  };
+  group_faces_by_piece(split, scratch);
   double mean = 0.;
-  for(const std::vector<Index>& piece : pieces)
-    mean += double(piece.size()) *
-            faces_primitive_residual(st.arrays, st.normals, piece, scratch.node_seen, s.primitive_sample_faces);
-  mean /= double((std::max)(p.faces.size(), std::size_t(1)));
+  for(std::size_t k = 0; k < split.number_of_pieces; ++k)
+  {
+    const std::size_t b = scratch.piece_start[k], n = scratch.piece_start[k + 1] - b;
+    mean += double(n) * faces_primitive_residual(st.arrays, st.normals, Faces_of_piece{scratch.faces_by_piece.data() + b, n},
+                                                 scratch.node_seen, s.primitive_sample_faces);
+  }
+  mean /= double((std::max)(split.faces.size(), std::size_t(1)));
   if(mean > s.maximum_primitive_residual) return false;
-  const double whole = faces_primitive_residual(st.arrays, st.normals, p.faces, scratch.node_seen, s.primitive_sample_faces);
+  const double whole = faces_primitive_residual(st.arrays, st.normals, split.faces, scratch.node_seen, s.primitive_sample_faces);
   return mean * s.minimum_primitive_gain <= whole;
 }
 
@@ -778,9 +843,11 @@ inline Type_trial try_curvature_type(const Mesh_state& st, const G2_settings& s,
                                      Curvature_type t, double flat_curvature, G2_scratch& scratch)
 {
   Type_trial out;
-  { // the values, once for both guards, and freed before the preview below
-    const std::vector<double> nodal_values = domain_values(st, faces, t, scratch.seen);
-    std::vector<double> values;
+  { // the values, once for both guards
+    std::vector<double>& nodal_values = scratch.values;
+    domain_values(st, faces, t, scratch.seen, scratch.used_records, nodal_values);
+    std::vector<double>& values = scratch.other_values;
+    values.clear();
     values.reserve(nodal_values.size());
     for(double v : nodal_values)
       if(std::isfinite(v)) values.push_back(v);
@@ -793,13 +860,16 @@ inline Type_trial try_curvature_type(const Mesh_state& st, const G2_settings& s,
     out.has_histogram = true;
   }
   if(out.histogram.markers.empty()) return out;
-  G2_preview p = preview_split(st, faces, labels, id, t, out.histogram.markers, s.rules, scratch);
-  if(p.number_of_sub_patches < 2) return out;
+  const std::size_t pieces = g2_grow_domain(st, faces, labels, id, t, out.histogram.markers, s.rules, scratch.cluster,
+                                            scratch.region_of_record, scratch.region_of_face);
+  if(pieces < 2) return out;
+  const Split_pieces split{faces, scratch.cluster, pieces};
   // Guard 3, continuous ramps: the pieces must differ, not just cut a ramp, unless they
   // lie on primitives where the whole does not.
-  if(split_separability(st, p, t) < s.minimum_separability && !pieces_lie_on_primitives(st, p, s, scratch)) return out;
+  if(split_separability(st, split, t, scratch) < s.minimum_separability && !pieces_lie_on_primitives(st, split, s, scratch))
+    return out;
   out.outcome = Type_trial::SPLIT;
-  out.preview = std::move(p);
+  out.preview = preview_of(split, id, t, out.histogram.markers);
   return out;
 }
 

@@ -30,6 +30,16 @@ double dot3(const std::array<double, 3>& a, const Point& p, const std::array<dou
   return a[0] * (p.x() - o[0]) + a[1] * (p.y() - o[1]) + a[2] * (p.z() - o[2]);
 }
 
+// A cone of half angle 30 degrees with its apex at the origin, z from 1 to 3, normals outward.
+Soup cone_soup()
+{
+  const double t = 30. * CGAL_PI / 180.;
+  return grid_soup(64, 24, true, false, [t](double u, double v) {
+    const double z = 1. + 2. * v, r = z * std::tan(t), a = -2. * CGAL_PI * u;
+    return Point(r * std::cos(a), r * std::sin(a), z);
+  });
+}
+
 // The RMS over the soup's points of a distance computed from the reported primitive.
 double rms_of(const Soup& s, const std::function<double(const Point&)>& distance)
 {
@@ -71,13 +81,7 @@ TEST_CASE("cylinder: axis and radius", "[classification]")
 
 TEST_CASE("cone: apex and half angle", "[classification]")
 {
-  // cone of half angle 30 degrees with apex at the origin, z from 1 to 3, normals outward
-  const double t = 30. * CGAL_PI / 180.;
-  const Soup s = grid_soup(64, 24, true, false, [t](double u, double v) {
-    const double z = 1. + 2. * v, r = z * std::tan(t), a = -2. * CGAL_PI * u;
-    return Point(r * std::cos(a), r * std::sin(a), z);
-  });
-  const SP::Patch_surface r = classify(s);
+  const SP::Patch_surface r = classify(cone_soup());
   CHECK(r.type == SP::Surface_type::CONE);
   CHECK(r.half_angle == Approx(30.).margin(0.5));
   CHECK(length(r.point) < 0.02);
@@ -144,11 +148,7 @@ TEST_CASE("the residual is the RMS distance of the nodes to the reported primiti
     CHECK(expected < 0.01 * 3.);
   }
   {
-    const double t = 30. * CGAL_PI / 180.;
-    const Soup s = grid_soup(64, 24, true, false, [t](double u, double v) {
-      const double z = 1. + 2. * v, rr = z * std::tan(t), a = -2. * CGAL_PI * u;
-      return Point(rr * std::cos(a), rr * std::sin(a), z);
-    });
+    const Soup s = cone_soup();
     const SP::Patch_surface r = classify(s);
     REQUIRE(r.type == SP::Surface_type::CONE);
     const double half = r.half_angle * CGAL_PI / 180.;

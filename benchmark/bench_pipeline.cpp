@@ -338,7 +338,22 @@ int main(int argc, char** argv)
     SP::Hybrid_partitioner* keep = nullptr;
     std::unique_ptr<SP::Hybrid_partitioner> hp;
     const double t_g1only = best_time(reps, [&] { hp.reset(new SP::Hybrid_partitioner(mesh, SP::parameters::g2_mode(SP::G2_mode::OFF))); });
-    const double t_hybrid = best_time(reps, [&] { hp.reset(new SP::Hybrid_partitioner(mesh)); });
+    // the automatic runs, with the stages of the fastest one (those the command line's report times)
+    std::map<std::string, double> fastest_stages;
+    double fastest = std::numeric_limits<double>::infinity();
+    const double t_hybrid = best_time(reps, [&] {
+      std::map<std::string, double> stage_seconds;
+      std::string stage;
+      CGAL::Real_timer clock;
+      clock.start();
+      double last = 0.;
+      hp.reset(new SP::Hybrid_partitioner(mesh, SP::parameters::stage_callback([&](const char* next) {
+        if(!stage.empty()) stage_seconds[stage] += clock.time() - last;
+        last = clock.time();
+        stage = next;
+      })));
+      if(clock.time() < fastest) { fastest = clock.time(); fastest_stages = stage_seconds; }
+    });
     keep = hp.get();
     const double t_planar = best_time(1, [&] {
       SP::Hybrid_partitioner p(mesh, SP::parameters::use_planar_regions(true)); });
@@ -348,26 +363,10 @@ int main(int argc, char** argv)
     row(c.name, "pipeline with planar regions", nf, "faces", t_planar, t_hybrid, "pipeline without");
     std::printf("%-22s %-34s %8.2fx G1+curvatures (goal <= 1x)\n", c.name.c_str(), "automatic G2 / (G1+curvatures)",
                 std::max(1e-9, t_hybrid - t_g1only) / t_g1only);
-    { // the same, stage by stage within the fastest automatic run (the stages the command line reports)
-      std::map<std::string, double> fastest;
-      double fastest_total = std::numeric_limits<double>::infinity();
-      best_time(reps, [&] {
-        std::map<std::string, double> stage_seconds;
-        std::string stage;
-        CGAL::Real_timer clock;
-        clock.start();
-        double last = 0.;
-        SP::Hybrid_partitioner p(mesh, SP::parameters::stage_callback([&](const char* next) {
-          if(!stage.empty()) stage_seconds[stage] += clock.time() - last;
-          last = clock.time();
-          stage = next;
-        }));
-        if(clock.time() < fastest_total) { fastest_total = clock.time(); fastest = stage_seconds; }
-      });
-      std::printf("%-22s %-34s %8.2fx the G1 and curvature stages (G1 %.4f s, curvatures %.4f s, G2 %.4f s)\n",
-                  c.name.c_str(), "G2 stage alone / (G1+curvatures)", fastest["G2"] / (fastest["G1"] + fastest["curvatures"]),
-                  fastest["G1"], fastest["curvatures"], fastest["G2"]);
-    }
+    std::printf("%-22s %-34s %8.2fx the G1 and curvature stages (G1 %.4f s, curvatures %.4f s, G2 %.4f s)\n",
+                c.name.c_str(), "G2 stage alone / (G1+curvatures)",
+                fastest_stages["G2"] / (fastest_stages["G1"] + fastest_stages["curvatures"]), fastest_stages["G1"],
+                fastest_stages["curvatures"], fastest_stages["G2"]);
 #ifdef CGAL_LINKED_WITH_TBB
     { // the same pipeline on one thread (issue 15: two threads at least 1.6x one)
       std::unique_ptr<SP::Hybrid_partitioner> one_thread_run;

@@ -714,9 +714,17 @@ inline std::array<double, 5> automatic_peak_separations(const Mesh_state& st, co
   return separation;
 }
 
-// The faces of each piece of a split, in the order of split.faces, into scratch.faces_by_piece:
-// piece k's from scratch.piece_start[k] to scratch.piece_start[k + 1].
-inline void group_faces_by_piece(const Split_pieces& split, G2_scratch& scratch)
+// A split's faces piece by piece, each piece's in the order of the patch's faces: piece k's
+// are faces[start[k]] to faces[start[k + 1] - 1]. Views of the scratch that holds them, built
+// once for both tests of guard 3.
+struct Faces_by_piece
+{
+  const std::vector<Index>& faces;
+  const std::vector<std::size_t>& start;
+  std::size_t number_of_pieces() const { return start.size() - 1; }
+};
+
+inline Faces_by_piece group_faces_by_piece(const Split_pieces& split, G2_scratch& scratch)
 {
   std::vector<std::size_t>& start = scratch.piece_start;
   start.assign(split.number_of_pieces + 1, 0);
@@ -725,6 +733,7 @@ inline void group_faces_by_piece(const Split_pieces& split, G2_scratch& scratch)
   std::vector<std::size_t> next(start.begin(), start.end() - 1);
   scratch.faces_by_piece.resize(split.faces.size());
   for(Index f : split.faces) scratch.faces_by_piece[next[split.piece_of[f]]++] = f;
+  return Faces_by_piece{scratch.faces_by_piece, scratch.piece_start};
 }
 
 // Between-piece share of the spread of the face values, robustly: the pieces' medians
@@ -733,19 +742,20 @@ inline void group_faces_by_piece(const Split_pieces& split, G2_scratch& scratch)
 // the pieces have distinct, nearly constant curvatures; 0.65 for a uniform ramp cut in two.
 // A quantile is the value of a rank, whatever the order of the values: the finite face values
 // are taken piece by piece, and all of them (for the centre) are a copy.
-inline double split_separability(const Mesh_state& st, const Split_pieces& split, Curvature_type type, G2_scratch& scratch)
+inline double split_separability(const Mesh_state& st, const Faces_by_piece& pieces, Curvature_type type,
+                                 G2_scratch& scratch)
 {
-  group_faces_by_piece(split, scratch);
+  const std::size_t n = pieces.number_of_pieces();
   std::vector<double>& by_piece = scratch.values;
   std::vector<double>& all = scratch.other_values;
-  std::vector<std::size_t> piece_end(split.number_of_pieces, 0);
+  std::vector<std::size_t> piece_end(n, 0);
   by_piece.clear();
-  by_piece.reserve(split.faces.size());
-  for(std::size_t k = 0; k < split.number_of_pieces; ++k)
+  by_piece.reserve(pieces.faces.size());
+  for(std::size_t k = 0; k < n; ++k)
   {
-    for(std::size_t i = scratch.piece_start[k]; i < scratch.piece_start[k + 1]; ++i)
+    for(std::size_t i = pieces.start[k]; i < pieces.start[k + 1]; ++i)
     {
-      const double v = face_value(st, scratch.faces_by_piece[i], type);
+      const double v = face_value(st, pieces.faces[i], type);
       if(std::isfinite(v)) by_piece.push_back(v);
     }
     piece_end[k] = by_piece.size();
@@ -754,7 +764,7 @@ inline double split_separability(const Mesh_state& st, const Split_pieces& split
   all.assign(by_piece.begin(), by_piece.end());
   const double center = quantile_in_place(all, 0.5);
   double between = 0., within = 0.;
-  for(std::size_t k = 0; k < split.number_of_pieces; ++k)
+  for(std::size_t k = 0; k < n; ++k)
   {
     double* const b = by_piece.data() + (k == 0 ? 0 : piece_end[k - 1]);
     double* const e = by_piece.data() + piece_end[k];
@@ -771,9 +781,9 @@ inline double split_separability(const Mesh_state& st, const Split_pieces& split
 
 // Whether the pieces of a split lie on primitives much better than the whole patch does
 // (issue 14 item 4; the manual, "Automatic mode", guard 3): the face-weighted mean of the
-// pieces' relative residuals against that of the whole.
-inline bool pieces_lie_on_primitives(const Mesh_state& st, const Split_pieces& split, const G2_settings& s,
-                                     G2_scratch& scratch)
+// pieces' relative residuals against that of the whole patch, whose faces are `whole`.
+inline bool pieces_lie_on_primitives(const Mesh_state& st, const Faces_by_piece& pieces, const std::vector<Index>& whole,
+                                     const G2_settings& s, G2_scratch& scratch)
 {
   struct Faces_of_piece // what faces_primitive_residual() reads of a list of faces
   {
@@ -782,18 +792,18 @@ inline bool pieces_lie_on_primitives(const Mesh_state& st, const Split_pieces& s
     std::size_t size() const { return n; }
     Index operator[](std::size_t i) const { return first[i]; }
   };
-  group_faces_by_piece(split, scratch);
   double mean = 0.;
-  for(std::size_t k = 0; k < split.number_of_pieces; ++k)
+  for(std::size_t k = 0; k < pieces.number_of_pieces(); ++k)
   {
-    const std::size_t b = scratch.piece_start[k], n = scratch.piece_start[k + 1] - b;
-    mean += double(n) * faces_primitive_residual(st.arrays, st.normals, Faces_of_piece{scratch.faces_by_piece.data() + b, n},
+    const std::size_t b = pieces.start[k], n = pieces.start[k + 1] - b;
+    mean += double(n) * faces_primitive_residual(st.arrays, st.normals, Faces_of_piece{pieces.faces.data() + b, n},
                                                  scratch.node_seen, s.primitive_sample_faces);
   }
-  mean /= double((std::max)(split.faces.size(), std::size_t(1)));
+  mean /= double((std::max)(whole.size(), std::size_t(1)));
   if(mean > s.maximum_primitive_residual) return false;
-  const double whole = faces_primitive_residual(st.arrays, st.normals, split.faces, scratch.node_seen, s.primitive_sample_faces);
-  return mean * s.minimum_primitive_gain <= whole;
+  const double residual_of_whole =
+    faces_primitive_residual(st.arrays, st.normals, whole, scratch.node_seen, s.primitive_sample_faces);
+  return mean * s.minimum_primitive_gain <= residual_of_whole;
 }
 
 // One G2 domain's patches while the automatic mode splits it, apart from the others so that
@@ -866,7 +876,9 @@ inline Type_trial try_curvature_type(const Mesh_state& st, const G2_settings& s,
   const Split_pieces split{faces, scratch.cluster, pieces};
   // Guard 3, continuous ramps: the pieces must differ, not just cut a ramp, unless they
   // lie on primitives where the whole does not.
-  if(split_separability(st, split, t, scratch) < s.minimum_separability && !pieces_lie_on_primitives(st, split, s, scratch))
+  const Faces_by_piece by_piece = group_faces_by_piece(split, scratch);
+  if(split_separability(st, by_piece, t, scratch) < s.minimum_separability &&
+     !pieces_lie_on_primitives(st, by_piece, faces, s, scratch))
     return out;
   out.outcome = Type_trial::SPLIT;
   out.preview = preview_of(split, id, t, out.histogram.markers);

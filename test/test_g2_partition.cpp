@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "analytic_meshes.h"
+#include "depth_first_recursion.h"
 
 #include <CGAL/Surface_partitioning/hybrid_partition.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -846,7 +847,7 @@ TEST_CASE("the threads that the G2 stage counts on respect a tbb::global_control
 
 TEST_CASE("the recursion by generations gives the patches, ids and histograms of the depth-first recursion", "[g2][automatic]")
 {
-  // automatic_split_in_parallel() splits every patch of one depth at once, then numbers the
+  // split_domains_recursively() splits every patch of one depth at once, then numbers the
   // patches in the order of automatic_split()'s stack; the merge breaks ties by id, so both
   // must agree exactly, deep splits included.
   const std::vector<Mesh> parts{capsule(), rounded_edge(), plane_and_cylinder(), sheet_with_partial_fillet(),
@@ -857,10 +858,10 @@ TEST_CASE("the recursion by generations gives the patches, ids and histograms of
   // guard 3 off too: more pieces split again, and sibling pieces both (the order of their ids)
   auto run = [&](bool by_generations, std::size_t maximum_depth, double minimum_separability) {
     SP::G2_settings s = I::g2_settings_from(SP::parameters::default_values());
-    s.maximum_depth = maximum_depth;
-    s.minimum_separability = minimum_separability;
-    s.maximum_primitive_residual = -1.; // no split passes on primitives either
-    const std::array<double, 5> separation = I::automatic_peak_separations(st, s);
+    s.automatic.maximum_depth = maximum_depth;
+    s.automatic.minimum_separability = minimum_separability;
+    s.automatic.maximum_primitive_residual = -1.; // no split passes on primitives either
+    const SP::Per_curvature_type<double> separation = I::automatic_peak_separations(st, s);
     I::Patch_set patches;
     I::build_g2_domains(st, std::vector<I::Index>(st.arrays.number_of_faces, I::NO_FACE), 0, patches);
     REQUIRE(patches.size() == parts.size());
@@ -872,7 +873,7 @@ TEST_CASE("the recursion by generations gives the patches, ids and histograms of
       std::vector<std::size_t> domains(patches.size());
       std::iota(domains.begin(), domains.end(), 0);
       I::Scratch_per_thread<I::G2_scratch> scratch;
-      splits = I::automatic_split_in_parallel(st, s, separation, patches.labels, patches.faces, domains, first_new_id, scratch);
+      splits = I::split_domains_recursively(st, s, separation, patches.labels, patches.faces, domains, first_new_id, scratch);
     }
     else
     {
@@ -885,8 +886,8 @@ TEST_CASE("the recursion by generations gives the patches, ids and histograms of
     for(std::size_t d = 0; d < parts.size(); ++d) I::commit_domain_split(splits[d], patches, &histograms);
     return std::make_pair(patches, histograms);
   };
-  const std::size_t unlimited = SP::G2_settings().maximum_depth;
-  for(double separability : {SP::G2_settings().minimum_separability, 0.})
+  const std::size_t unlimited = SP::G2_settings().automatic.maximum_depth;
+  for(double separability : {SP::G2_settings().automatic.minimum_separability, 0.})
   {
     INFO("minimum separability " << separability);
     const auto depth_first = run(false, unlimited, separability), generations = run(true, unlimited, separability);
@@ -967,7 +968,7 @@ TEST_CASE("domains split out of order and committed in order number their patche
   I::Mesh_state st;
   build_state_of_parts(parts, st);
   const SP::G2_settings s = I::g2_settings_from(SP::parameters::default_values());
-  const std::array<double, 5> separation = I::automatic_peak_separations(st, s);
+  const SP::Per_curvature_type<double> separation = I::automatic_peak_separations(st, s);
   auto run = [&](bool out_of_order) {
     I::Patch_set patches;
     I::build_g2_domains(st, std::vector<I::Index>(st.arrays.number_of_faces, I::NO_FACE), 0, patches);

@@ -33,6 +33,18 @@ enum class Curvature_type
   K12                ///< the principal twist (k1 - k2) / 2 (our reconstruction of the paper's k12; see the manual)
 };
 
+/// the number of curvature types: `Curvature_type` runs from 0 to `number_of_curvature_types - 1`.
+/// A new type goes before this line, with its name and parser below and its value in
+/// `Curvature_record::value()` and `Curvature_record::directional_value()`.
+constexpr std::size_t number_of_curvature_types = std::size_t(Curvature_type::K12) + 1;
+
+/// one value per curvature type, indexed by `std::size_t(type)`
+template <typename T>
+using Per_curvature_type = std::array<T, number_of_curvature_types>;
+
+/// the curvature type of index `i` < `number_of_curvature_types`
+inline Curvature_type curvature_type_of_index(std::size_t i) { return Curvature_type(i); }
+
 /// the name used by the command-line tool and the reports: gaussian, mean, k1, k2, k12.
 inline const char* curvature_type_name(Curvature_type t)
 {

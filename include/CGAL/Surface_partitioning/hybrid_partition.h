@@ -9,7 +9,8 @@
 //      nodal curvatures per G1 patch                     (vertex_curvatures.h)
 //      optional planar sub-regions                       (planar_regions.h)
 //      local histograms and markers, Algorithm 2.1       (curvature_histogram.h)
-//      region growing, Algorithm 2.2, and the automatic mode (g2_partition.h)
+//      region growing, Algorithm 2.2                     (g2_region_growing.h)
+//      and the automatic mode, beyond the paper          (g2_automatic.h; both run by g2_partition.h)
 // Hybrid_partitioner keeps what steps 1 and 2 compute, so that the interactive loop of the
 // paper (histogram, markers, preview, apply, recurse) re-runs only one patch's growing;
 // hybrid_partition() is the one-off call, and runs the same code.
@@ -376,7 +377,7 @@ private:
   internal::Patch_set m_patches;
   std::vector<Index> m_planar_region;
   std::vector<char> m_planar;
-  std::array<double, 5> m_peak_separation{{0., 0., 0., 0., 0.}};
+  Per_curvature_type<double> m_peak_separation{};
   std::vector<Curvature_histogram> m_domain_histograms;
   std::vector<internal::Patch_set> m_undo, m_redo;
   mutable internal::G2_scratch m_scratch; // see the class's thread-safety note
@@ -468,6 +469,21 @@ private:
  *     \cgalParamDescription{see `minimum_cluster_size`}
  *     \cgalParamType{`double`, in [0, 1]}
  *     \cgalParamDefault{0.05 in the single pass (the paper's 5 %); 0 in the automatic mode}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{maximum_primitive_residual}
+ *     \cgalParamDescription{the automatic mode's guard 3: a split whose pieces' mean relative RMS residual to their best primitives is at most this is kept even when its curvatures overlap (see `G2_automatic_settings`)}
+ *     \cgalParamType{`double`, >= 0}
+ *     \cgalParamDefault{0.01}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{maximum_merge_residual}
+ *     \cgalParamDescription{the automatic mode's primitive tolerance, in mean edge lengths: neighbours merge when each lies within it of their union's primitive, and a patch counts as lying on one primitive within it}
+ *     \cgalParamType{`double`, >= 0}
+ *     \cgalParamDefault{0.05}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{primitive_growth_tolerance}
+ *     \cgalParamDescription{the automatic mode's growth of primitives into misfits takes faces whose nodes lie within this many mean edge lengths of the primitive}
+ *     \cgalParamType{`double`, >= 0}
+ *     \cgalParamDefault{0.1}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{minimum_fit_points}
  *     \cgalParamDescription{see `estimate_patch_vertex_curvatures()`}

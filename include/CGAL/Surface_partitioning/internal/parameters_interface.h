@@ -33,6 +33,10 @@
   X(minimum_cluster_ratio_t, minimum_cluster_ratio, minimum_cluster_ratio)                    \
   X(minimum_cluster_size_t, minimum_cluster_size, minimum_cluster_size)                       \
   X(user_markers_t, user_markers, user_markers)                                               \
+  /* the automatic G2 mode's primitive tolerances (G2_automatic_settings) */                 \
+  X(maximum_primitive_residual_t, maximum_primitive_residual, maximum_primitive_residual)     \
+  X(maximum_merge_residual_t, maximum_merge_residual, maximum_merge_residual)                 \
+  X(primitive_growth_tolerance_t, primitive_growth_tolerance, primitive_growth_tolerance)     \
   X(use_planar_regions_t, use_planar_regions, use_planar_regions)               \
   X(face_g1_patch_id_t, face_g1_patch_id, face_g1_patch_id_map)                               \
   X(face_is_planar_t, face_is_planar, face_is_planar_map)                                     \

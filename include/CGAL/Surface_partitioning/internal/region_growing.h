@@ -23,7 +23,10 @@ namespace internal {
 // edge at corner c of a grown face f joins f's region when region[g] == NO_FACE and
 // accept(f, c, g). `queue` receives the faces in the order they joined (first-in first-out,
 // the paper's breadth-first). The one traversal of the package: every step passes its test.
-template <typename Accept>
+// With `accept_first`, accept(f, c, g) is asked before region[g] is read: for growths in
+// parallel into one `region` array, where accept() keeps each to its own faces and another
+// thread may be writing region[g] of a face it rejects.
+template <bool accept_first = false, typename Accept>
 void grow_faces_from_queue(const Face_graph_arrays& a, std::vector<Index>& region, const Accept& accept,
                            std::vector<Index>& queue)
 {
@@ -33,7 +36,12 @@ void grow_faces_from_queue(const Face_graph_arrays& a, std::vector<Index>& regio
     for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
     {
       const Index g = a.corner_neighbor[c];
-      if(g == NO_FACE || region[g] != NO_FACE || !accept(f, c, g)) continue;
+      if(g == NO_FACE) continue;
+      if constexpr(accept_first)
+      {
+        if(!accept(f, c, g) || region[g] != NO_FACE) continue;
+      }
+      else if(region[g] != NO_FACE || !accept(f, c, g)) continue;
       region[g] = region[f];
       queue.push_back(g);
     }
@@ -41,13 +49,13 @@ void grow_faces_from_queue(const Face_graph_arrays& a, std::vector<Index>& regio
 }
 
 // Grows region `id` from `seed` (which gets `id`); see grow_faces_from_queue().
-template <typename Accept>
+template <bool accept_first = false, typename Accept>
 void grow_faces(const Face_graph_arrays& a, std::vector<Index>& region, Index seed, Index id, const Accept& accept,
                 std::vector<Index>& queue)
 {
   region[seed] = id;
   queue.assign(1, seed);
-  grow_faces_from_queue(a, region, accept, queue);
+  grow_faces_from_queue<accept_first>(a, region, accept, queue);
 }
 
 template <typename Accept>

@@ -1,0 +1,829 @@
+// Copyright (c) 2026 The Surface_partitioning authors.
+// This file is part of Surface_partitioning, a CGAL-style package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The automatic G2 mode (beyond the paper; the manual, "Automatic mode"), as a policy on top
+// of Algorithm 2.2 (g2_region_growing.h). automatic_g2_partition(), at the end, lists its
+// steps in order:
+//   1. split every domain recursively: each patch by the first curvature type whose histogram
+//      has markers and whose split passes guards 1-3, then each piece again;
+//   2. merge neighbours whose union lies on one primitive;
+//   3. grow primitives into neighbours that lie on none, then merge again.
+// Each rule is a function below, and every number it uses is a field of
+// G2_automatic_settings (g2_settings.h), with the failure it fixes and how it was chosen.
+
+#ifndef CGAL_SURFACE_PARTITIONING_G2_AUTOMATIC_H
+#define CGAL_SURFACE_PARTITIONING_G2_AUTOMATIC_H
+
+#include <CGAL/Surface_partitioning/g2_region_growing.h>
+#include <CGAL/Surface_partitioning/g2_settings.h>
+#include <CGAL/Surface_partitioning/internal/primitive_fit.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <map>
+#include <set>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_partitioning {
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// The scale of a median absolute deviation to a standard deviation for normal data
+// (1 / the 75 % quantile of the standard normal distribution).
+constexpr double deviations_per_median_absolute_deviation = 1.4826;
+
+// Whether `faces` faces can split into two patches of at least `minimum_faces` each: a
+// smaller patch is not tried (its pieces would merge back).
+inline bool can_hold_two_patches(std::size_t faces, std::size_t minimum_faces) { return faces >= 2 * minimum_faces; }
+
+// Peak separation of the automatic mode, per type: a fixed fraction of the 98 % quantile of
+// |value| over the whole mesh, fixed for the whole recursion (0 for the types not tried).
+inline Per_curvature_type<double> automatic_peak_separations(const Mesh_state& st, const G2_settings& s)
+{
+  Per_curvature_type<double> separation;
+  separation.fill(0.);
+  if(s.mode != G2_mode::AUTOMATIC) return separation;
+  // one type per task: each is a pass and a selection over every record
+  for_each_task_with_scratch<CGAL::Parallel_if_available_tag, std::vector<double>>(
+    s.automatic.types.size(), [&](std::size_t i, std::vector<double>& v) {
+      const Curvature_type t = s.automatic.types[i];
+      v.clear();
+      v.reserve(st.curvatures.m_records.size());
+      for(const Curvature_record& r : st.curvatures.m_records)
+        if(r.valid) v.push_back(std::abs(r.value(t)));
+      separation[std::size_t(t)] = s.automatic.peak_separation_factor * quantile_in_place(v, s.automatic.peak_separation_quantile);
+    });
+  return separation;
+}
+
+// A split's faces piece by piece, each piece's in the order of the patch's faces: piece k's
+// are faces[start[k]] to faces[start[k + 1] - 1]. Views of the scratch that holds them, built
+// once for both tests of guard 3.
+struct Faces_by_piece
+{
+  const std::vector<Index>& faces;
+  const std::vector<std::size_t>& start;
+  std::size_t number_of_pieces() const { return start.size() - 1; }
+};
+
+inline Faces_by_piece group_faces_by_piece(const Split_pieces& split, G2_scratch& scratch)
+{
+  std::vector<std::size_t>& start = scratch.piece_start;
+  start.assign(split.number_of_pieces + 1, 0);
+  for(Index f : split.faces) ++start[split.piece_of[f] + 1];
+  for(std::size_t k = 0; k < split.number_of_pieces; ++k) start[k + 1] += start[k];
+  std::vector<std::size_t> next(start.begin(), start.end() - 1);
+  scratch.faces_by_piece.resize(split.faces.size());
+  for(Index f : split.faces) scratch.faces_by_piece[next[split.piece_of[f]]++] = f;
+  return Faces_by_piece{scratch.faces_by_piece, scratch.piece_start};
+}
+
+// Between-piece share of the spread of the face values, robustly: the pieces' medians
+// against their median absolute deviations (scaled to standard deviations), so that the
+// in-between values the fits give next to a G2 boundary do not count as spread. Near 1 when
+// the pieces have distinct, nearly constant curvatures; 0.65 for a uniform ramp cut in two.
+// A quantile is the value of a rank, whatever the order of the values: the finite face values
+// are taken piece by piece, and all of them (for the centre) are a copy.
+inline double split_separability(const Mesh_state& st, const Faces_by_piece& pieces, Curvature_type type,
+                                 G2_scratch& scratch)
+{
+  const std::size_t n = pieces.number_of_pieces();
+  std::vector<double>& by_piece = scratch.values;
+  std::vector<double>& all = scratch.other_values;
+  std::vector<std::size_t> piece_end(n, 0);
+  by_piece.clear();
+  by_piece.reserve(pieces.faces.size());
+  for(std::size_t k = 0; k < n; ++k)
+  {
+    for(std::size_t i = pieces.start[k]; i < pieces.start[k + 1]; ++i)
+    {
+      const double v = face_value(st, pieces.faces[i], type);
+      if(std::isfinite(v)) by_piece.push_back(v);
+    }
+    piece_end[k] = by_piece.size();
+  }
+  if(by_piece.size() < 2) return 0.;
+  all.assign(by_piece.begin(), by_piece.end());
+  const double center = quantile_in_place(all, 0.5);
+  double between = 0., within = 0.;
+  for(std::size_t k = 0; k < n; ++k)
+  {
+    double* const b = by_piece.data() + (k == 0 ? 0 : piece_end[k - 1]);
+    double* const e = by_piece.data() + piece_end[k];
+    if(b == e) continue;
+    const double median = quantile_in_place(b, e, 0.5);
+    for(double* x = b; x != e; ++x) *x = std::abs(*x - median);
+    const double deviation = deviations_per_median_absolute_deviation * quantile_in_place(b, e, 0.5);
+    const double size = double(e - b);
+    between += size * (median - center) * (median - center);
+    within += size * deviation * deviation;
+  }
+  return between + within > 0. ? between / (between + within) : 0.;
+}
+
+// Whether the pieces of a split lie on primitives much better than the whole patch does
+// (issue 14 item 4; the manual, "Automatic mode", guard 3): the face-weighted mean of the
+// pieces' relative residuals against that of the whole patch, whose faces are `whole`.
+inline bool pieces_lie_on_primitives(const Mesh_state& st, const Faces_by_piece& pieces, const std::vector<Index>& whole,
+                                     const G2_settings& s, G2_scratch& scratch)
+{
+  struct Faces_of_piece // what faces_primitive_residual() reads of a list of faces
+  {
+    const Index* first;
+    std::size_t n;
+    std::size_t size() const { return n; }
+    Index operator[](std::size_t i) const { return first[i]; }
+  };
+  double mean = 0.;
+  for(std::size_t k = 0; k < pieces.number_of_pieces(); ++k)
+  {
+    const std::size_t b = pieces.start[k], n = pieces.start[k + 1] - b;
+    mean += double(n) * faces_primitive_residual(st.arrays, st.normals, Faces_of_piece{pieces.faces.data() + b, n},
+                                                 scratch.node_seen, s.automatic.primitive_sample_faces);
+  }
+  mean /= double((std::max)(whole.size(), std::size_t(1)));
+  if(mean > s.automatic.maximum_primitive_residual) return false;
+  const double residual_of_whole =
+    faces_primitive_residual(st.arrays, st.normals, whole, scratch.node_seen, s.automatic.primitive_sample_faces);
+  return mean * s.automatic.minimum_primitive_gain <= residual_of_whole;
+}
+
+// One G2 domain's patches while the automatic mode splits it, apart from the others so that
+// domains can be split in parallel. Patch 0 is the domain (global id `domain`); patch i > 0
+// is labelled first_new_id + i - 1 in the shared labels until commit_domain_split() gives it
+// its id in the order a sequential run would have (the merge that follows breaks ties by id).
+struct Domain_split
+{
+  Index domain = 0;
+  Index first_new_id = 0;
+  std::vector<std::vector<Index>> faces;
+  std::vector<std::pair<Curvature_type, std::vector<double>>> markers;
+  bool has_histogram = false;
+  Curvature_histogram first_histogram; // of the domain, when its first type passed guard 1
+
+  Index id(std::size_t i) const { return i == 0 ? domain : Index(first_new_id + i - 1); }
+  // Patch_set::apply() on these patches; p.patch is a local index here
+  void apply(const G2_preview& p, std::vector<Index>& labels)
+  {
+    apply_split(p, faces, markers, labels, [this](std::size_t i) { return id(i); });
+  }
+};
+
+// One patch of the automatic mode (beyond the paper, manual "Automatic mode"): the split by
+// the first curvature type whose histogram has markers and whose split passes the guards.
+// The patch is `faces`, labelled `id` in `labels`, which it only reads.
+struct Automatic_choice
+{
+  bool split = false;
+  G2_preview preview;          // the split, when `split`
+  bool has_histogram = false;  // when asked for: the first histogram built (guard 1 passed)
+  Curvature_histogram first_histogram;
+};
+
+// One curvature type's trial on a patch: NEXT_TYPE when a guard or the markers reject it, or
+// STOP when the patch has too few values for any type.
+struct Type_trial
+{
+  enum Outcome { NEXT_TYPE, STOP, SPLIT } outcome = NEXT_TYPE;
+  bool has_histogram = false; // guard 1 passed
+  Curvature_histogram histogram;
+  G2_preview preview;         // when SPLIT
+};
+
+inline Type_trial try_curvature_type(const Mesh_state& st, const G2_settings& s, const Per_curvature_type<double>& peak_separation,
+                                     const std::vector<Index>& labels, const std::vector<Index>& faces, Index id,
+                                     Curvature_type t, double flat_curvature, G2_scratch& scratch)
+{
+  Type_trial out;
+  { // the values, once for both guards
+    std::vector<double>& nodal_values = scratch.values;
+    domain_values(st, faces, t, scratch.seen, scratch.used_records, nodal_values);
+    std::vector<double>& values = scratch.other_values;
+    values.clear();
+    values.reserve(nodal_values.size());
+    for(double v : nodal_values)
+      if(std::isfinite(v)) values.push_back(v);
+    if(values.size() < 3) { out.outcome = Type_trial::STOP; return out; }
+    // Guard 1, near-constant patches: the 2-98 % spread of the values.
+    const double q = s.automatic.spread_quantile;
+    const double spread = quantile_in_place(values, 1. - q) - quantile_in_place(values, q);
+    if(spread < (t == Curvature_type::GAUSSIAN ? flat_curvature * flat_curvature : flat_curvature)) return out;
+    // Guard 2, comb-shaped histograms of swept surfaces: peaks closer than the separation merge.
+    out.histogram = patch_histogram(nodal_values, t, s, peak_separation[std::size_t(t)]);
+    out.has_histogram = true;
+  }
+  if(out.histogram.markers.empty()) return out;
+  const std::size_t pieces = g2_grow_domain(st, faces, labels, id, t, out.histogram.markers, s.rules, scratch.cluster,
+                                            scratch.region_of_record, scratch.region_of_face);
+  if(pieces < 2) return out;
+  const Split_pieces split{faces, scratch.cluster, pieces};
+  // Guard 3, continuous ramps: the pieces must differ, not just cut a ramp, unless they
+  // lie on primitives where the whole does not.
+  const Faces_by_piece by_piece = group_faces_by_piece(split, scratch);
+  if(split_separability(st, by_piece, t, scratch) < s.automatic.minimum_separability &&
+     !pieces_lie_on_primitives(st, by_piece, faces, s, scratch))
+    return out;
+  out.outcome = Type_trial::SPLIT;
+  out.preview = preview_of(split, id, t, out.histogram.markers);
+  return out;
+}
+
+// The trials in the order of s.automatic.types. With `types_in_parallel`, as many types as
+// there are threads are tried at once, and the first that splits wins as it would in turn:
+// more work, but a large patch alone in its generation no longer leaves threads idle. A trial
+// runs no parallel loop of its own, so no thread leaves one half-way for a task that would
+// share its scratch.
+inline Automatic_choice choose_automatic_split(const Mesh_state& st, const G2_settings& s,
+                                               const Per_curvature_type<double>& peak_separation,
+                                               const std::vector<Index>& labels, const std::vector<Index>& faces,
+                                               Index id, std::size_t depth, bool want_histogram, G2_scratch& scratch,
+                                               Scratch_per_thread<G2_scratch>* types_in_parallel = nullptr)
+{
+  Automatic_choice out;
+  if(depth >= s.automatic.maximum_depth || !can_hold_two_patches(faces.size(), s.rules.minimum_cluster_size)) return out;
+  const double diagonal = faces_bbox_diagonal(st.arrays, faces);
+  const double flat_curvature = diagonal > 0. ? s.automatic.flatness_angle * CGAL_PI / 180. / diagonal : 0.;
+  const std::vector<Curvature_type>& types = s.automatic.types;
+  const std::size_t step = types_in_parallel ? (std::min)(number_of_threads(), types.size()) : 1;
+  std::vector<Type_trial> trials;
+  for(std::size_t first = 0; first < types.size(); first += step)
+  {
+    const std::size_t n = (std::min)(step, types.size() - first);
+    trials.assign(n, Type_trial());
+    if(n == 1) trials[0] = try_curvature_type(st, s, peak_separation, labels, faces, id, types[first], flat_curvature, scratch);
+    else
+      for_each_task_with_scratch<CGAL::Parallel_if_available_tag>(n, [&](std::size_t i, G2_scratch& thread_scratch) {
+        if(thread_scratch.cluster.size() != st.arrays.number_of_faces) thread_scratch.resize(st);
+        trials[i] = try_curvature_type(st, s, peak_separation, labels, faces, id, types[first + i], flat_curvature, thread_scratch);
+      }, *types_in_parallel);
+    for(Type_trial& trial : trials)
+    {
+      if(trial.outcome == Type_trial::STOP) return out;
+      if(want_histogram && trial.has_histogram)
+      {
+        out.has_histogram = true;
+        out.first_histogram = std::move(trial.histogram);
+        want_histogram = false;
+      }
+      if(trial.outcome == Type_trial::SPLIT)
+      {
+        out.split = true;
+        out.preview = std::move(trial.preview);
+        return out;
+      }
+    }
+  }
+  return out;
+}
+
+
+// The recursion of the automatic mode as a tree: each node a patch, each split patch's children
+// its pieces (the first keeps its label). split_domains_recursively() grows it one depth at a
+// time; Domain_split then numbers its leaves as a depth-first recursion would.
+struct Split_tree
+{
+  struct Node
+  {
+    std::size_t domain_index; // in `domains`
+    std::size_t depth;
+    Index label;
+    std::vector<Index> faces;          // until it is split
+    std::vector<std::size_t> children; // one node per sub-patch; the first keeps the label
+    Curvature_type type = Curvature_type::MEAN;
+    std::vector<double> markers;       // of its split
+  };
+  std::vector<Node> nodes; // node k < number of domains is domain k's root
+  std::vector<Index> next_label; // per domain: the next temporary label of its range
+};
+
+// Decides the split of every patch of one generation, in parallel, reading the labels only.
+inline std::vector<Automatic_choice> decide_generation(const Mesh_state& st, const G2_settings& s,
+                                                       const Per_curvature_type<double>& peak_separation,
+                                                       const std::vector<Index>& labels, const Split_tree& tree,
+                                                       const std::vector<std::size_t>& generation,
+                                                       Scratch_per_thread<G2_scratch>& scratch)
+{
+  std::vector<Automatic_choice> choice(generation.size());
+  std::size_t generation_faces = 0;
+  for(std::size_t x : generation) generation_faces += tree.nodes[x].faces.size();
+  for_each_task_with_scratch<CGAL::Parallel_if_available_tag>(generation.size(), [&](std::size_t i, G2_scratch& thread_scratch) {
+    if(thread_scratch.cluster.size() != st.arrays.number_of_faces) thread_scratch.resize(st);
+    const Split_tree::Node& n = tree.nodes[generation[i]];
+    // a patch with more than half of the generation's faces would keep the others waiting
+    const bool types_in_parallel = 2 * n.faces.size() > generation_faces && number_of_threads() > 1;
+    choice[i] = choose_automatic_split(st, s, peak_separation, labels, n.faces, n.label, n.depth, n.depth == 0,
+                                       thread_scratch, types_in_parallel ? &scratch : nullptr);
+  }, scratch);
+  return choice;
+}
+
+// Writes the splits of one generation: new nodes and labels in a fixed order, then the faces
+// and labels, in parallel (the patches are disjoint). Returns the next generation.
+inline std::vector<std::size_t> apply_generation(std::vector<Automatic_choice>& choice,
+                                                 const std::vector<std::size_t>& generation,
+                                                 const std::vector<std::size_t>& domains, Split_tree& tree,
+                                                 std::vector<Index>& labels, std::vector<Domain_split>& out)
+{
+  std::vector<std::size_t> next, split;
+  for(std::size_t i = 0; i < generation.size(); ++i)
+  {
+    Automatic_choice& c = choice[i];
+    const std::size_t x = generation[i];
+    if(c.has_histogram)
+    {
+      Domain_split& d = out[domains[tree.nodes[x].domain_index]];
+      d.has_histogram = true;
+      d.first_histogram = std::move(c.first_histogram);
+    }
+    if(!c.split) continue;
+    split.push_back(i);
+    for(std::size_t j = 0; j < c.preview.number_of_sub_patches; ++j)
+    {
+      const std::size_t domain_index = tree.nodes[x].domain_index;
+      const Index label = j == 0 ? tree.nodes[x].label : tree.next_label[domain_index]++;
+      tree.nodes[x].children.push_back(tree.nodes.size());
+      tree.nodes.push_back({domain_index, tree.nodes[x].depth + 1, label, {}, {}, Curvature_type::MEAN, {}});
+      next.push_back(tree.nodes[x].children.back());
+    }
+  }
+  for_each_task_with_scratch<CGAL::Parallel_if_available_tag, char>(split.size(), [&](std::size_t k, char&) {
+    G2_preview& p = choice[split[k]].preview;
+    Split_tree::Node& n = tree.nodes[generation[split[k]]];
+    for(std::size_t i = 0; i < p.faces.size(); ++i)
+    {
+      Split_tree::Node& child = tree.nodes[n.children[p.sub_patch[i]]];
+      labels[p.faces[i]] = child.label;
+      child.faces.push_back(Index(p.faces[i]));
+    }
+    n.type = p.type;
+    n.markers = std::move(p.markers);
+    std::vector<Index>().swap(n.faces);
+  });
+  return next;
+}
+
+// A domain's leaves with the local indices of a depth-first recursion that splits a patch,
+// then recurses on its pieces, the last piece first: a split patch keeps its index, its new
+// pieces take the next ones. The merge that follows breaks ties by id, so this order counts.
+inline void number_in_recursion_order(Split_tree& tree, std::size_t root, Domain_split& d)
+{
+  d.faces.resize(1);
+  d.markers.assign(1, {Curvature_type::MEAN, {}});
+  std::vector<std::pair<std::size_t, std::size_t>> stack{{root, 0}}; // (node, local index)
+  while(!stack.empty())
+  {
+    const std::size_t x = stack.back().first, local = stack.back().second;
+    stack.pop_back();
+    Split_tree::Node& n = tree.nodes[x];
+    if(n.children.empty()) { d.faces[local] = std::move(n.faces); continue; }
+    d.markers[local] = {n.type, n.markers};
+    stack.emplace_back(n.children[0], local);
+    for(std::size_t j = 1; j < n.children.size(); ++j)
+    {
+      stack.emplace_back(n.children[j], d.faces.size());
+      d.faces.emplace_back();
+      d.markers.push_back({n.type, n.markers});
+    }
+  }
+}
+
+// Step 1: the recursion on many domains at once, one depth (generation) at a time, so that the
+// pieces of one domain are split in parallel too (a torus is one domain). Each generation
+// first decides every patch's split in parallel, reading the labels only, then writes the
+// splits: no patch reads a label that another writes. New patches take temporary labels from
+// their domain's range; the ids are then those of a depth-first recursion, on any number of
+// threads (tested against one).
+inline std::vector<Domain_split> split_domains_recursively(const Mesh_state& st, const G2_settings& s,
+                                                           const Per_curvature_type<double>& peak_separation,
+                                                           std::vector<Index>& labels,
+                                                           const std::vector<std::vector<Index>>& faces_of_patch,
+                                                           const std::vector<std::size_t>& domains,
+                                                           const std::vector<Index>& first_new_id,
+                                                           Scratch_per_thread<G2_scratch>& scratch)
+{
+  std::vector<Domain_split> out(faces_of_patch.size());
+  Split_tree tree;
+  std::vector<std::size_t> generation;
+  for(std::size_t k = 0; k < domains.size(); ++k)
+  {
+    const std::size_t d = domains[k];
+    tree.nodes.push_back({k, 0, Index(d), faces_of_patch[d], {}, Curvature_type::MEAN, {}});
+    tree.next_label.push_back(first_new_id[d]);
+    generation.push_back(k);
+  }
+  while(!generation.empty())
+  {
+    // the largest first, for the balance of the threads; the order changes no result
+    std::stable_sort(generation.begin(), generation.end(), [&](std::size_t x, std::size_t y) {
+      return tree.nodes[x].faces.size() > tree.nodes[y].faces.size();
+    });
+    std::vector<Automatic_choice> choice = decide_generation(st, s, peak_separation, labels, tree, generation, scratch);
+    generation = apply_generation(choice, generation, domains, tree, labels, out);
+  }
+  for(std::size_t k = 0; k < domains.size(); ++k)
+  {
+    Domain_split& d = out[domains[k]];
+    d.domain = Index(domains[k]);
+    d.first_new_id = first_new_id[domains[k]];
+    number_in_recursion_order(tree, k, d);
+  }
+  return out;
+}
+
+// Appends a domain's new patches to `patches` with the next ids, as a sequential run numbers them.
+inline void commit_domain_split(Domain_split& d, Patch_set& patches, std::vector<Curvature_histogram>* histograms)
+{
+  patches.faces[d.domain] = std::move(d.faces[0]);
+  patches.markers[d.domain] = std::move(d.markers[0]);
+  for(std::size_t i = 1; i < d.faces.size(); ++i)
+  {
+    const Index id = Index(patches.faces.size());
+    for(Index f : d.faces[i]) patches.labels[f] = id;
+    patches.faces.push_back(std::move(d.faces[i]));
+    patches.markers.push_back(std::move(d.markers[i]));
+  }
+  if(histograms && d.has_histogram) histograms->push_back(std::move(d.first_histogram));
+}
+
+// The pairs (p, q), p < q, of patches from `first_domain` on, outside G1 patches with user
+// markers, that are neighbours across an edge that growth may cross; sorted.
+inline std::vector<std::pair<Index, Index>> neighbouring_patches(const Mesh_state& st, const G2_settings& s,
+                                                                 const Patch_set& patches, std::size_t first_domain)
+{
+  const Face_graph_arrays& a = st.arrays;
+  std::vector<std::pair<Index, Index>> pairs;
+  for(Index f = 0; f < a.number_of_faces; ++f)
+  {
+    const Index p = patches.labels[f];
+    if(p < first_domain || s.user_markers.count(st.g1[f]) != 0) continue;
+    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+    {
+      const Index g = a.corner_neighbor[c];
+      if(g == NO_FACE || st.barrier_corner[c] || st.g1[g] != st.g1[f]) continue;
+      const Index q = patches.labels[g];
+      if(q > p) pairs.emplace_back(p, q);
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
+
+// Beyond the paper (issue 14 item 4, the merge half; the manual, "Automatic mode"): an
+// engineer wants one patch per surface, so neighbours in one G1 patch whose union lies on
+// one primitive (plane, sphere, cylinder, cone, torus) become one patch, the best-fitting
+// union first. The pieces into which curvature cuts a coarse fillet or a torus come together
+// this way; a plane and its fillet, or two tangent cylinders of different radii, fit no one
+// primitive. Planar regions (ids below `first_domain`) and the patches of G1 patches with
+// user markers are kept as they are.
+inline void merge_patches_on_one_primitive(const Mesh_state& st, const G2_settings& s, Patch_set& patches,
+                                           std::size_t first_domain)
+{
+  std::vector<std::pair<Index, Index>> pairs = neighbouring_patches(st, s, patches, first_domain);
+  if(pairs.empty()) return;
+
+  std::map<std::pair<Index, Index>, double> union_residual;
+  // A patch that absorbs k neighbours one by one refits its pairs each time, O(k^2) fits: the
+  // fits are bounded by a multiple of the first pairs, so that no input makes the merge slow;
+  // once they are spent, only pairs already fitted may still merge. On ../shared/data the
+  // bound is never reached (the scores are the same without it).
+  std::size_t fits_left = s.automatic.merge_fits_per_pair * pairs.size() + s.automatic.merge_fit_allowance;
+  // The fits of one round are independent: they run in parallel, the same pairs as in turn (the
+  // first ones not fitted yet, as many as are left). On the 20k torus the merge was 2/3 of the
+  // G2 stage.
+  Scratch_per_thread<std::vector<char>> node_seen;
+  std::vector<std::pair<Index, Index>> to_fit;
+  std::vector<double> residual;
+  while(true)
+  {
+    to_fit.clear();
+    for(const auto& pq : pairs)
+      if(to_fit.size() < fits_left && union_residual.find(pq) == union_residual.end()) to_fit.push_back(pq);
+    fits_left -= to_fit.size();
+    residual.assign(to_fit.size(), 0.);
+    for_each_task_with_scratch<CGAL::Parallel_if_available_tag>(to_fit.size(), [&](std::size_t i, std::vector<char>& seen) {
+      if(seen.size() != st.arrays.number_of_vertices) seen.assign(st.arrays.number_of_vertices, 0);
+      residual[i] = union_primitive_residual_per_edge(st, patches.faces[to_fit[i].first], patches.faces[to_fit[i].second],
+                                                      seen, s.automatic.primitive_sample_faces);
+    }, node_seen);
+    for(std::size_t i = 0; i < to_fit.size(); ++i) union_residual.emplace(to_fit[i], residual[i]);
+    std::pair<Index, Index> best{NO_FACE, NO_FACE};
+    double best_residual = std::numeric_limits<double>::infinity();
+    for(const auto& pq : pairs)
+    {
+      const auto it = union_residual.find(pq);
+      if(it == union_residual.end()) continue; // no fits left for it
+      const double r = it->second;
+      if(r <= s.automatic.maximum_merge_residual && r < best_residual)
+      {
+        best = pq;
+        best_residual = r;
+      }
+    }
+    if(best.first == NO_FACE) break;
+    // q joins p
+    const Index p = best.first, q = best.second;
+    std::vector<Index> both;
+    std::merge(patches.faces[p].begin(), patches.faces[p].end(), patches.faces[q].begin(), patches.faces[q].end(),
+               std::back_inserter(both));
+    for(Index f : patches.faces[q]) patches.labels[f] = p;
+    patches.faces[p].swap(both);
+    patches.faces[q] = std::vector<Index>();
+    std::vector<std::pair<Index, Index>> renamed;
+    for(const auto& xy : pairs)
+    {
+      const Index x = xy.first == q ? p : xy.first, y = xy.second == q ? p : xy.second;
+      if(x != y) renamed.emplace_back((std::min)(x, y), (std::max)(x, y));
+    }
+    std::sort(renamed.begin(), renamed.end());
+    renamed.erase(std::unique(renamed.begin(), renamed.end()), renamed.end());
+    pairs.swap(renamed);
+    for(auto it = union_residual.begin(); it != union_residual.end();)
+      it = (it->first.first == p || it->first.second == p || it->first.first == q || it->first.second == q)
+             ? union_residual.erase(it) : std::next(it);
+  }
+}
+
+// Whether the nodes of face f lie within `tolerance` of `primitive`, with their estimated
+// normals within the angle of cosine `minimum_cosine` of the primitive's.
+inline bool face_on_primitive(const Mesh_state& st, Index f, const Fitted_primitive& primitive, double tolerance,
+                              double minimum_cosine)
+{
+  const Face_graph_arrays& a = st.arrays;
+  for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+  {
+    const Vec3 p = a.point(a.corner_vertex[c]);
+    const Eigen::Vector3d x(p[0], p[1], p[2]);
+    if(!(primitive.distance(x) <= tolerance)) return false;
+    const Curvature_record& r = st.corner(c);
+    if(!r.valid) continue;
+    const Vec3 n = r.normal();
+    if(!(std::abs(primitive.normal(x).dot(Eigen::Vector3d(n[0], n[1], n[2]))) >= minimum_cosine)) return false;
+  }
+  return true;
+}
+
+// The patches' primitive fits, made when first asked for and kept while a patch is unchanged.
+class Patch_fits
+{
+public:
+  Patch_fits(const Mesh_state& st, const G2_settings& s, const Patch_set& patches, G2_scratch& scratch)
+    : m_st(st), m_s(s), m_patches(patches), m_scratch(scratch),
+      m_minimum_faces((std::max<std::size_t>)(s.rules.minimum_cluster_size, 1))
+  {}
+  std::size_t minimum_faces() const { return m_minimum_faces; }
+  Patch_fit fit_of(const std::vector<Index>& faces) const
+  {
+    return fit_patches_primitive(m_st, faces, std::vector<Index>(), m_scratch.node_seen, m_s.automatic.primitive_sample_faces);
+  }
+  // a patch of `Patch_set` (grown to its size)
+  const Patch_fit& operator()(Index p)
+  {
+    m_fit.resize(m_patches.size());
+    m_fitted.resize(m_patches.size(), 0);
+    if(!m_fitted[p]) { m_fit[p] = fit_of(m_patches.faces[p]); m_fitted[p] = 1; }
+    return m_fit[p];
+  }
+  void forget(Index p) { if(p < m_fitted.size()) m_fitted[p] = 0; }
+  // as the merge judges: a primitive within `maximum_merge_residual` edge lengths, and at
+  // least the minimum cluster size
+  bool on_one_primitive(Index p)
+  {
+    return m_patches.faces[p].size() >= m_minimum_faces && (*this)(p).primitive.kind != Fitted_primitive::NONE &&
+           (*this)(p).residual_per_edge <= m_s.automatic.maximum_merge_residual;
+  }
+  bool on_one_primitive(const std::vector<Index>& faces, const Patch_fit& fit) const
+  {
+    return faces.size() >= m_minimum_faces && fit.residual_per_edge <= m_s.automatic.maximum_merge_residual;
+  }
+
+private:
+  const Mesh_state& m_st;
+  const G2_settings& m_s;
+  const Patch_set& m_patches;
+  G2_scratch& m_scratch;
+  std::size_t m_minimum_faces;
+  std::vector<Patch_fit> m_fit;
+  std::vector<char> m_fitted;
+};
+
+// One growth of `grower` into `misfit`, as piece[f] of the misfit's faces: TAKEN for the faces
+// the grower takes, FIRST_PIECE + i for piece i of what is left (every other face NO_FACE).
+struct Growth
+{
+  static constexpr Index TAKEN = 0, FIRST_PIECE = 1;
+  Index grower, misfit;
+  std::size_t number_of_pieces_left = 0;
+};
+
+// The misfit's faces on the grower's primitive `g` and connected to the grower; returns
+// whether there are any.
+inline bool take_faces_on_primitive(const Mesh_state& st, const G2_settings& s, const Patch_set& patches,
+                                    const Growth& growth, const Patch_fit& g, std::vector<Index>& piece,
+                                    std::vector<Index>& queue)
+{
+  const Face_graph_arrays& a = st.arrays;
+  const double tolerance = s.automatic.primitive_growth_tolerance * g.mean_edge_length;
+  const double minimum_cosine = std::cos(s.automatic.primitive_growth_angle * CGAL_PI / 180.);
+  auto on_primitive = [&](Index f) { return face_on_primitive(st, f, g.primitive, tolerance, minimum_cosine); };
+  queue.clear();
+  for(Index f : patches.faces[growth.misfit])
+    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+    {
+      const Index h = a.corner_neighbor[c];
+      const bool crossable = h != NO_FACE && !st.barrier_corner[c] && st.g1[h] == st.g1[f];
+      if(piece[f] == NO_FACE && crossable && patches.labels[h] == growth.grower && on_primitive(f))
+      {
+        piece[f] = Growth::TAKEN;
+        queue.push_back(f);
+      }
+    }
+  grow_faces_from_queue(a, piece, [&](Index, std::size_t c, Index h) {
+    return !st.barrier_corner[c] && patches.labels[h] == growth.misfit && on_primitive(h);
+  }, queue);
+  return !queue.empty(); // the queue holds the faces taken
+}
+
+// Where the two surfaces are tangent, the grower reaches a few rows into the pieces left (a
+// cylinder leaves a torus quadratically): the faces taken that lie nearer a piece's own
+// primitive go back to it, grown from the piece (without it, the elbow's torus kept 8 % of
+// each leg).
+inline void give_back_to_pieces(const Mesh_state& st, const Patch_set& patches, const Growth& growth,
+                                const std::vector<std::vector<Index>>& pieces_left, const std::vector<Patch_fit>& fit_left,
+                                const Patch_fit& g, std::vector<Index>& piece, std::vector<Index>& queue)
+{
+  const Face_graph_arrays& a = st.arrays;
+  const std::vector<Index>& misfit_faces = patches.faces[growth.misfit];
+  for(Index f : misfit_faces)
+    if(piece[f] == Growth::TAKEN) piece[f] = NO_FACE; // open to the pieces' growth
+  queue.clear();
+  for(const std::vector<Index>& r : pieces_left) queue.insert(queue.end(), r.begin(), r.end());
+  grow_faces_from_queue(a, piece, [&](Index f, std::size_t c, Index h) {
+    const Fitted_primitive& own = fit_left[piece[f] - Growth::FIRST_PIECE].primitive;
+    return !st.barrier_corner[c] && patches.labels[h] == growth.misfit &&
+           face_distance_to_primitive(a, h, own) < face_distance_to_primitive(a, h, g.primitive);
+  }, queue);
+  for(Index f : misfit_faces)
+    if(piece[f] == NO_FACE) piece[f] = Growth::TAKEN;
+}
+
+// Tries the growth of `growth.grower` into `growth.misfit` (labels in `piece`, see Growth):
+// the faces on the grower's primitive, then what is left in connected pieces, each of which
+// must lie on a primitive of its own, then the give-back. Returns whether anything changes.
+inline bool try_growth(const Mesh_state& st, const G2_settings& s, const Patch_set& patches, Patch_fits& fits,
+                       Growth& growth, std::vector<Index>& piece, std::vector<Index>& queue)
+{
+  const Face_graph_arrays& a = st.arrays;
+  const Patch_fit& g = fits(growth.grower);
+  bool accept = take_faces_on_primitive(st, s, patches, growth, g, piece, queue);
+  // what is left of the misfit, in connected pieces
+  Index next_piece = Growth::FIRST_PIECE;
+  std::vector<std::vector<Index>> pieces_left;
+  for(Index f : patches.faces[growth.misfit])
+  {
+    if(piece[f] != NO_FACE) continue;
+    grow_faces(a, piece, f, next_piece++, [&](Index, std::size_t c, Index h) {
+      return !st.barrier_corner[c] && patches.labels[h] == growth.misfit;
+    }, queue);
+    pieces_left.emplace_back(queue.begin(), queue.end());
+  }
+  growth.number_of_pieces_left = pieces_left.size();
+  std::vector<Patch_fit> fit_left;
+  for(std::vector<Index>& r : pieces_left)
+  {
+    if(!accept) break;
+    std::sort(r.begin(), r.end());
+    fit_left.push_back(fits.fit_of(r));
+    accept = fits.on_one_primitive(r, fit_left.back());
+  }
+  if(!accept) return false;
+  give_back_to_pieces(st, patches, growth, pieces_left, fit_left, g, piece, queue);
+  // nothing changes when all went back and the misfit is still one piece
+  return pieces_left.size() > 1 || std::any_of(patches.faces[growth.misfit].begin(), patches.faces[growth.misfit].end(),
+                                               [&](Index f) { return piece[f] == Growth::TAKEN; });
+}
+
+// Writes a growth: the faces taken join the grower, the first piece left keeps the misfit's
+// id, the others get new ids (with the misfit's markers).
+inline void apply_growth(const Growth& growth, const std::vector<Index>& piece, Patch_set& patches)
+{
+  const std::size_t old_size = patches.size();
+  for(Index f : patches.faces[growth.misfit])
+    if(piece[f] == Growth::TAKEN) patches.labels[f] = growth.grower;
+    else if(piece[f] > Growth::FIRST_PIECE) patches.labels[f] = Index(old_size + piece[f] - Growth::FIRST_PIECE - 1);
+  const std::size_t n = old_size + growth.number_of_pieces_left - (growth.number_of_pieces_left == 0 ? 0 : 1);
+  const std::pair<Curvature_type, std::vector<double>> misfit_markers = patches.markers[growth.misfit];
+  patches.markers.resize(n, misfit_markers);
+  patches.rebuild_faces(n);
+}
+
+// Step 3 (issue 14, tangent primitives whose curvatures overlap: a torus bend between
+// cylinders of its tube radius, a torus fillet running into a cylindrical one): a patch that
+// lies on one primitive, the largest first, takes from a neighbour that lies on none the
+// faces, connected to it, whose nodes lie on its primitive. The move stands only if each
+// piece left of the neighbour then lies on a primitive of its own; a freeform neighbour stays
+// as it was. One growth per round. Returns whether any faces moved.
+inline bool grow_primitives_into_misfits(const Mesh_state& st, const G2_settings& s, Patch_set& patches,
+                                         std::size_t first_domain, G2_scratch& scratch)
+{
+  Patch_fits fits(st, s, patches, scratch);
+  const std::size_t maximum_rounds =
+    s.automatic.growth_rounds_per_patch * patches.size() + s.automatic.growth_round_allowance;
+  std::set<std::pair<Index, Index>> tried; // (grower, misfit) pairs that failed, while both are unchanged
+  std::vector<Index> queue, piece(st.arrays.number_of_faces, NO_FACE);
+  bool moved = false;
+  for(std::size_t round = 0; round < maximum_rounds; ++round)
+  {
+    // either of two neighbours may grow into the other; the largest growers first: their fits are the surest
+    std::vector<std::pair<Index, Index>> candidates;
+    for(const auto& pq : neighbouring_patches(st, s, patches, first_domain))
+    {
+      candidates.push_back(pq);
+      candidates.emplace_back(pq.second, pq.first);
+    }
+    std::sort(candidates.begin(), candidates.end());
+    std::stable_sort(candidates.begin(), candidates.end(), [&](const auto& x, const auto& y) {
+      return patches.faces[x.first].size() > patches.faces[y.first].size();
+    });
+    bool applied = false;
+    for(const auto& gm : candidates)
+    {
+      Growth growth{gm.first, gm.second};
+      if(tried.count(gm) || !can_hold_two_patches(patches.faces[growth.misfit].size(), fits.minimum_faces())) continue;
+      if(!fits.on_one_primitive(growth.grower) || fits.on_one_primitive(growth.misfit)) continue;
+      tried.insert(gm);
+      applied = try_growth(st, s, patches, fits, growth, piece, queue);
+      const std::vector<Index> misfit_faces = patches.faces[growth.misfit];
+      if(applied)
+      {
+        apply_growth(growth, piece, patches);
+        fits.forget(growth.grower);
+        fits.forget(growth.misfit);
+        // pairs with a changed patch may succeed now
+        for(auto it = tried.begin(); it != tried.end();)
+          it = (it->first == growth.grower || it->second == growth.grower || it->first == growth.misfit ||
+                it->second == growth.misfit) ? tried.erase(it) : std::next(it);
+      }
+      for(Index f : misfit_faces) piece[f] = NO_FACE;
+      if(applied) break;
+    }
+    if(!applied) break;
+    moved = true;
+  }
+  return moved;
+}
+
+// The automatic mode on the domains from `first_domain` on (Algorithm 1, step 2, beyond the
+// paper), step by step. A domain of a G1 patch with user markers gets their one pass instead.
+// `peak_separation` is automatic_peak_separations()'s; the histogram of each domain's first
+// trial is appended to `domain_histograms`.
+inline void automatic_g2_partition(const Mesh_state& st, const G2_settings& s,
+                                   const Per_curvature_type<double>& peak_separation, Patch_set& patches,
+                                   std::size_t first_domain, std::vector<Curvature_histogram>& domain_histograms,
+                                   G2_scratch& scratch)
+{
+  // 1. Every domain split recursively, the domains and their pieces in parallel, each domain
+  //    with new ids from a range of its own (no domain has more patches than faces); then the
+  //    domains are committed in order, which numbers the patches as a sequential run would.
+  //    The G2 stage of the 2M-face part (14 domains): 0.47 -> 0.28 s on two threads; of the
+  //    2M-face torus (one domain): 1.12 -> 0.71-0.85 s.
+  const std::size_t domains = patches.size();
+  std::vector<std::size_t> automatic_domains;
+  std::vector<Index> first_new_id(domains, 0);
+  std::size_t next_free = domains;
+  for(std::size_t d = first_domain; d < domains; ++d)
+  {
+    first_new_id[d] = Index(next_free);
+    next_free += patches.faces[d].size();
+    if(user_markers_of_domain(st, s, patches, d) == s.user_markers.end()) automatic_domains.push_back(d);
+  }
+  if(next_free >= std::size_t(NO_FACE)) throw Invalid_input("the mesh has too many faces for 32-bit patch ids");
+  Scratch_per_thread<G2_scratch> thread_scratch;
+  std::vector<Domain_split> splits = split_domains_recursively(st, s, peak_separation, patches.labels, patches.faces,
+                                                               automatic_domains, first_new_id, thread_scratch);
+  for(std::size_t d = first_domain; d < domains; ++d)
+  {
+    const auto user = user_markers_of_domain(st, s, patches, d);
+    if(user != s.user_markers.end()) split_by_user_markers(st, s, patches, d, user->second, scratch);
+    else commit_domain_split(splits[d], patches, &domain_histograms);
+  }
+  if(!s.automatic.merge_on_one_primitive) return;
+  // 2. Neighbours whose union lies on one primitive merge.
+  merge_patches_on_one_primitive(st, s, patches, first_domain);
+  // 3. Primitives grow into misfits; the growth makes neighbours of pieces of one surface that
+  //    a misfit kept apart, so the merge runs again.
+  if(s.automatic.grow_primitives && grow_primitives_into_misfits(st, s, patches, first_domain, scratch))
+    merge_patches_on_one_primitive(st, s, patches, first_domain);
+}
+
+} // namespace internal
+/// \endcond
+} // namespace Surface_partitioning
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_PARTITIONING_G2_AUTOMATIC_H

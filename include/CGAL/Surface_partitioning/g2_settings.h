@@ -1,0 +1,275 @@
+// Copyright (c) 2026 The Surface_partitioning authors.
+// This file is part of Surface_partitioning, a CGAL-style package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Every setting of the G2 stage (paper section 2.2), in one place: the mode, the rules of
+// Algorithm 2.2, every number of the automatic mode (G2_automatic_settings: default, range,
+// the failure it fixes and the measurement that chose it), and how the named parameters of
+// `g2_partition()` and `hybrid_partition()` set them.
+
+#ifndef CGAL_SURFACE_PARTITIONING_G2_SETTINGS_H
+#define CGAL_SURFACE_PARTITIONING_G2_SETTINGS_H
+
+#include <CGAL/Surface_partitioning/curvature_histogram.h>
+#include <CGAL/Surface_partitioning/curvature_record.h>
+#include <CGAL/Surface_partitioning/errors.h>
+#include <CGAL/Surface_partitioning/parameters.h>
+#include <CGAL/Surface_partitioning/internal/mesh_parameters.h>
+
+#include <cstddef>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_partitioning {
+
+/*!
+ * \ingroup PkgSurfacePartitioningRef
+ * \brief the G2 stage of `g2_partition()` and `hybrid_partition()`.
+ */
+enum class G2_mode
+{
+  OFF,       ///< G1 (and planar regions) only
+  SINGLE,    ///< the paper's single pass: one curvature type, 5% thresholds, Algorithm 2.2 as written
+  AUTOMATIC  ///< our default: the recursion with guards and snapping, then the merge of neighbours on one primitive and the growth of primitives into misfits (manual, "Automatic mode")
+};
+
+/// the name used by the command-line tool and the reports: off, single, auto.
+inline const char* g2_mode_name(G2_mode m)
+{
+  switch(m)
+  {
+    case G2_mode::OFF: return "off";
+    case G2_mode::SINGLE: return "single";
+    case G2_mode::AUTOMATIC: return "auto";
+  }
+  return "unknown";
+}
+
+/// parses a name of `g2_mode_name()`; returns false if unknown.
+inline bool parse_g2_mode(const std::string& s, G2_mode& m)
+{
+  if(s == "off") m = G2_mode::OFF;
+  else if(s == "single") m = G2_mode::SINGLE;
+  else if(s == "auto") m = G2_mode::AUTOMATIC;
+  else return false;
+  return true;
+}
+
+/*!
+ * \ingroup PkgSurfacePartitioningRef
+ * \brief every number of the automatic G2 mode (`G2_mode::AUTOMATIC`), with its default,
+ * its range, the failure it fixes, and the measurement that chose it.
+ *
+ * Unless said otherwise, a value was tuned on the even seeds of `../shared/data/random`
+ * (coarse and medium, triangles and quads) and then read on the odd seeds and on
+ * `../shared/data/cad`; the manual's section "Automatic mode" has the figures. No value
+ * names a file or a part type. The named parameters that set a field are given with it;
+ * the others are for experiments in C++ (`G2_settings::automatic`).
+ */
+struct G2_automatic_settings
+{
+  /// \name Markers and growth (Algorithm 2.1 and 2.2 inside the recursion)
+  /// @{
+
+  /// the thresholds of Eq. (2) and (3), in [0, 1) (named parameters `peak_concavity_ratio`,
+  /// `peak_population_ratio`): the paper's 5 % misses the peaks of small fillets on a large patch
+  double peak_concavity_ratio = 0.01;
+  double peak_population_ratio = 0.01; ///< see `peak_concavity_ratio`
+  /// clusters below this many faces merge into a neighbour (named parameter `minimum_cluster_size`;
+  /// the minimum patch size). No share of the patch: a 1 % share merged away every small fillet
+  /// of a large patch (14 fillets of r = 0.66 on a 55k-face patch of `rand_0022`)
+  std::size_t minimum_cluster_size = 20;
+  /// layers of leftover faces that snap to the neighbouring grown region whose median they
+  /// match best, >= 0: nodes on a G2 boundary take in-between values, which otherwise make
+  /// extra strips (48 patches instead of 26 on the filleted box without it)
+  int snapping_layers = 2;
+  /// @}
+
+  /// \name The recursion and its guards
+  /// @{
+
+  /// the types tried in turn on every patch; the first that splits wins. k1 separates planes
+  /// from fillets and corners, only K separates corners from fillets (the filleted box)
+  std::vector<Curvature_type> types{Curvature_type::MEAN, Curvature_type::GAUSSIAN,
+                                    Curvature_type::MAXIMUM_PRINCIPAL, Curvature_type::MINIMUM_PRINCIPAL};
+  /// recursion depth, >= 0: a safety bound; no mesh of `../shared/data` reaches it (8 and
+  /// unlimited give the same labels, tested)
+  std::size_t maximum_depth = 8;
+  /// guard 1, near-constant patches: no split of a patch whose spread of values (between the
+  /// `spread_quantile` and 1 - `spread_quantile` quantiles) is below this angle, in degrees in
+  /// [0, 180], over its bounding-box diagonal (squared for K). Named parameter
+  /// `planar_angle_threshold` (one angle for "bends less than this": the planar regions' beta)
+  double flatness_angle = 5.;
+  /// guard 1: the quantiles of the spread, in [0, 0.5): 2-98 % ignores the few extreme
+  /// values next to a boundary. The former extra term, 10 % of the largest |value|, was set by
+  /// one outlier (a freeform top of `rand_0024` stayed whole); medium tuning half 0.9644 -> 0.9929
+  double spread_quantile = 0.02;
+  /// guard 2, comb-shaped histograms of swept surfaces: peaks closer than this factor times
+  /// the `peak_separation_quantile` quantile of |value| over the whole mesh merge (fixed for
+  /// the recursion). 0.15 and 0.5 scored lower on the tuning half
+  double peak_separation_factor = 0.3;
+  /// guard 2: the quantile of |value| that scales the separation, in [0, 1]: the largest
+  /// values are those of the smallest fillets, which a maximum would let dominate
+  double peak_separation_quantile = 0.98;
+  /// guard 3, continuous ramps: a split is kept when the pieces' medians explain at least
+  /// this share of the spread against their median absolute deviations, in [0, 1]. A ramp cut
+  /// in two scores 0.65, a true jump near 1; scores were flat from 0.8 to 0.9 and fell at 0.95
+  /// (coarse tuning half 0.955 -> 0.842)
+  double minimum_separability = 0.85;
+  /// guard 3's exception: a split below `minimum_separability` is kept when the mean RMS
+  /// residual of the pieces' best primitives, over their diagonals, is at most this (named
+  /// parameter `maximum_primitive_residual`, >= 0)...
+  double maximum_primitive_residual = 0.01;
+  /// ...and this many times below the whole patch's, >= 1 (fillets one or two elements wide:
+  /// every node is on a G2 boundary, the pieces mix curvatures, yet each is nearly one plane).
+  /// Bounds 0.5-1 % and gains 3-5 scored alike (coarse 0.957 -> 0.981), a gain of 8 lost it;
+  /// `rand_0016` needs 0.0049, so the bound stays away from it
+  double minimum_primitive_gain = 5.;
+  /// @}
+
+  /// \name Primitives: the merge and the growth
+  /// @{
+
+  /// merge neighbours of one G1 patch whose union lies on one primitive (plane, sphere,
+  /// cylinder, cone, torus): curvature cuts a torus, or a coarse fillet, into pieces
+  bool merge_on_one_primitive = true;
+  /// the merge's test: the RMS distance of each of the two to the union's primitive, in mean
+  /// edge lengths, is at most this (named parameter `maximum_merge_residual`, >= 0). On the even
+  /// seeds, 65 % of the 204 pairs on one B-rep surface are below 0.05, and 4 of the 1058
+  /// pairs on two (odd seeds: 49 % of 271, 9 of 1631)
+  double maximum_merge_residual = 0.05;
+  /// the fits of the merge, the growth and guard 3 use at most this many faces of a patch,
+  /// evenly spread, >= 1: a fit then costs the same on 2M faces as on 20k
+  std::size_t primitive_sample_faces = 2000;
+  /// the merge fits at most this many times its first pairs (plus `merge_fit_allowance`):
+  /// a patch that absorbs k neighbours one by one would refit O(k^2) pairs. Never reached on
+  /// `../shared/data` (same scores without it)
+  std::size_t merge_fits_per_pair = 8;
+  std::size_t merge_fit_allowance = 64; ///< see `merge_fits_per_pair`
+  /// after the merge, a patch on one primitive takes from a neighbour on none the faces on
+  /// its primitive when what is left of the neighbour lies on primitives piece by piece (a
+  /// torus bend between cylinders of its tube radius); the merge then runs again
+  bool grow_primitives = true;
+  /// the growth takes faces whose nodes are within this many mean edge lengths of the
+  /// primitive (named parameter `primitive_growth_tolerance`, >= 0)...
+  double primitive_growth_tolerance = 0.1;
+  /// ...and whose nodes' normals are within this angle of it, in degrees in [0, 90].
+  /// Tolerances 0.05-0.2 and angles 5-20 degrees scored within 0.0006; we kept the middle.
+  /// Without the angle, a torus fillet took a fifth of its cylinder (`rand_0010` coarse)
+  double primitive_growth_angle = 10.;
+  /// the growth stops after this many rounds per patch (plus `growth_round_allowance`): a
+  /// bound that makes it end on any input; never reached on `../shared/data`
+  std::size_t growth_rounds_per_patch = 4;
+  std::size_t growth_round_allowance = 16; ///< see `growth_rounds_per_patch`
+  /// @}
+};
+
+/*!
+ * \ingroup PkgSurfacePartitioningRef
+ * \brief how G2 region growing (Algorithm 2.2) treats one domain.
+ */
+struct G2_growing_rules
+{
+  /// grow the last curvature region too; the paper (step 1.4) leaves it to step (1.5)
+  bool grow_last_region = false;
+  /// layers of leftover faces that snap to the neighbouring grown region whose median
+  /// curvature they match best (beyond the paper: nodes on a G2 boundary get in-between values)
+  int snapping_layers = 0;
+  /// clusters below max(minimum_cluster_size, minimum_cluster_ratio * domain faces) merge
+  /// into the neighbour with the longest shared border
+  std::size_t minimum_cluster_size = 1;
+  double minimum_cluster_ratio = 0.05; ///< see `minimum_cluster_size`
+
+  /// the paper's single pass, Algorithm 2.2 as written, with its 5% rule
+  static G2_growing_rules paper() { return G2_growing_rules(); }
+  /// the rules of the automatic mode and of user markers: all regions grown, with the
+  /// snapping layers and the minimum cluster size of `a`, and no share of the patch
+  static G2_growing_rules automatic(const G2_automatic_settings& a = G2_automatic_settings())
+  {
+    G2_growing_rules r;
+    r.grow_last_region = true;
+    r.snapping_layers = a.snapping_layers;
+    r.minimum_cluster_size = a.minimum_cluster_size;
+    r.minimum_cluster_ratio = 0.;
+    return r;
+  }
+};
+
+/*!
+ * \ingroup PkgSurfacePartitioningRef
+ * \brief the settings of the G2 stage, read from the named parameters of `g2_partition()`.
+ */
+struct G2_settings
+{
+  G2_mode mode = G2_mode::AUTOMATIC;          ///< G2 mode
+  Curvature_type type = Curvature_type::MEAN; ///< single pass: the curvature type
+  std::size_t number_of_bins = 50;            ///< histogram bins
+  /// the share of values left out at each end of a histogram's range (they fall in the end
+  /// bins; see `compute_curvature_histogram()`); 0, the paper's [min, max], in both modes:
+  /// 0.2-1 % scored lower on the tuning half of `../shared/data/random` (manual, "Automatic mode")
+  double histogram_outlier_fraction = 0.;
+  Marker_settings markers;                    ///< single pass: the paper's 5%; automatic: `automatic`'s
+  G2_growing_rules rules;                     ///< single pass: paper(); automatic: automatic(`automatic`)
+  G2_automatic_settings automatic;            ///< the automatic mode's numbers
+  std::map<std::size_t, std::vector<double>> user_markers; ///< G1 patch -> markers (single pass with them)
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+template <typename NamedParameters>
+G2_settings g2_settings_from(const NamedParameters& np)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using parameters::is_default_parameter;
+  G2_settings s;
+  G2_automatic_settings& a = s.automatic;
+  s.mode = choose_parameter(get_parameter(np, internal_np::g2_mode), s.mode);
+  s.type = choose_parameter(get_parameter(np, internal_np::curvature_type), s.type);
+  s.number_of_bins = choose_parameter(get_parameter(np, internal_np::number_of_bins), s.number_of_bins);
+  if(s.number_of_bins < 3 || s.number_of_bins > 100000)
+    throw Invalid_input("number_of_bins must be in [3, 100000]");
+  a.flatness_angle = checked_angle(choose_parameter(get_parameter(np, internal_np::planar_angle_threshold), a.flatness_angle),
+                                   "planar_angle_threshold");
+  a.maximum_primitive_residual =
+    choose_parameter(get_parameter(np, internal_np::maximum_primitive_residual), a.maximum_primitive_residual);
+  a.maximum_merge_residual = choose_parameter(get_parameter(np, internal_np::maximum_merge_residual), a.maximum_merge_residual);
+  a.primitive_growth_tolerance =
+    choose_parameter(get_parameter(np, internal_np::primitive_growth_tolerance), a.primitive_growth_tolerance);
+  for(double t : {a.maximum_primitive_residual, a.maximum_merge_residual, a.primitive_growth_tolerance})
+    if(!(t >= 0. && t < std::numeric_limits<double>::infinity()))
+      throw Invalid_input("maximum_primitive_residual, maximum_merge_residual and primitive_growth_tolerance must be finite and >= 0");
+  s.markers = marker_settings_from(np);
+  if(s.mode == G2_mode::AUTOMATIC)
+  {
+    if(is_default_parameter<NamedParameters, internal_np::peak_concavity_ratio_t>::value)
+      s.markers.peak_concavity_ratio = a.peak_concavity_ratio;
+    if(is_default_parameter<NamedParameters, internal_np::peak_population_ratio_t>::value)
+      s.markers.peak_population_ratio = a.peak_population_ratio;
+    // With an explicit curvature type, the automatic mode uses that type only.
+    if(!is_default_parameter<NamedParameters, internal_np::curvature_type_t>::value) a.types = {s.type};
+    a.minimum_cluster_size = choose_parameter(get_parameter(np, internal_np::minimum_cluster_size), a.minimum_cluster_size);
+    s.rules = G2_growing_rules::automatic(a);
+  }
+  s.rules.minimum_cluster_ratio =
+    choose_parameter(get_parameter(np, internal_np::minimum_cluster_ratio), s.rules.minimum_cluster_ratio);
+  s.rules.minimum_cluster_size =
+    choose_parameter(get_parameter(np, internal_np::minimum_cluster_size), s.rules.minimum_cluster_size);
+  if(!(s.rules.minimum_cluster_ratio >= 0. && s.rules.minimum_cluster_ratio <= 1.))
+    throw Invalid_input("minimum_cluster_ratio must be in [0, 1]");
+  s.user_markers = choose_parameter(get_parameter(np, internal_np::user_markers), s.user_markers);
+  for(const auto& um : s.user_markers) check_markers(um.second);
+  return s;
+}
+
+} // namespace internal
+/// \endcond
+
+} // namespace Surface_partitioning
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_PARTITIONING_G2_SETTINGS_H

@@ -165,20 +165,17 @@ py::object partition(const py::object& points, const py::object& faces, double g
     Mesh mesh;
     const SP::IO::Input_summary in =
       SP::IO::polygon_soup_to_mesh_in_order(std::move(soup.points), std::move(soup.polygons), mesh, "partition()");
-    auto np = SP::parameters::dihedral_angle_threshold(g1_angle)
-                .use_planar_regions(planar)
-                .planar_angle_threshold(planar_angle)
-                .curvature_estimator(e)
-                .g2_mode(mode)
-                .number_of_bins(bins)
-                .user_markers(user_markers);
-    // As on the command line, an explicit curvature type restricts the automatic mode to it.
-    const SP::Hybrid_partitioner partitioner =
-      curvature ? SP::Hybrid_partitioner(mesh, np.curvature_type(type)) : SP::Hybrid_partitioner(mesh, np);
-    for(const auto& m : user_markers)
-      if(m.first >= partitioner.number_of_g1_patches())
-        throw SP::Invalid_input("markers names G1 patch " + std::to_string(m.first) + " but there are " +
-                                std::to_string(partitioner.number_of_g1_patches()));
+    SP::Partition_options options;
+    options.g1_angle = g1_angle;
+    options.planar = planar;
+    options.planar_angle = planar_angle;
+    options.estimator = e;
+    options.g2 = mode;
+    options.bins = bins;
+    options.markers = user_markers;
+    options.curvature_given = bool(curvature); // as on the command line, it restricts the automatic mode to it
+    options.curvature = type;
+    const SP::Hybrid_partitioner partitioner = SP::make_hybrid_partitioner(mesh, options);
     const std::vector<std::size_t> mesh_labels(partitioner.face_patches().begin(), partitioner.face_patches().end());
     labels = SP::IO::labels_in_input_order(in, mesh_labels);
     if(return_report)
@@ -206,15 +203,18 @@ py::array_t<double> curvatures(const py::object& points, const py::object& faces
     SP::IO::polygon_soup_to_mesh_in_order(std::move(soup.points), std::move(soup.polygons), mesh, "curvatures()");
     // as `surface_partitioning curvature`: the curvatures of the pipeline (G1 patches and
     // creases at g1_angle); a vertex on several patches reports the one with the most faces
-    const SP::Hybrid_partitioner partitioner(
-      mesh, SP::parameters::dihedral_angle_threshold(g1_angle).curvature_estimator(e).g2_mode(SP::G2_mode::OFF));
+    SP::Partition_options options;
+    options.g1_angle = g1_angle;
+    options.estimator = e;
+    options.g2 = SP::G2_mode::OFF;
+    const SP::Hybrid_partitioner partitioner = SP::make_hybrid_partitioner(mesh, options);
     const std::vector<std::size_t> g1(partitioner.face_g1_patches().begin(), partitioner.face_g1_patches().end());
     const std::vector<const SP::Curvature_record*> records =
       SP::dominant_patch_records(mesh, CGAL::make_property_map(g1), partitioner.curvatures());
     for(std::size_t v = 0; v < n && v < records.size(); ++v)
       if(const SP::Curvature_record* r = records[v])
       {
-        const double row[5] = {r->k1, r->k2, r->mean(), r->gaussian(), r->k12()};
+        const double row[5] = {r->k1, r->k2, r->mean(), r->gaussian(), r->k12()}; // the columns of the docstring
         std::copy(row, row + 5, values.begin() + std::ptrdiff_t(5 * v));
       }
   }
@@ -247,10 +247,15 @@ PYBIND11_MODULE(surface_partitioning, m)
     try { if(p) std::rethrow_exception(p); }
     catch(const SP::Invalid_input& e) { PyErr_SetString(PyExc_ValueError, e.what()); }
   });
-  m.def("read_mesh", &read_mesh, py::arg("path"),
-        "Reads OFF, OBJ, PLY, STL, Gmsh .msh, VTK .vtk/.vtu or Abaqus .inp (the boundary of volume elements).\n"
-        "Returns (points, faces): an (n, 3) float64 array, and an (m, 3) or (m, 4) int64 array, or a list\n"
-        "of lists for mixed meshes, in the file's order.");
+  // the docstrings' formats come from the one table of formats (IO/mesh_formats.h)
+  static const std::string read_doc =
+    "Reads " + SP::IO::format_extensions(false) + " (the boundary of volume elements for finite element meshes).\n"
+    "Returns (points, faces): an (n, 3) float64 array, and an (m, 3) or (m, 4) int64 array, or a list\n"
+    "of lists for mixed meshes, in the file's order. Formats:\n" + SP::IO::format_table_text();
+  static const std::string write_doc =
+    "Writes the mesh with one patch id per face, as `surface_partitioning partition -o`: " +
+    SP::IO::format_extensions(true) + ";\nwritten to a temporary file, then renamed. Formats:\n" + SP::IO::format_table_text();
+  m.def("read_mesh", &read_mesh, py::arg("path"), read_doc.c_str());
   m.def("partition", &partition, py::arg("points"), py::arg("faces"), py::kw_only(), py::arg("g1_angle") = 30.,
         py::arg("g2") = "auto", py::arg("planar") = false, py::arg("planar_angle") = 5.,
         py::arg("curvature") = py::none(), py::arg("bins") = 50, py::arg("markers") = py::none(),
@@ -265,6 +270,5 @@ PYBIND11_MODULE(surface_partitioning, m)
         "Nodal curvatures, per G1 patch (a vertex on several reports the one with the most faces around it).\n"
         "Returns an (n, 5) float64 array: k1, k2, mean, gaussian, k12 (convex-positive; NaN where no estimate).");
   m.def("write_partition", &write_partition, py::arg("path"), py::arg("points"), py::arg("faces"), py::arg("labels"),
-        "Writes the mesh with one patch id per face, as `surface_partitioning partition -o`: .ply, .off, .msh\n"
-        "(one physical group per patch), .vtu or .inp (*SURFACE per patch); written to a temporary file, then renamed.");
+        write_doc.c_str());
 }

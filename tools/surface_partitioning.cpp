@@ -44,17 +44,35 @@ namespace {
 
 struct Usage_error : std::runtime_error { using std::runtime_error::runtime_error; };
 
-const char* usage_text =
-  "usage:\n"
-  "  surface_partitioning partition INPUT [-o OUTPUT.ply|.off|.msh|.vtu|.inp] [--labels FILE] [--report FILE.json]\n"
-  "                       [--g1-angle DEG] [--planar] [--planar-angle DEG] [--g2 auto|single|off]\n"
-  "                       [--curvature gaussian|mean|k1|k2|k12] [--bins N] [--markers P:x1,x2,...]\n"
-  "                       [--estimator quadric|quartic|jet2|jet4] [--quiet]\n"
-  "  surface_partitioning curvature INPUT -o FILE [--estimator quadric|quartic|jet2|jet4] [--g1-angle DEG]\n"
-  "  surface_partitioning serve INPUT [--port N (8080; 0: any)] [--host H (127.0.0.1)] [--web-dir DIR] [partition options]\n"
-  "  surface_partitioning histogram INPUT --patch P [--curvature TYPE] [--bins N] [--g1-angle DEG] -o FILE.json|FILE.svg\n"
-  "INPUT is OFF, OBJ, PLY, STL, or a finite element mesh: Gmsh .msh, VTK .vtk/.vtu, Abaqus/CalculiX .inp\n"
-  "(the boundary of volume elements is extracted). Patch ids P of --markers and --patch are G1 patch ids.\n";
+// "a|b|c" of a list of names
+template <typename Names>
+std::string alternatives(const Names& names)
+{
+  std::string text;
+  for(const std::string& n : names) text += (text.empty() ? "" : "|") + n;
+  return text;
+}
+
+std::string usage_text()
+{
+  std::vector<std::string> outputs, types;
+  for(const SP::IO::Mesh_format& f : SP::IO::mesh_formats())
+    if(f.writable()) outputs.push_back(f.extension);
+  for(std::size_t t = 0; t < SP::number_of_curvature_types; ++t)
+    types.push_back(SP::curvature_type_name(SP::Curvature_type(t)));
+  const std::string type_list = alternatives(types);
+  return "usage:\n"
+         "  surface_partitioning partition INPUT [-o OUTPUT" + alternatives(outputs) + "] [--labels FILE] [--report FILE.json]\n"
+         "                       [--g1-angle DEG] [--planar] [--planar-angle DEG] [--g2 auto|single|off]\n"
+         "                       [--curvature " + type_list + "] [--bins N] [--markers P:x1,x2,...]\n"
+         "                       [--estimator quadric|quartic|jet2|jet4] [--quiet]\n"
+         "  surface_partitioning curvature INPUT -o FILE [--estimator quadric|quartic|jet2|jet4] [--g1-angle DEG]\n"
+         "  surface_partitioning serve INPUT [--port N (8080; 0: any)] [--host H (127.0.0.1)] [--web-dir DIR] [partition options]\n"
+         "  surface_partitioning histogram INPUT --patch P [--curvature TYPE] [--bins N] [--g1-angle DEG] -o FILE.json|FILE.svg\n"
+         "Patch ids P of --markers and --patch are G1 patch ids. Formats (INPUT: in; OUTPUT: out; the\n"
+         "boundary of volume elements is the surface of a finite element mesh):\n" +
+         SP::IO::format_table_text();
+}
 
 extern "C" void on_signal(int sig)
 {
@@ -82,14 +100,9 @@ std::size_t parse_count(const std::string& opt, const std::string& s)
 struct Options
 {
   std::string command, input, output, labels, report;
-  double g1_angle = 30., planar_angle = 5.;
-  bool planar = false, quiet = false, curvature_given = false;
-  SP::G2_mode g2 = SP::G2_mode::AUTOMATIC;
-  SP::Curvature_type type = SP::Curvature_type::MEAN;
-  SP::Curvature_estimator estimator = SP::Curvature_estimator::QUADRIC;
-  std::size_t bins = 50;
+  SP::Partition_options pipeline; // the partition options, as the library reads them
+  bool quiet = false;
   long patch = -1;
-  std::map<std::size_t, std::vector<double>> markers;
   int port = 8080;
   std::string host = "127.0.0.1", web_dir = SP_WEB_DIR;
 };
@@ -99,7 +112,7 @@ Options parse(int argc, char** argv)
   if(argc < 2) throw Usage_error("missing command");
   Options o;
   o.command = argv[1];
-  if(o.command == "-h" || o.command == "--help") { std::cout << usage_text; std::exit(0); }
+  if(o.command == "-h" || o.command == "--help") { std::cout << usage_text(); std::exit(0); }
   if(o.command != "partition" && o.command != "curvature" && o.command != "histogram" && o.command != "serve")
     throw Usage_error("unknown command '" + o.command + "'");
   const bool partition_like = o.command == "partition" || o.command == "serve";
@@ -113,25 +126,25 @@ Options parse(int argc, char** argv)
     if(a == "-o") o.output = value();
     else if(a == "--labels" && o.command == "partition") o.labels = value();
     else if(a == "--report" && o.command == "partition") o.report = value();
-    else if(a == "--g1-angle") o.g1_angle = parse_number(a, value());
-    else if(a == "--planar" && partition_like) o.planar = true;
-    else if(a == "--planar-angle" && partition_like) o.planar_angle = parse_number(a, value());
+    else if(a == "--g1-angle") o.pipeline.g1_angle = parse_number(a, value());
+    else if(a == "--planar" && partition_like) o.pipeline.planar = true;
+    else if(a == "--planar-angle" && partition_like) o.pipeline.planar_angle = parse_number(a, value());
     else if(a == "--g2" && partition_like)
     {
-      if(!SP::parse_g2_mode(value(), o.g2)) throw Usage_error("--g2 must be auto, single or off");
+      if(!SP::parse_g2_mode(value(), o.pipeline.g2)) throw Usage_error("--g2 must be auto, single or off");
     }
     else if(a == "--curvature" && o.command != "curvature")
     {
       const std::string t = value();
-      if(!SP::parse_curvature_type(t, o.type)) throw Usage_error("--curvature: unknown type '" + t + "'");
-      o.curvature_given = true;
+      if(!SP::parse_curvature_type(t, o.pipeline.curvature)) throw Usage_error("--curvature: unknown type '" + t + "'");
+      o.pipeline.curvature_given = true;
     }
     else if(a == "--estimator")
     {
       const std::string e = value();
-      if(!SP::parse_curvature_estimator(e, o.estimator)) throw Usage_error("--estimator: unknown estimator '" + e + "'");
+      if(!SP::parse_curvature_estimator(e, o.pipeline.estimator)) throw Usage_error("--estimator: unknown estimator '" + e + "'");
     }
-    else if(a == "--bins" && o.command != "curvature") o.bins = parse_count(a, value());
+    else if(a == "--bins" && o.command != "curvature") o.pipeline.bins = parse_count(a, value());
     else if(a == "--patch" && o.command == "histogram") o.patch = long(parse_count(a, value()));
     else if(a == "--markers" && partition_like)
     {
@@ -142,7 +155,7 @@ Options parse(int argc, char** argv)
       std::vector<double> xs;
       std::stringstream ss(v.substr(colon + 1));
       for(std::string item; std::getline(ss, item, ',');) xs.push_back(parse_number(a, item));
-      o.markers[p] = xs;
+      o.pipeline.markers[p] = xs;
     }
     else if(a == "--quiet") o.quiet = true;
     else if(a == "--port" && o.command == "serve")
@@ -160,8 +173,8 @@ Options parse(int argc, char** argv)
   if(o.input.empty()) throw Usage_error("missing INPUT");
   if((o.command == "curvature" || o.command == "histogram") && o.output.empty()) throw Usage_error("-o FILE is required");
   if(o.command == "histogram" && o.patch < 0) throw Usage_error("--patch P is required");
-  if(o.bins < 3) throw Usage_error("--bins must be at least 3");
-  for(double d : {o.g1_angle, o.planar_angle})
+  if(o.pipeline.bins < 3) throw Usage_error("--bins must be at least 3");
+  for(double d : {o.pipeline.g1_angle, o.pipeline.planar_angle})
     if(d < 0. || d > 180.) throw Usage_error("angles must be in [0, 180] degrees");
   return o;
 }
@@ -221,36 +234,20 @@ struct Stage_clock
   }
 };
 
-// MeshArgument: `const Mesh&`, or `Mesh` (moved in) when the caller no longer needs the mesh.
-template <typename MeshArgument, typename Params>
-SP::Hybrid_partitioner make_partitioner(MeshArgument&& mesh, const Params& np)
-{
-  return SP::Hybrid_partitioner(std::forward<MeshArgument>(mesh), np);
-}
-
+// The pipeline of the options (the library's make_hybrid_partitioner()), timed by `clock`;
+// errors name the input. MeshArgument: `const Mesh&`, or `Mesh` (moved in) when the caller
+// no longer needs the mesh.
 template <typename MeshArgument>
-SP::Hybrid_partitioner partition(const Options& o, MeshArgument&& mesh, Stage_clock* clock = nullptr)
+SP::Hybrid_partitioner partition(const std::string& input, SP::Partition_options options, MeshArgument&& mesh,
+                                 Stage_clock* clock = nullptr)
 {
-  auto base = SP::parameters::dihedral_angle_threshold(o.g1_angle)
-                .use_planar_regions(o.planar)
-                .planar_angle_threshold(o.planar_angle)
-                .curvature_estimator(o.estimator)
-                .g2_mode(o.g2)
-                .number_of_bins(o.bins)
-                .user_markers(o.markers)
-                .stage_callback([clock](const char* stage) {
-                  if(clock == nullptr) return;
-                  if(std::string(stage) == "done") clock->finish();
-                  else clock->start(stage);
-                });
-  // An explicit --curvature restricts the automatic mode to that type.
-  SP::Hybrid_partitioner partitioner = o.curvature_given ? make_partitioner(std::forward<MeshArgument>(mesh), base.curvature_type(o.type))
-                                                         : make_partitioner(std::forward<MeshArgument>(mesh), base);
-  for(const auto& m : o.markers)
-    if(m.first >= partitioner.number_of_g1_patches())
-      throw SP::Invalid_input(o.input + ": --markers names G1 patch " + std::to_string(m.first) + " but there are " +
-                              std::to_string(partitioner.number_of_g1_patches()));
-  return partitioner;
+  if(clock)
+    options.stage_callback = [clock](const char* stage) {
+      if(std::string(stage) == "done") clock->finish();
+      else clock->start(stage);
+    };
+  try { return SP::make_hybrid_partitioner(std::forward<MeshArgument>(mesh), options); }
+  catch(const SP::Invalid_input& e) { throw SP::Invalid_input(input + ": " + e.what()); }
 }
 
 // The interactive tool: the page in --web-dir and the JSON API of Interactive_session.
@@ -263,8 +260,8 @@ int run_serve(const Options& o)
     std::cerr << "surface_partitioning: warning: " << o.web_dir << "/node_modules/three is missing (run scripts/setup_web.sh)\n";
   Mesh mesh;
   SP::IO::Input_summary in = SP::IO::read_polygon_mesh_in_local_order(o.input, mesh);
-  SP::Hybrid_partitioner partitioner = partition(o, mesh);
-  tool::Interactive_session session(tool::Report_context{o.input, o.curvature_given, o.type, {}}, std::move(mesh),
+  SP::Hybrid_partitioner partitioner = partition(o.input, o.pipeline, mesh);
+  tool::Interactive_session session(tool::Report_context{o.input, o.pipeline.curvature_given, o.pipeline.curvature, {}}, std::move(mesh),
                                     std::move(in), std::move(partitioner));
 
   httplib::Server server;
@@ -346,7 +343,8 @@ int run_partition(const Options& o)
   // the summary's copy of the input geometry too.
   const bool vtu_output = SP::IO::file_extension(o.output) == ".vtu";
   if(o.output.empty()) in.release_input_geometry();
-  SP::Hybrid_partitioner partitioner = vtu_output ? partition(o, mesh, &clock) : partition(o, std::move(mesh), &clock);
+  SP::Hybrid_partitioner partitioner =
+    vtu_output ? partition(o.input, o.pipeline, mesh, &clock) : partition(o.input, o.pipeline, std::move(mesh), &clock);
 
   clock.start("write");
   {
@@ -364,7 +362,7 @@ int run_partition(const Options& o)
   const std::size_t np = partitioner.number_of_patches();
   if(!o.report.empty())
   {
-    const tool::Report_context context{o.input, o.curvature_given, o.type, clock.stages};
+    const tool::Report_context context{o.input, o.pipeline.curvature_given, o.pipeline.curvature, clock.stages};
     SP::IO::write_atomically(o.report, [&](std::ostream& out) { SP::IO::write_partition_report(out, context, in, partitioner); });
   }
   if(!o.quiet)
@@ -382,9 +380,9 @@ int run_curvature(const Options& o)
   Mesh mesh;
   const SP::IO::Input_summary in = SP::IO::read_polygon_mesh_in_local_order(o.input, mesh);
   // the curvatures of `partition` with the same options: G1 patches and creases at --g1-angle
-  const SP::Hybrid_partitioner partitioner(mesh, SP::parameters::dihedral_angle_threshold(o.g1_angle)
-                                                   .curvature_estimator(o.estimator)
-                                                   .g2_mode(SP::G2_mode::OFF));
+  SP::Partition_options g1_only = o.pipeline;
+  g1_only.g2 = SP::G2_mode::OFF;
+  const SP::Hybrid_partitioner partitioner = partition(o.input, g1_only, mesh);
   const std::vector<std::size_t> g1(partitioner.face_g1_patches().begin(), partitioner.face_g1_patches().end());
   // A vertex on several G1 patches reports the patch with the most faces around it.
   const std::vector<const SP::Curvature_record*> records =
@@ -392,8 +390,8 @@ int run_curvature(const Options& o)
   std::size_t invalid = 0;
   SP::IO::write_atomically(o.output, [&](std::ostream& out) {
     out.precision(10);
-    out << "# k1 k2 mean gaussian k12 (convex-positive; estimator " << SP::curvature_estimator_name(o.estimator)
-        << ", G1 angle " << o.g1_angle << " deg)\n";
+    out << "# k1 k2 mean gaussian k12 (convex-positive; estimator " << SP::curvature_estimator_name(o.pipeline.estimator)
+        << ", G1 angle " << o.pipeline.g1_angle << " deg)\n";
     for(std::size_t v = 0; v < in.number_of_points; ++v)
     {
       const SP::Curvature_record* best = records[in.mesh_vertex(v)];
@@ -409,13 +407,13 @@ int run_histogram(const Options& o)
 {
   Mesh mesh;
   SP::IO::read_polygon_mesh_in_local_order(o.input, mesh);
-  SP::Hybrid_partitioner partitioner(mesh, SP::parameters::dihedral_angle_threshold(o.g1_angle)
-                                             .g2_mode(SP::G2_mode::OFF)
-                                             .number_of_bins(o.bins));
+  SP::Partition_options g1_only = o.pipeline; // the G1 patches and curvatures of `partition`, with --estimator
+  g1_only.g2 = SP::G2_mode::OFF;
+  const SP::Hybrid_partitioner partitioner = partition(o.input, g1_only, mesh);
   if(std::size_t(o.patch) >= partitioner.number_of_patches())
     throw SP::Invalid_input(o.input + ": there is no G1 patch " + std::to_string(o.patch) + " (there are " +
                             std::to_string(partitioner.number_of_patches()) + ")");
-  const SP::Curvature_histogram h = partitioner.histogram(std::size_t(o.patch), o.type);
+  const SP::Curvature_histogram h = partitioner.histogram(std::size_t(o.patch), o.pipeline.curvature);
   const std::string ext = SP::IO::file_extension(o.output);
   if(ext == ".svg") SP::IO::write_histogram_svg(o.output, h, "G1 patch " + std::to_string(o.patch));
   else if(ext == ".json") SP::IO::write_histogram_json(o.output, h);
@@ -458,7 +456,7 @@ int main(int argc, char** argv)
   try { o = parse(argc, argv); }
   catch(const Usage_error& e)
   {
-    std::cerr << "surface_partitioning: " << e.what() << "\n" << usage_text;
+    std::cerr << "surface_partitioning: " << e.what() << "\n" << usage_text();
     return 2;
   }
   try
@@ -470,7 +468,7 @@ int main(int argc, char** argv)
   }
   catch(const Usage_error& e)
   {
-    std::cerr << "surface_partitioning: " << e.what() << "\n" << usage_text;
+    std::cerr << "surface_partitioning: " << e.what() << "\n" << usage_text();
     return 2;
   }
   catch(const SP::Invalid_input& e)

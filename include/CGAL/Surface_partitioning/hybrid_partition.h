@@ -32,6 +32,7 @@
 #include <array>
 #include <functional>
 #include <map>
+#include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -574,6 +575,56 @@ std::size_t hybrid_partition(const PolygonMesh& pmesh, FacePatchIdMap face_patch
   if constexpr(!is_default_parameter<NamedParameters, internal_np::partition_statistics_t>::value)
     get_parameter_reference(np, internal_np::partition_statistics) = partitioner.statistics();
   return partitioner.number_of_patches();
+}
+
+/*!
+ * \ingroup PkgSurfacePartitioningRef
+ * \brief the pipeline's options as plain values, for programs that read them at run time (a
+ * command line, a form, Python keywords): `make_hybrid_partitioner()` turns them into named
+ * parameters. The command-line tool, its interactive server and the Python module use it.
+ */
+struct Partition_options
+{
+  double g1_angle = internal::default_dihedral_angle_threshold; ///< `dihedral_angle_threshold`, degrees
+  bool planar = false;                                          ///< `use_planar_regions`
+  double planar_angle = 5.;                                     ///< `planar_angle_threshold`, degrees
+  G2_mode g2 = G2_mode::AUTOMATIC;                              ///< `g2_mode`
+  /// `curvature_type`; false: the default (the automatic mode tries its types in turn)
+  bool curvature_given = false;
+  Curvature_type curvature = Curvature_type::MEAN;              ///< see `curvature_given`
+  std::size_t bins = 50;                                        ///< `number_of_bins`
+  std::map<std::size_t, std::vector<double>> markers;           ///< `user_markers`, per G1 patch id
+  Curvature_estimator estimator = Curvature_estimator::QUADRIC; ///< `curvature_estimator`
+  std::function<void(const char*)> stage_callback;              ///< `stage_callback`; empty: none
+};
+
+/*!
+ * \ingroup PkgSurfacePartitioningRef
+ * \brief runs Algorithm 1 on `mesh` with `options` (see `Partition_options`), and checks that
+ * the G1 patches its markers name exist.
+ * \tparam MeshArgument `const PolygonMesh&`, or `PolygonMesh` moved in (see the constructors of `Hybrid_partitioner`)
+ * \throws Invalid_input on invalid input, or markers for a G1 patch that does not exist
+ */
+template <typename MeshArgument>
+Hybrid_partitioner make_hybrid_partitioner(MeshArgument&& mesh, const Partition_options& options)
+{
+  const auto np = parameters::dihedral_angle_threshold(options.g1_angle)
+                    .use_planar_regions(options.planar)
+                    .planar_angle_threshold(options.planar_angle)
+                    .curvature_estimator(options.estimator)
+                    .g2_mode(options.g2)
+                    .number_of_bins(options.bins)
+                    .user_markers(options.markers)
+                    .stage_callback(options.stage_callback);
+  // an explicit curvature type restricts the automatic mode to it: a named parameter given or not
+  Hybrid_partitioner partitioner = options.curvature_given
+                                     ? Hybrid_partitioner(std::forward<MeshArgument>(mesh), np.curvature_type(options.curvature))
+                                     : Hybrid_partitioner(std::forward<MeshArgument>(mesh), np);
+  for(const auto& m : options.markers)
+    if(m.first >= partitioner.number_of_g1_patches())
+      throw Invalid_input("markers name G1 patch " + std::to_string(m.first) + " but there are " +
+                          std::to_string(partitioner.number_of_g1_patches()));
+  return partitioner;
 }
 
 } // namespace Surface_partitioning

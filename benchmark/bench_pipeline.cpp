@@ -2,7 +2,12 @@
 // the same meshes: CGAL::IO::read_polygon_mesh, PMP::sharp_edges_segmentation, and
 // CGAL::Monge_via_jet_fitting (degree 2 and 4) on the same neighbourhoods as ours.
 //
-//   build/bin/bench_pipeline [--quick] [--large PATH.off(.gz)] [--threads N]
+//   build/bin/bench_pipeline [--quick] [--large PATH.off(.gz)] [--large-only] [--threads N]
+//
+// --large: the large mesh (default: the 2M-face part of ../shared/data, skipped when absent),
+// an OFF file or a gzipped one (decompressed into a private temporary file, removed at exit);
+// it is read once before the first row, so that a bad file fails at once. --large-only: that
+// mesh's rows only.
 //
 // Prints, per mesh and stage: the best wall time over repetitions (best_time()), items per second, the
 // process's peak resident memory after the stage, and the ratio to the peer. Run it as
@@ -19,6 +24,7 @@
 #include <CGAL/Surface_partitioning/IO/polygon_mesh_io.h>
 
 #include "../test/include/analytic_meshes.h"
+#include "include/data_files.h"
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/global_control.h>
@@ -41,6 +47,7 @@
 #include <iterator>
 #include <limits>
 #include <map>
+#include <stdexcept>
 #include <memory>
 #include <string>
 #include <vector>
@@ -146,11 +153,20 @@ std::size_t parse_off_floor(const std::string& path, std::vector<double>& points
   return nf;
 }
 
+// An output file of this process in /tmp, removed when it ends: two runs at once share none.
+std::string scratch_output(const std::string& suffix)
+{
+  const std::string path = "/tmp/sp_bench_" + std::to_string(::getpid()) + suffix;
+  sp_bench::temporary_copies().paths.insert(path);
+  return path;
+}
+
 // The command line `partition INPUT --labels FILE --quiet` run as a child process: its wall
 // time and peak resident memory. The peak is the child's VmHWM, sampled every 2 ms until it
 // exits: ru_maxrss would count the pages the fork shares with this large process before exec.
 bool run_cli(const std::string& tool, const std::string& input, double& seconds, double& peak_mb)
 {
+  const std::string cli_labels = scratch_output(".cli.labels");
   CGAL::Real_timer timer;
   timer.start();
   const pid_t pid = fork();
@@ -158,7 +174,7 @@ bool run_cli(const std::string& tool, const std::string& input, double& seconds,
   if(pid == 0)
   {
     ::unsetenv("GLIBC_TUNABLES"); // the tool sets its own
-    execl(tool.c_str(), tool.c_str(), "partition", input.c_str(), "--labels", "/tmp/sp_bench_cli.labels", "--quiet",
+    execl(tool.c_str(), tool.c_str(), "partition", input.c_str(), "--labels", cli_labels.c_str(), "--quiet",
           static_cast<char*>(nullptr));
     _exit(127);
   }
@@ -188,16 +204,63 @@ bool run_cli(const std::string& tool, const std::string& input, double& seconds,
   return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
-} // namespace
 
-int main(int argc, char** argv)
+struct Usage_error : std::runtime_error { using std::runtime_error::runtime_error; };
+
+bool ends_with(const std::string& s, const std::string& end)
+{
+  return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
+}
+
+// The large mesh as a plain OFF file, checked by a full read: `large` itself, or a private
+// decompressed copy of a .gz. Throws naming `large` when it is missing or not an OFF mesh.
+std::string checked_large_mesh(const std::string& large)
+{
+  if(!sp_bench::file_exists(large)) throw SP::Invalid_input(large + ": no such file (--large takes PATH.off or PATH.off.gz)");
+  std::string path = large;
+  if(ends_with(large, ".gz"))
+  {
+    path = sp_bench::decompressed_copy(large, ".off");
+    if(path.empty()) throw SP::Invalid_input(large + ": not a gzip file (--large takes PATH.off or PATH.off.gz)");
+  }
+  else if(!ends_with(large, ".off")) throw SP::Invalid_input(large + ": not an .off or .off.gz file");
+  try
+  {
+    Mesh check;
+    SP::IO::read_polygon_mesh_in_order(path, check);
+  }
+  catch(const SP::Invalid_input& e)
+  {
+    const std::string what = e.what();
+    throw SP::Invalid_input(path == large ? what : large + ": " + what.substr(what.find(": ") + 2));
+  }
+  return path;
+}
+
+// An irregular torus of 2 n^2 faces as an OFF file in /tmp, kept between runs (written
+// atomically: an interrupted run leaves no partial file for the next).
+std::string torus_file(int n)
+{
+  const std::string path = "/tmp/sp_bench_torus_" + std::to_string(n) + ".off";
+  if(sp_bench::file_exists(path)) return path;
+  const sp_test::Soup s = sp_test::torus_soup(3., 1., n, n, 0.3, 3);
+  SP::IO::write_atomically(path, [&](std::ostream& out) {
+    out.precision(17);
+    out << "OFF\n" << s.points.size() << ' ' << s.faces.size() << " 0\n";
+    for(const auto& p : s.points) out << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+    for(const auto& f : s.faces) out << "3 " << f[0] << ' ' << f[1] << ' ' << f[2] << '\n';
+  });
+  return path;
+}
+
+int run(int argc, char** argv)
 {
   // The command line's allocator settings (tools/surface_partitioning.cpp), as far as they can
   // be set in a running process: large blocks stay in the heap and are reused instead of being
   // unmapped and faulted in again by the next stage (huge pages need GLIBC_TUNABLES at start).
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
-  bool quick = false;
+  bool quick = false, large_only = false, large_given = false;
   const std::string self = argv[0];
   const std::string tool = self.substr(0, self.find_last_of('/') + 1) + "surface_partitioning";
   std::string large = "../shared/data/cad/fused_primitives/fused_primitives_large_tri.off.gz";
@@ -205,34 +268,26 @@ int main(int argc, char** argv)
   for(int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if(i + 1 >= argc) throw Usage_error(a + " needs a value");
+      return argv[++i];
+    };
     if(a == "--quick") quick = true;
-    else if(a == "--large" && i + 1 < argc) large = argv[++i];
-    else if(a == "--threads" && i + 1 < argc) threads = std::atoi(argv[++i]);
+    else if(a == "--large") { large = value(); large_given = true; }
+    else if(a == "--large-only") large_only = true;
+    else if(a == "--threads") threads = std::atoi(value().c_str());
+    else throw Usage_error("unknown option '" + a + "'");
   }
-  // Meshes: irregular tori from ~20k to 2M faces (4M without --quick), and the 2M-face part.
+  if(large_only && !large_given) throw Usage_error("--large-only needs --large PATH");
+  // Meshes: irregular tori from ~20k to 2M faces (4M without --quick), then the large mesh,
+  // which is checked first.
+  std::string large_path;
+  if(large_given || (!quick && sp_bench::file_exists(large))) large_path = checked_large_mesh(large);
   std::vector<Case> cases;
-  const std::vector<int> sizes = quick ? std::vector<int>{100, 316} : std::vector<int>{100, 316, 1000, 1414};
-  for(int n : sizes)
-  {
-    const std::string path = "/tmp/sp_bench_torus_" + std::to_string(n) + ".off";
-    std::ifstream test(path);
-    if(!test)
-    {
-      const sp_test::Soup s = sp_test::torus_soup(3., 1., n, n, 0.3, 3);
-      std::ofstream out(path);
-      out.precision(17);
-      out << "OFF\n" << s.points.size() << ' ' << s.faces.size() << " 0\n";
-      for(const auto& p : s.points) out << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
-      for(const auto& f : s.faces) out << "3 " << f[0] << ' ' << f[1] << ' ' << f[2] << '\n';
-    }
-    cases.push_back({"torus_" + std::to_string(2 * n * n / 1000) + "k", path});
-  }
-  if(!quick && std::ifstream(large))
-  {
-    const std::string path = "/tmp/sp_bench_large.off";
-    if(!std::ifstream(path)) std::system(("zcat '" + large + "' > " + path).c_str());
-    cases.push_back({"fused_primitives_2M", path});
-  }
+  const std::vector<int> sizes =
+    large_only ? std::vector<int>{} : quick ? std::vector<int>{100, 316} : std::vector<int>{100, 316, 1000, 1414};
+  for(int n : sizes) cases.push_back({"torus_" + std::to_string(2 * n * n / 1000) + "k", torus_file(n)});
+  if(!large_path.empty()) cases.push_back({large_given ? "large" : "fused_primitives_2M", large_path});
 
 #ifdef CGAL_LINKED_WITH_TBB
   std::unique_ptr<tbb::global_control> limit;
@@ -241,6 +296,7 @@ int main(int argc, char** argv)
 
   // Accuracy and speed of the four estimators side by side, on the same irregular meshes
   // and the same neighbourhoods (quadric/jet2: adaptive 1-ring; quartic/jet4: adaptive 2-ring).
+  if(!large_only)
   {
     std::printf("%-26s %-8s %9s %12s %12s %12s\n", "surface (irregular)", "estim.", "vertices", "RMS error", "max error", "Mvert/s 1T");
     struct Surface { std::string name; sp_test::Soup soup; std::function<sp_test::Exact_curvature(const sp_test::Point&)> exact; };
@@ -411,8 +467,8 @@ int main(int argc, char** argv)
 
     std::vector<long> labels(nf);
     for(std::size_t f = 0; f < nf; ++f) labels[f] = long(keep->face_patches()[f]);
-    const double t_write = best_time(reps, [&] { SP::IO::write_labels("/tmp/sp_bench.labels", labels); });
-    const double t_ply = best_time(reps, [&] { SP::IO::write_partitioned_mesh("/tmp/sp_bench.ply", in, labels); });
+    const double t_write = best_time(reps, [&] { SP::IO::write_labels(scratch_output(".labels"), labels); });
+    const double t_ply = best_time(reps, [&] { SP::IO::write_partitioned_mesh(scratch_output(".ply"), in, labels); });
     row(c.name, "write labels", nf, "faces", t_write);
     row(c.name, "write PLY", nf, "faces", t_ply);
     const double t_cli = t_read + t_hybrid + t_write + t_ply;
@@ -434,4 +490,21 @@ int main(int argc, char** argv)
   for(const auto& p : per_face)
     std::printf("  %-22s %11.1f ns/f %11.1f ns/f %10zu\n", p.mesh.c_str(), p.g2_off_ns, p.full_ns, p.patches);
   return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  try { return run(argc, argv); }
+  catch(const Usage_error& e)
+  {
+    std::cerr << "bench_pipeline: " << e.what() << "\nusage: bench_pipeline [--quick] [--large PATH.off(.gz)] [--large-only] [--threads N]\n";
+    return 2;
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "bench_pipeline: " << e.what() << "\n";
+    return 1;
+  }
 }

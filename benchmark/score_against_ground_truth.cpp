@@ -104,7 +104,7 @@ std::string folder_name(const std::string& dir)
 
 } // namespace
 
-int main(int argc, char** argv)
+int run(int argc, char** argv)
 {
   std::vector<std::string> dirs;
   std::string filter, dump;
@@ -205,4 +205,14 @@ int main(int argc, char** argv)
     std::printf("\n");
   }
   return 0;
+}
+
+int main(int argc, char** argv)
+{
+  try { return run(argc, argv); }
+  catch(const std::exception& e)
+  {
+    std::cerr << "score_against_ground_truth: " << e.what() << "\n";
+    return 1;
+  }
 }

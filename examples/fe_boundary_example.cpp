@@ -41,7 +41,7 @@ int main(int argc, char* argv[])
     SP::IO::write_partitioned_mesh(output + ".inp", in, labels); // *SURFACE / *NSET PATCH_<id>
     std::cout << "wrote " << output << ".msh and " << output << ".inp (" << partitioner.number_of_patches() << " patches)\n";
   }
-  catch(const SP::Invalid_input& e)
+  catch(const std::exception& e) // the library throws SP::Invalid_input, naming the problem
   {
     std::cerr << e.what() << "\n";
     return 1;

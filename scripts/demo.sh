@@ -3,7 +3,7 @@
 #   ./scripts/demo.sh --serve [--port N]   also opens the interactive tool on the bundled part
 set -euo pipefail
 cd "$(dirname "$0")/.."
-./scripts/setup.sh -DSP_BUILD_TESTS=OFF
+./scripts/setup.sh --demo
 if [ "${1:-}" = "--serve" ]; then
   shift
   SP_WITH_BROWSER=0 ./scripts/setup_web.sh

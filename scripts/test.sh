@@ -2,7 +2,7 @@
 # Quick start, step 2: the same set-up, then the whole test suite through ctest.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-./scripts/setup.sh -DSP_BUILD_TESTS=ON
+./scripts/setup.sh
 # The real clients of our FE outputs (Gmsh, VTK, CalculiX) and the browser; tests skip loudly without them.
 ./scripts/setup_clients.sh
 ./scripts/setup_web.sh

@@ -33,6 +33,14 @@ foreach(ex g1_partition_example hybrid_partition_example interactive_refinement_
   add_test(NAME example_${ex} COMMAND ${ex} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
 
+# Bad input to every example and benchmark program (issue 33): a message and a non-zero exit, no abort;
+# the bench's large-mesh path on a small .off and .off.gz.
+if(TARGET bench_pipeline AND TARGET score_against_ground_truth)
+  add_test(NAME programs_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_programs_bad_input.sh
+           ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR}/examples/data/plate_holes.off ${CMAKE_CURRENT_BINARY_DIR}/programs_bad_input)
+  set_tests_properties(programs_bad_input PROPERTIES TIMEOUT 900)
+endif()
+
 # The scoring program, two runs at once (skipped, exit 77, without ../shared/data).
 if(TARGET score_against_ground_truth)
   add_test(NAME score_tool_concurrent COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_score_tool.sh

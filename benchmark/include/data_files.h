@@ -31,16 +31,28 @@ inline Temporary_copies& temporary_copies()
   return copies;
 }
 
+// A private plain copy of the gzip file `gz_path` (its name ends with `suffix`), removed when
+// the process ends; "" when it cannot be decompressed (the partial copy is removed at once).
+inline std::string decompressed_copy(const std::string& gz_path, const std::string& suffix)
+{
+  static int copies = 0;
+  const std::string tmp = "/tmp/sp_data_" + std::to_string(::getpid()) + "_" + std::to_string(copies++) + suffix;
+  temporary_copies().paths.insert(tmp);
+  if(std::system(("gzip -dc '" + gz_path + "' > '" + tmp + "' 2>/dev/null").c_str()) != 0)
+  {
+    std::remove(tmp.c_str());
+    return "";
+  }
+  return tmp;
+}
+
 // `path` itself if it exists, else a plain copy of `path`.gz (its name ends with `suffix`),
-// else "" (no such file).
+// else "" (no such file, or a .gz that does not decompress).
 inline std::string plain_copy(const std::string& path, const std::string& suffix)
 {
   if(file_exists(path)) return path;
   if(!file_exists(path + ".gz")) return "";
-  const std::string tmp = "/tmp/sp_data_" + std::to_string(::getpid()) + suffix;
-  temporary_copies().paths.insert(tmp);
-  if(std::system(("zcat '" + path + ".gz' > '" + tmp + "'").c_str()) != 0) return "";
-  return tmp;
+  return decompressed_copy(path + ".gz", suffix);
 }
 
 } // namespace sp_bench

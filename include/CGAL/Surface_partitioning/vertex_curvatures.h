@@ -100,6 +100,56 @@ struct Record_sectors
   bool joined_across_every_edge = true;
 };
 
+// The corner of each vertex_faces slot.
+template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag>
+std::vector<Index> slot_corners(const Face_graph_arrays& a)
+{
+  // build_vertex_faces() filled the slots face by face, corner by corner, so a face with the
+  // vertex twice has two slots in a row.
+  std::vector<Index> slot_corner(a.vertex_faces.size());
+  for_each_index<ConcurrencyTag>(a.number_of_vertices, [&](std::size_t vb, std::size_t ve) {
+    for(std::size_t v = vb; v < ve; ++v)
+      for(std::size_t k = a.vertex_start[v]; k < a.vertex_start[v + 1]; ++k)
+      {
+        const Index f = a.vertex_faces[k];
+        std::size_t c = k > a.vertex_start[v] && a.vertex_faces[k - 1] == f ? slot_corner[k - 1] + 1 : a.face_start[f];
+        while(a.corner_vertex[c] != v) ++c;
+        slot_corner[k] = static_cast<Index>(c);
+      }
+  });
+  return slot_corner;
+}
+
+// Pass 2 of build_record_sectors(): the global record numbers (corner_record held each
+// corner's record number at its vertex), each record's patch and first face.
+template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag>
+void number_records_globally(const Face_graph_arrays& a, const std::vector<Index>& face_patch,
+                             const std::vector<Index>& slot_corner, Patch_curvatures& out,
+                             std::vector<std::uint32_t>& corner_record, Record_sectors& sectors)
+{
+  const std::size_t nv = a.number_of_vertices;
+  const std::size_t number_of_records = out.m_start[nv];
+  out.m_patch.assign(number_of_records, 0);
+  sectors.face_start.assign(number_of_records + 1, std::uint32_t(a.vertex_faces.size()));
+  for_each_index<ConcurrencyTag>(nv, [&](std::size_t vb, std::size_t ve) {
+    for(std::size_t v = vb; v < ve; ++v)
+    {
+      const std::size_t b = a.vertex_start[v], n = a.vertex_start[v + 1] - b;
+      for(std::size_t k = 0; k < n; ++k)
+      {
+        const std::uint32_t local = corner_record[slot_corner[b + k]];
+        const std::uint32_t record = out.m_start[v] + local;
+        corner_record[slot_corner[b + k]] = record;
+        if(k == 0 || corner_record[slot_corner[b + k - 1]] != record)
+        {
+          out.m_patch[record] = face_patch[sectors.faces[b + k]];
+          sectors.face_start[record] = static_cast<std::uint32_t>(b + k);
+        }
+      }
+    }
+  });
+}
+
 // Builds the records' vertices and patches (in `out`), the record of every corner, and the
 // faces of every record. `barrier_corner[c]` flags the edge (c, c+1) of c's face. Two passes
 // over the vertices, both in parallel: the sectors of each vertex with their local numbers,
@@ -111,19 +161,7 @@ void build_record_sectors(const Face_graph_arrays& a, const std::vector<Index>& 
                           std::vector<std::uint32_t>& corner_record, Record_sectors& sectors)
 {
   const std::size_t nv = a.number_of_vertices;
-  // The corner of each vertex_faces slot. build_vertex_faces() filled the slots face by face,
-  // corner by corner, so a face with the vertex twice has two slots in a row.
-  std::vector<Index> slot_corner(a.vertex_faces.size());
-  for_each_index<ConcurrencyTag>(nv, [&](std::size_t vb, std::size_t ve) {
-    for(std::size_t v = vb; v < ve; ++v)
-      for(std::size_t k = a.vertex_start[v]; k < a.vertex_start[v + 1]; ++k)
-      {
-        const Index f = a.vertex_faces[k];
-        std::size_t c = k > a.vertex_start[v] && a.vertex_faces[k - 1] == f ? slot_corner[k - 1] + 1 : a.face_start[f];
-        while(a.corner_vertex[c] != v) ++c;
-        slot_corner[k] = static_cast<Index>(c);
-      }
-  });
+  std::vector<Index> slot_corner = slot_corners<ConcurrencyTag>(a);
   corner_record.assign(a.corner_vertex.size(), 0);
   out.m_start.assign(nv + 1, 0);
   sectors.faces.assign(a.vertex_faces.size(), 0);
@@ -192,27 +230,7 @@ void build_record_sectors(const Face_graph_arrays& a, const std::vector<Index>& 
   for(std::size_t v = 0; v < nv; ++v) out.m_start[v + 1] += out.m_start[v];
   sectors.joined_across_every_edge = joined.load();
 
-  // Pass 2: the global record numbers, each record's patch and first face.
-  const std::size_t number_of_records = out.m_start[nv];
-  out.m_patch.assign(number_of_records, 0);
-  sectors.face_start.assign(number_of_records + 1, std::uint32_t(a.vertex_faces.size()));
-  for_each_index<ConcurrencyTag>(nv, [&](std::size_t vb, std::size_t ve) {
-    for(std::size_t v = vb; v < ve; ++v)
-    {
-      const std::size_t b = a.vertex_start[v], n = a.vertex_start[v + 1] - b;
-      for(std::size_t k = 0; k < n; ++k)
-      {
-        const std::uint32_t local = corner_record[slot_corner[b + k]];
-        const std::uint32_t record = out.m_start[v] + local;
-        corner_record[slot_corner[b + k]] = record;
-        if(k == 0 || corner_record[slot_corner[b + k - 1]] != record)
-        {
-          out.m_patch[record] = face_patch[sectors.faces[b + k]];
-          sectors.face_start[record] = static_cast<std::uint32_t>(b + k);
-        }
-      }
-    }
-  });
+  number_records_globally<ConcurrencyTag>(a, face_patch, slot_corner, out, corner_record, sectors);
 }
 
 // Barrier corners for a given patch map: edges between patches, border edges, and edges whose

@@ -12,26 +12,10 @@
 #include <CGAL/Surface_partitioning/IO/fe_model.h>
 #include <CGAL/Surface_partitioning/IO/internal/file_scanner.h>
 
-#include <algorithm>
 #include <array>
-#include <atomic>
-#include <charconv>
-#include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
-#ifdef __SSE2__
-#include <emmintrin.h>
-#endif
-#include <functional>
-#include <iterator>
-#include <limits>
 #include <memory>
 #include <string>
-#include <sys/stat.h>
-#include <type_traits>
-#include <unistd.h>
 #include <vector>
 
 namespace CGAL {

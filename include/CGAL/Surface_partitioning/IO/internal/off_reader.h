@@ -14,26 +14,15 @@
 #include <CGAL/Surface_partitioning/IO/internal/read_loops.h>
 
 #include <algorithm>
-#include <array>
-#include <atomic>
 #include <charconv>
-#include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
-#include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 #ifdef __SSE2__
 #include <emmintrin.h>
 #endif
-#include <functional>
-#include <iterator>
-#include <limits>
-#include <memory>
-#include <string>
-#include <sys/stat.h>
-#include <type_traits>
-#include <unistd.h>
-#include <vector>
 
 namespace CGAL {
 namespace Surface_partitioning {
@@ -54,7 +43,6 @@ inline void count_lines(const char* b, const char* e, std::size_t& lines, bool& 
   if(b == e) return;
   bool after_newline = true; // the chunk starts a line
   const char* q = b;
-#ifdef __SSE2__
   const __m128i newline = _mm_set1_epi8('\n'), above_space = _mm_set1_epi8(' ' + 1), hash = _mm_set1_epi8('#');
   const __m128i zero = _mm_setzero_si128();
   __m128i lane_lines = zero; // newlines per byte lane, at most 255 steps before they are summed
@@ -78,7 +66,6 @@ inline void count_lines(const char* b, const char* e, std::size_t& lines, bool& 
   }
   sum_lanes();
   odd_start = (odd_starts & 0xffffu) != 0;
-#endif
   for(; q < e; ++q)
   {
     if(after_newline && odd(*q)) odd_start = true;
@@ -97,117 +84,151 @@ inline void count_lines(const char* b, const char* e, std::size_t& lines, bool& 
 // too few records. The sequential reader then reads the records again, and gives the same
 // points and polygons, or the same error (tested). What a line holds after its record is
 // skipped, as the sequential reader skips it. `Point` is default-constructible.
+// The lines of an OFF file's records, for read_off_records_by_lines().
+struct Off_lines
+{
+  const char* end;
+  static bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+  const char* line_end(const char* q) const
+  {
+    const void* nl = std::memchr(q, '\n', std::size_t(end - q));
+    return nl ? static_cast<const char*>(nl) : end;
+  }
+  // the start of the line after q's, or the end
+  const char* next_line(const char* q) const
+  {
+    const char* nl = line_end(q);
+    return nl < end ? nl + 1 : end;
+  }
+  // the first non-blank character of a record line, or null for a blank or comment line
+  static const char* record_start(const char* q, const char* nl)
+  {
+    while(q < nl && is_blank(*q)) ++q;
+    return (q == nl || *q == '#') ? nullptr : q;
+  }
+  // up to 4096 chunks of whole lines from p on, of about `chunk_bytes`; chunk i is [begin[i], begin[i + 1])
+  std::vector<const char*> chunks(const char* p, std::size_t chunk_bytes) const
+  {
+    const std::size_t length = std::size_t(end - p);
+    const std::size_t n = (std::max)(std::size_t(1), (std::min)(length / (std::max)(chunk_bytes, std::size_t(1)), std::size_t(4096)));
+    std::vector<const char*> begin(n + 1, end);
+    begin[0] = p;
+    for(std::size_t i = 1; i < n; ++i) begin[i] = next_line((std::max)(begin[i - 1], p + length / n * i));
+    return begin;
+  }
+};
+
+// Pass 1: the index of the first record of each chunk (and the total at the end). Every line
+// is a record unless it starts with a blank or '#', or is empty: count_lines() counts the
+// lines and sees such starts; only a chunk with such lines is looked at line by line.
+inline std::vector<std::size_t> first_record_of_chunks(const Off_lines& lines, const std::vector<const char*>& chunk_begin,
+                                                       std::size_t records)
+{
+  const std::size_t n_chunks = chunk_begin.size() - 1;
+  std::vector<std::size_t> first_record(n_chunks + 1, 0);
+  read_tasks(n_chunks, records, [&](std::size_t c) {
+    const char* b = chunk_begin[c];
+    const char* e = chunk_begin[c + 1];
+    if(b == e) return;
+    std::size_t number_of_lines = 0;
+    bool odd_start = false;
+    count_lines(b, e, number_of_lines, odd_start);
+    if(!odd_start) { first_record[c + 1] = number_of_lines; return; }
+    std::size_t n = 0;
+    for(const char* q = b; q < e; q = lines.next_line(q)) n += Off_lines::record_start(q, lines.line_end(q)) != nullptr;
+    first_record[c + 1] = n;
+  });
+  for(std::size_t c = 0; c < n_chunks; ++c) first_record[c + 1] += first_record[c];
+  return first_record;
+}
+
+// Pass 2 on one chunk [b, e) whose first record is `r`: vertices in place, faces into the
+// chunk's own `corners` and `ends`. A record is read up to its line's end, which is then
+// looked for only if something follows the record. False at anything the fast path does not take.
+template <typename Point>
+bool read_chunk_records(const Off_lines& lines, const char* b, const char* const e, std::size_t r, std::size_t nv,
+                        std::size_t nf, std::vector<Point>& points, std::vector<Polygon_list::Index>& corners,
+                        std::vector<Polygon_list::Index>& ends)
+{
+  typedef Polygon_list::Index I;
+  auto number = [&](const char*& q, double& x) {
+    while(q < e && Off_lines::is_blank(*q)) ++q;
+    if(q == e || *q == '\n' || *q == '+') return false;
+    const auto parsed = std::from_chars(q, e, x);
+    q = parsed.ptr;
+    return parsed.ec == std::errc();
+  };
+  auto index = [&](const char*& q, std::uint64_t& v) {
+    while(q < e && Off_lines::is_blank(*q)) ++q;
+    if(q == e || *q < '0' || *q > '9') return false;
+    v = 0;
+    for(; q < e && *q >= '0' && *q <= '9'; ++q)
+      if((v = v * 10 + std::uint64_t(*q - '0')) > Polygon_list::MAX_INDEX) return false;
+    return true;
+  };
+  for(const char* q = b; q < e && r < nv + nf;)
+  {
+    while(q < e && Off_lines::is_blank(*q)) ++q;
+    if(q < e && *q == '\n') { ++q; continue; }
+    if(q < e && *q == '#') { q = lines.next_line(q); continue; }
+    if(q == e) break;
+    if(r < nv)
+    {
+      double x, y, z;
+      if(!number(q, x) || !number(q, y) || !number(q, z)) return false;
+      points[r] = Point(x, y, z);
+    }
+    else
+    {
+      std::uint64_t k, v;
+      if(!index(q, k) || k > 1000000) return false;
+      for(std::uint64_t j = 0; j < k; ++j)
+      {
+        if(!index(q, v)) return false;
+        corners.push_back(I(v));
+      }
+      ends.push_back(I(corners.size()));
+    }
+    ++r;
+    // the rest of the line
+    while(q < e && Off_lines::is_blank(*q)) ++q;
+    q = (q < e && *q == '\n') ? q + 1 : lines.next_line(q);
+  }
+  return true;
+}
+
 template <typename Point>
 bool read_off_records_by_lines(const char* p, const char* end, std::size_t nv, std::size_t nf, std::size_t chunk_bytes,
                                std::vector<Point>& points, Polygon_list& polygons)
 {
   typedef Polygon_list::Index I;
-  auto is_blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
-  auto line_end = [&](const char* q) {
-    const void* nl = std::memchr(q, '\n', std::size_t(end - q));
-    return nl ? static_cast<const char*>(nl) : end;
-  };
-  auto next_line = [&](const char* q) { // the start of the line after q's, or the end
-    const char* nl = line_end(q);
-    return nl < end ? nl + 1 : end;
-  };
+  const Off_lines lines{end};
   // the rest of the counts' line: nothing, or a comment
   {
     const char* q = p;
-    while(q < end && is_blank(*q)) ++q;
+    while(q < end && Off_lines::is_blank(*q)) ++q;
     if(q < end && *q != '\n' && *q != '#') return false;
-    p = next_line(q);
+    p = lines.next_line(q);
   }
-  // chunks of whole lines
-  const std::size_t length = std::size_t(end - p);
-  const std::size_t n_chunks = (std::max)(std::size_t(1), (std::min)(length / (std::max)(chunk_bytes, std::size_t(1)), std::size_t(4096)));
-  std::vector<const char*> chunk_begin(n_chunks + 1, end);
-  chunk_begin[0] = p;
-  for(std::size_t i = 1; i < n_chunks; ++i) chunk_begin[i] = next_line((std::max)(chunk_begin[i - 1], p + length / n_chunks * i));
-  // the first non-blank character of a record line, or null for a blank or comment line
-  auto record_start = [&](const char* q, const char* nl) -> const char* {
-    while(q < nl && is_blank(*q)) ++q;
-    return (q == nl || *q == '#') ? nullptr : q;
-  };
-  // pass 1: the records of each chunk. Every line is a record unless it starts with a blank or
-  // '#', or is empty: count_lines() counts the lines and sees such starts; only a chunk with
-  // such lines is looked at line by line.
-  std::vector<std::size_t> first_record(n_chunks + 1, 0);
-  read_tasks(n_chunks, nv + nf, [&](std::size_t c) {
-    const char* b = chunk_begin[c];
-    const char* e = chunk_begin[c + 1];
-    if(b == e) return;
-    std::size_t lines = 0;
-    bool odd_start = false;
-    count_lines(b, e, lines, odd_start);
-    if(!odd_start) { first_record[c + 1] = lines; return; }
-    std::size_t records = 0;
-    for(const char* q = b; q < e; q = next_line(q)) records += record_start(q, line_end(q)) != nullptr;
-    first_record[c + 1] = records;
-  });
-  for(std::size_t c = 0; c < n_chunks; ++c) first_record[c + 1] += first_record[c];
+  const std::vector<const char*> chunk_begin = lines.chunks(p, chunk_bytes);
+  const std::size_t n_chunks = chunk_begin.size() - 1;
+  const std::vector<std::size_t> first_record = first_record_of_chunks(lines, chunk_begin, nv + nf);
   if(first_record[n_chunks] < nv + nf) return false;
 
-  // pass 2: vertices in place; each chunk's faces in its own arrays, joined after. A record is
-  // read up to its line's end, which is then looked for only if something follows the record.
+  // pass 2: vertices in place; each chunk's faces in its own arrays, joined after
   points.assign(nv, Point());
   std::vector<std::vector<I>> chunk_corners(n_chunks), chunk_ends(n_chunks);
   std::vector<char> taken(n_chunks, 1);
   read_tasks(n_chunks, nv + nf, [&](std::size_t c) {
-    std::size_t r = first_record[c];
-    if(r >= nv + nf) return;
-    const char* const e = chunk_begin[c + 1];
-    std::vector<I>& corners = chunk_corners[c];
-    std::vector<I>& ends = chunk_ends[c];
+    if(first_record[c] >= nv + nf) return;
     if(first_record[c + 1] > nv)
     {
       const std::size_t faces = (std::min)(first_record[c + 1], nv + nf) - (std::max)(first_record[c], nv);
-      ends.reserve(faces);
-      corners.reserve(3 * faces);
+      chunk_ends[c].reserve(faces);
+      chunk_corners[c].reserve(3 * faces);
     }
-    auto number = [&](const char*& q, double& x) {
-      while(q < e && is_blank(*q)) ++q;
-      if(q == e || *q == '\n' || *q == '+') return false;
-      const auto parsed = std::from_chars(q, e, x);
-      q = parsed.ptr;
-      return parsed.ec == std::errc();
-    };
-    auto index = [&](const char*& q, std::uint64_t& v) {
-      while(q < e && is_blank(*q)) ++q;
-      if(q == e || *q < '0' || *q > '9') return false;
-      v = 0;
-      for(; q < e && *q >= '0' && *q <= '9'; ++q)
-        if((v = v * 10 + std::uint64_t(*q - '0')) > Polygon_list::MAX_INDEX) return false;
-      return true;
-    };
-    for(const char* q = chunk_begin[c]; q < e && r < nv + nf;)
-    {
-      while(q < e && is_blank(*q)) ++q;
-      if(q < e && *q == '\n') { ++q; continue; }
-      if(q < e && *q == '#') { q = next_line(q); continue; }
-      if(q == e) break;
-      if(r < nv)
-      {
-        double x, y, z;
-        if(!number(q, x) || !number(q, y) || !number(q, z)) { taken[c] = 0; return; }
-        points[r] = Point(x, y, z);
-      }
-      else
-      {
-        std::uint64_t k, v;
-        if(!index(q, k) || k > 1000000) { taken[c] = 0; return; }
-        for(std::uint64_t j = 0; j < k; ++j)
-        {
-          if(!index(q, v)) { taken[c] = 0; return; }
-          corners.push_back(I(v));
-        }
-        ends.push_back(I(corners.size()));
-      }
-      ++r;
-      // the rest of the line
-      while(q < e && is_blank(*q)) ++q;
-      q = (q < e && *q == '\n') ? q + 1 : next_line(q);
-    }
+    taken[c] = read_chunk_records(lines, chunk_begin[c], chunk_begin[c + 1], first_record[c], nv, nf, points,
+                                  chunk_corners[c], chunk_ends[c]);
   });
   if(std::find(taken.begin(), taken.end(), 0) != taken.end()) return false;
   std::vector<std::size_t> first_corner(n_chunks + 1, 0);

@@ -23,25 +23,12 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
-#include <array>
 #include <atomic>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
-#ifdef __SSE2__
-#include <emmintrin.h>
-#endif
-#include <functional>
-#include <iterator>
-#include <limits>
-#include <memory>
 #include <string>
-#include <sys/stat.h>
 #include <type_traits>
-#include <unistd.h>
+#include <utility>
 #include <vector>
 
 namespace CGAL {

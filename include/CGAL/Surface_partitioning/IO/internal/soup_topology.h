@@ -17,25 +17,10 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
-#include <array>
 #include <atomic>
-#include <charconv>
-#include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
-#ifdef __SSE2__
-#include <emmintrin.h>
-#endif
-#include <functional>
-#include <iterator>
 #include <limits>
-#include <memory>
-#include <string>
-#include <sys/stat.h>
-#include <type_traits>
-#include <unistd.h>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -152,14 +137,10 @@ std::size_t walk_lengths(const Soup_topology& t, const StartOf& start_of, std::s
 }
 
 // The topology of the polygons given by their starts and corners (moved in).
-inline Soup_topology soup_topology(std::size_t number_of_points, std::vector<std::uint32_t> corner_start,
-                                   std::vector<std::uint32_t> corner_vertex)
+// The corners' successors in their polygons, and whether all polygons have as many corners.
+inline void link_corners_in_polygons(Soup_topology& t)
 {
   typedef std::uint32_t I;
-  Soup_topology t;
-  if(number_of_points >= Soup_topology::NO_CORNER) throw Invalid_input("the mesh has more than 4 billion vertices");
-  t.corner_start = std::move(corner_start);
-  t.corner_vertex = std::move(corner_vertex);
   const I nc = I(t.corner_vertex.size());
   const std::size_t nf = t.corner_start.size() - 1;
   t.next.resize(nc);
@@ -179,6 +160,14 @@ inline Soup_topology soup_topology(std::size_t number_of_points, std::vector<std
     if(!block_uniform) uniform = false;
   });
   if(uniform) t.corners_per_polygon = first_size;
+}
+
+// Pairs the corners of each edge used twice in opposite directions (t.opposite); counts the
+// edges, and the non-manifold and inconsistent ones into t.
+inline void pair_opposite_corners(std::size_t number_of_points, Soup_topology& t)
+{
+  typedef std::uint32_t I;
+  const I nc = I(t.corner_vertex.size());
   const std::vector<I>& cv = t.corner_vertex;
   // The directed edge (u -> v) of corner c, bucketed by its smaller end: a counting sort, with
   // one count per vertex for each of a few ranges of corners, so that the ranges count and
@@ -265,11 +254,17 @@ inline Soup_topology soup_topology(std::size_t number_of_points, std::vector<std
   std::vector<std::pair<I, I>>().swap(bucket);
   std::vector<I>().swap(start);
   t.number_of_edges = edges;
-  Soup_defects& d = t.defects;
-  d.non_manifold_edges = non_manifold_edges;
-  d.inconsistent_edges = inconsistent_edges;
-  if(d.non_manifold_edges || d.inconsistent_edges) return t;
+  t.defects.non_manifold_edges = non_manifold_edges;
+  t.defects.inconsistent_edges = inconsistent_edges;
+}
 
+// Whether every vertex has one fan, in parallel, on a soup whose edges are manifold and
+// consistently oriented.
+inline bool every_vertex_has_one_fan(std::size_t number_of_points, const Soup_topology& t)
+{
+  typedef std::uint32_t I;
+  const I nc = I(t.corner_vertex.size());
+  const std::vector<I>& cv = t.corner_vertex;
   // One fan per vertex. Every edge now has at most two faces, in opposite directions, so the
   // corners at a vertex form fans, joined across its interior edges: corner c (edge v -> w) and
   // next(opposite(c)), the corner at v of the face across v -> w. Walk that way from the start of
@@ -296,8 +291,16 @@ inline Soup_topology soup_topology(std::size_t number_of_points, std::vector<std
     read_loop(number_of_points, [&](std::size_t b, std::size_t e) {
       walked += walk_lengths(t, [&](std::size_t v) { return walk_start[v].load(std::memory_order_relaxed); }, b, e);
     });
-    if(walked == nc) return t; // no non-manifold vertex
+    return walked == nc;
   }
+}
+
+// The vertices with more than one fan (sequential: only soups with such vertices get here).
+inline std::size_t count_non_manifold_vertices(std::size_t number_of_points, const Soup_topology& t)
+{
+  typedef std::uint32_t I;
+  const I nc = I(t.corner_vertex.size());
+  const std::vector<I>& cv = t.corner_vertex;
   // Some vertex has more than one fan: count them. A vertex has one fan if it has at most one
   // border edge into it and the walk from the start above meets all of its corners.
   std::vector<I> corners_at(number_of_points, 0), borders_into(number_of_points, 0);
@@ -316,7 +319,23 @@ inline Soup_topology soup_topology(std::size_t number_of_points, std::vector<std
   std::size_t non_manifold_vertices = 0;
   for(std::size_t v = 0; v < number_of_points; ++v)
     non_manifold_vertices += corners_at[v] != 0 && (borders_into[v] > 1 || walk_length(t, walk_start[v]) != corners_at[v]);
-  d.non_manifold_vertices = non_manifold_vertices;
+  return non_manifold_vertices;
+}
+
+// The topology of a soup given as corner starts and corner vertices: corners linked in their
+// polygons, opposite corners paired across edges, and the defects.
+inline Soup_topology soup_topology(std::size_t number_of_points, std::vector<std::uint32_t> corner_start,
+                                   std::vector<std::uint32_t> corner_vertex)
+{
+  Soup_topology t;
+  if(number_of_points >= Soup_topology::NO_CORNER) throw Invalid_input("the mesh has more than 4 billion vertices");
+  t.corner_start = std::move(corner_start);
+  t.corner_vertex = std::move(corner_vertex);
+  link_corners_in_polygons(t);
+  pair_opposite_corners(number_of_points, t);
+  if(t.defects.non_manifold_edges || t.defects.inconsistent_edges) return t;
+  if(every_vertex_has_one_fan(number_of_points, t)) return t;
+  t.defects.non_manifold_vertices = count_non_manifold_vertices(number_of_points, t);
   return t;
 }
 

@@ -1,16 +1,26 @@
-// Scores the partition against the ground-truth labels of ../shared/data (cad/ and random/): for every
-// part, density and element type, the G1 stage (against .g1labels), the hybrid pipeline
-// (against .labels), CGAL's PMP::sharp_edges_segmentation (against .labels: it cannot
-// split tangent fillets) and CGAL's Shape_detection region growing with plane fits (the
-// reference issue 14 names: it finds the planes, and cuts curved surfaces into strips).
-// Area-weighted Rand index (RI), matched accuracy (MA, best one-to-one matching), and patch
-// counts.
+// Scores the partition against the ground-truth labels of ../shared/data: for every mesh, the
+// G1 stage (against .g1labels), the hybrid pipeline in the automatic mode and in the paper's
+// single pass (against .labels), CGAL's PMP::sharp_edges_segmentation (against .labels: it
+// cannot split tangent fillets) and CGAL's Shape_detection region growing with plane fits (it
+// finds the planes, and cuts curved surfaces into strips).
 //
-// Prints every mesh, then the mean per family (data folder and density) for the automatic
-// mode, the single pass, CGAL's sharp edges and CGAL's plane region growing.
+// Two kinds of score. By area: the Rand index (RI) and the matched accuracy (MA, best one-to-one
+// matching). Per ground-truth patch, whatever its area (issue 30: a small fillet merged into
+// its wall costs nothing by area, and the engineer has lost a face): segment mIoU (patches
+// matched one to one on their IoU, the mean over ground-truth patches, 0 when unmatched) and
+// patch recall (the share of ground-truth patches matched with an IoU of at least 0.8), and the
+// recall by patch size (<10, 10-29, 30-99, 100-299, >=300 faces).
+//
+// Prints every mesh, then per family (data folder and density): the means of each method,
+// and the automatic mode's recall by size.
 //
 //   build/bin/score_against_ground_truth [DATA_DIR ...] [--planar] [--fine] [--filter SUBSTRING] [--dump DIR]
-//   (default folders: ../shared/data/cad ../shared/data/random)
+//   (default folders: ../shared/data/cad ../shared/data/random ../shared/data/real_labelled
+//   ../shared/data/tessellated)
+//
+// A folder is searched recursively for meshes named <part>_<density>_<elem>.off(.gz) with a
+// .labels file next to them (density coarse, medium, fine, large, stl_coarse, stl_fine; elem tri
+// or quad). Fine and large meshes only with --fine.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -29,6 +39,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <dirent.h>
+#include <sys/stat.h>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -82,18 +93,87 @@ std::vector<long> cgal_plane_regions(const Mesh& mesh)
   return label;
 }
 
-// Mean Rand index and exact counts of one family (a data folder and a density), per method.
+// The sums of one family (a data folder and a density), per method.
 struct Family_scores
 {
-  double rand_index[4] = {0., 0., 0., 0.}; // automatic, single pass, CGAL sharp edges, CGAL planes
-  int exact[4] = {0, 0, 0, 0};             // RI >= 0.99 with the exact patch count
+  static constexpr int methods = 4; // automatic, single pass, CGAL sharp edges, CGAL planes
+  double rand_index[methods] = {0., 0., 0., 0.};
+  double miou[methods] = {0., 0., 0., 0.};
+  double recall[methods] = {0., 0., 0., 0.};
+  int exact[methods] = {0, 0, 0, 0}; // RI >= 0.99 with the exact patch count
   int meshes = 0;
+  // the automatic mode's ground-truth patches by size class: found (IoU >= 0.8) and all
+  static constexpr int size_classes = 5;
+  std::size_t found_by_size[size_classes] = {0, 0, 0, 0, 0}, all_by_size[size_classes] = {0, 0, 0, 0, 0};
+  // the automatic mode's misses: split, merged inside a smooth region, merged across a sharp edge, other
+  std::size_t missed[4] = {0, 0, 0, 0};
+  static int size_class(std::size_t faces) { return faces < 10 ? 0 : faces < 30 ? 1 : faces < 100 ? 2 : faces < 300 ? 3 : 4; }
+  static const char* size_class_name(int k)
+  {
+    static const char* names[size_classes] = {"<10", "10-29", "30-99", "100-299", ">=300"};
+    return names[k];
+  }
   void add(int method, const sp_bench::Scores& s)
   {
     rand_index[method] += s.rand_index;
+    miou[method] += s.segment_miou;
+    recall[method] += s.patch_recall;
     exact[method] += (s.patches == s.truth_patches && s.rand_index >= 0.99);
+    if(method != 0) return;
+    missed[0] += s.missed_split;
+    missed[1] += s.missed_merged_smooth;
+    missed[2] += s.missed_merged_sharp;
+    missed[3] += s.missed_other;
+    for(std::size_t j = 0; j < s.truth_faces.size(); ++j)
+    {
+      const int k = size_class(s.truth_faces[j]);
+      ++all_by_size[k];
+      found_by_size[k] += s.truth_iou[j] >= sp_bench::found_patch_iou;
+    }
   }
 };
+
+// A mesh of the data: its path without .off(.gz), its part, density and element type.
+struct Mesh_file
+{
+  std::string stem, part, density, elem;
+};
+
+// The meshes below `dir` with a label file, by the naming of ../shared/data (see the top).
+void find_meshes(const std::string& dir, std::vector<Mesh_file>& out)
+{
+  std::vector<std::string> names;
+  if(DIR* d = opendir(dir.c_str()))
+  {
+    while(dirent* e = readdir(d))
+      if(e->d_name[0] != '.') names.push_back(e->d_name);
+    closedir(d);
+  }
+  std::sort(names.begin(), names.end());
+  for(const std::string& name : names)
+  {
+    const std::string path = dir + "/" + name;
+    struct stat st;
+    if(::stat(path.c_str(), &st) != 0) continue;
+    if(S_ISDIR(st.st_mode)) { find_meshes(path, out); continue; }
+    std::string stem = path;
+    if(stem.size() > 7 && stem.compare(stem.size() - 7, 7, ".off.gz") == 0) stem.resize(stem.size() - 7);
+    else if(stem.size() > 4 && stem.compare(stem.size() - 4, 4, ".off") == 0) stem.resize(stem.size() - 4);
+    else continue;
+    if(!sp_bench::file_exists(stem + ".labels") && !sp_bench::file_exists(stem + ".labels.gz")) continue;
+    const std::string base = stem.substr(stem.find_last_of('/') + 1);
+    const std::size_t e = base.find_last_of('_');
+    if(e == std::string::npos) continue;
+    Mesh_file m{stem, "", "", base.substr(e + 1)};
+    std::size_t d = base.find_last_of('_', e - 1);
+    if(d == std::string::npos) continue;
+    m.density = base.substr(d + 1, e - d - 1);
+    if(d >= 4 && base.compare(d - 4, 4, "_stl") == 0) { m.density = "stl_" + m.density; d -= 4; }
+    m.part = base.substr(0, d);
+    if(!out.empty() && out.back().stem == m.stem) continue; // both .off and .off.gz
+    out.push_back(m);
+  }
+}
 
 std::string folder_name(const std::string& dir)
 {
@@ -119,90 +199,111 @@ int run(int argc, char** argv)
     else if(a.rfind("--", 0) == 0) { std::cerr << "unknown option " << a << "\n"; return 2; }
     else dirs.push_back(a);
   }
-  if(dirs.empty()) dirs = {"../shared/data/cad", "../shared/data/random"};
+  const bool default_dirs = dirs.empty(); // a default folder that is absent is skipped
+  if(dirs.empty())
+    dirs = {"../shared/data/cad", "../shared/data/random", "../shared/data/real_labelled", "../shared/data/tessellated"};
   std::map<std::string, Family_scores> families;
-  std::printf("%-18s %-7s %-5s %7s | %-24s | %-24s | %-24s | %-18s | %-18s | %6s\n", "part", "density", "elem",
-              "faces", "G1 RI / MA / n (truth)", "automatic RI / MA / n", "single RI / MA / n", "CGAL sharp RI / n",
-              "CGAL planes RI / n", "auto s");
+  std::printf("%-34s %-10s %-5s %7s | %-22s | %-30s | %-24s | %-14s | %-14s | %6s\n", "part", "density", "elem",
+              "faces", "G1 RI / MA / n (truth)", "automatic RI / mIoU / rec / n", "single RI / mIoU / rec", "CGAL sharp RI",
+              "CGAL planes RI", "auto s");
   for(const std::string& dir : dirs)
   {
-    std::vector<std::string> parts;
-    if(DIR* d = opendir(dir.c_str()))
+    std::vector<Mesh_file> meshes;
+    find_meshes(dir, meshes);
+    if(meshes.empty() && default_dirs) { std::cerr << "no data in " << dir << " (skipped)\n"; continue; }
+    if(meshes.empty()) { std::cerr << "no data in " << dir << "\n"; return 1; }
+    for(const Mesh_file& mf : meshes)
     {
-      while(dirent* e = readdir(d))
-        if(e->d_name[0] != '.') parts.push_back(e->d_name);
-      closedir(d);
+      if((mf.density == "fine" || mf.density == "large") && !with_fine) continue;
+      if(!filter.empty() && mf.stem.find(filter) == std::string::npos) continue;
+      const std::string off = sp_bench::plain_copy(mf.stem + ".off", ".off");
+      if(off.empty()) continue;
+      const std::vector<long> truth = read_labels(sp_bench::plain_copy(mf.stem + ".labels", ".labels"));
+      const std::vector<long> g1truth = read_labels(sp_bench::plain_copy(mf.stem + ".g1labels", ".g1labels"));
+      Mesh mesh;
+      SP::IO::Input_summary in;
+      try { in = SP::IO::read_polygon_mesh_in_order(off, mesh); }
+      catch(const std::exception& e) { std::cerr << e.what() << "\n"; continue; }
+      if(truth.size() != num_faces(mesh)) { std::cerr << mf.stem << ": the labels do not match the faces\n"; continue; }
+      CGAL::Real_timer t;
+      t.start();
+      SP::Hybrid_partitioner hp(mesh, SP::parameters::g2_mode(SP::G2_mode::AUTOMATIC).use_planar_regions(planar));
+      t.stop();
+      SP::Hybrid_partitioner single(mesh, SP::parameters::g2_mode(SP::G2_mode::SINGLE).use_planar_regions(planar));
+      const std::vector<double>& area = hp.face_areas();
+      std::vector<long> hybrid(hp.face_patches().begin(), hp.face_patches().end());
+      std::vector<long> paper(single.face_patches().begin(), single.face_patches().end());
+      std::vector<long> g1(hp.face_g1_patches().begin(), hp.face_g1_patches().end());
+
+      auto pid = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:pid", 0).first;
+      auto eif = mesh.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
+      PMP::sharp_edges_segmentation(mesh, 30., eif, pid);
+      std::vector<long> sharp(in.polygons.size());
+      for(auto f : mesh.faces()) sharp[f.idx()] = long(pid[f]);
+      const std::vector<long> planes = cgal_plane_regions(mesh);
+
+      const std::string name = mf.part + "_" + mf.density + "_" + mf.elem;
+      if(!dump.empty())
+      {
+        // one line per face: our patch, the truth, the face area (for offline analysis)
+        std::ofstream out(dump + "/" + name + ".txt");
+        for(std::size_t f = 0; f < hybrid.size(); ++f) out << hybrid[f] << ' ' << truth[f] << ' ' << area[f] << '\n';
+      }
+      const sp_bench::Scores sh = sp_bench::score(hybrid, truth, area, g1truth);
+      const sp_bench::Scores ss = sp_bench::score(paper, truth, area, g1truth);
+      const sp_bench::Scores sc = sp_bench::score(sharp, truth, area);
+      const sp_bench::Scores sp = sp_bench::score(planes, truth, area);
+      char a[64], b[64], c[64], e[64], g[64];
+      if(g1truth.size() == truth.size())
+      {
+        const sp_bench::Scores sg = sp_bench::score(g1, g1truth, area);
+        std::snprintf(a, sizeof a, "%.3f / %.3f / %zu (%zu)", sg.rand_index, sg.matched_accuracy, sg.patches, sg.truth_patches);
+      }
+      else std::snprintf(a, sizeof a, "-");
+      std::snprintf(b, sizeof b, "%.3f / %.3f / %.3f / %zu (%zu)", sh.rand_index, sh.segment_miou, sh.patch_recall,
+                    sh.patches, sh.truth_patches);
+      std::snprintf(c, sizeof c, "%.3f / %.3f / %.3f", ss.rand_index, ss.segment_miou, ss.patch_recall);
+      std::snprintf(e, sizeof e, "%.3f / %.3f", sc.rand_index, sc.segment_miou);
+      std::snprintf(g, sizeof g, "%.3f / %.3f", sp.rand_index, sp.segment_miou);
+      std::printf("%-34s %-10s %-5s %7zu | %-22s | %-30s | %-24s | %-14s | %-14s | %6.2f\n", mf.part.c_str(),
+                  mf.density.c_str(), mf.elem.c_str(), in.polygons.size(), a, b, c, e, g, t.time());
+      Family_scores& fam = families[folder_name(dir) + " " + mf.density];
+      fam.add(0, sh);
+      fam.add(1, ss);
+      fam.add(2, sc);
+      fam.add(3, sp);
+      ++fam.meshes;
     }
-    if(parts.empty()) { std::cerr << "no data in " << dir << "\n"; return 1; }
-    std::sort(parts.begin(), parts.end());
-    for(const std::string& part : parts)
-      for(const char* density : {"coarse", "medium", "fine"})
-        for(const char* elem : {"tri", "quad"})
-        {
-          if(std::string(density) == "fine" && !with_fine) continue;
-          const std::string stem = dir + "/" + part + "/" + part + "_" + density + "_" + elem;
-          if(!filter.empty() && stem.find(filter) == std::string::npos) continue;
-          const std::string off = sp_bench::plain_copy(stem + ".off", ".off");
-          if(off.empty()) continue;
-          const std::vector<long> truth = read_labels(sp_bench::plain_copy(stem + ".labels", ".labels"));
-          const std::vector<long> g1truth = read_labels(sp_bench::plain_copy(stem + ".g1labels", ".g1labels"));
-          Mesh mesh;
-          SP::IO::Input_summary in;
-          try { in = SP::IO::read_polygon_mesh_in_order(off, mesh); }
-          catch(const std::exception& e) { std::cerr << e.what() << "\n"; continue; }
-          CGAL::Real_timer t;
-          t.start();
-          SP::Hybrid_partitioner hp(mesh, SP::parameters::g2_mode(SP::G2_mode::AUTOMATIC).use_planar_regions(planar));
-          t.stop();
-          SP::Hybrid_partitioner single(mesh, SP::parameters::g2_mode(SP::G2_mode::SINGLE).use_planar_regions(planar));
-          const std::vector<double>& area = hp.face_areas();
-          std::vector<long> hybrid(hp.face_patches().begin(), hp.face_patches().end());
-          std::vector<long> paper(single.face_patches().begin(), single.face_patches().end());
-          std::vector<long> g1(hp.face_g1_patches().begin(), hp.face_g1_patches().end());
-
-          auto pid = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:pid", 0).first;
-          auto eif = mesh.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
-          PMP::sharp_edges_segmentation(mesh, 30., eif, pid);
-          std::vector<long> sharp(in.polygons.size());
-          for(auto f : mesh.faces()) sharp[f.idx()] = long(pid[f]);
-          const std::vector<long> planes = cgal_plane_regions(mesh);
-
-          if(!dump.empty())
-          {
-            // one line per face: our patch, the truth, the face area (for offline analysis)
-            std::ofstream out(dump + "/" + part + "_" + density + "_" + elem + ".txt");
-            for(std::size_t f = 0; f < hybrid.size(); ++f) out << hybrid[f] << ' ' << truth[f] << ' ' << area[f] << '\n';
-          }
-          const sp_bench::Scores sg = sp_bench::score(g1, g1truth, area);
-          const sp_bench::Scores sh = sp_bench::score(hybrid, truth, area);
-          const sp_bench::Scores ss = sp_bench::score(paper, truth, area);
-          const sp_bench::Scores sc = sp_bench::score(sharp, truth, area);
-          const sp_bench::Scores sp = sp_bench::score(planes, truth, area);
-          char a[64], b[64], c[64], e[64], g[64];
-          std::snprintf(a, sizeof a, "%.3f / %.3f / %zu (%zu)", sg.rand_index, sg.matched_accuracy, sg.patches, sg.truth_patches);
-          std::snprintf(b, sizeof b, "%.3f / %.3f / %zu (%zu)", sh.rand_index, sh.matched_accuracy, sh.patches, sh.truth_patches);
-          std::snprintf(c, sizeof c, "%.3f / %.3f / %zu", ss.rand_index, ss.matched_accuracy, ss.patches);
-          std::snprintf(e, sizeof e, "%.3f / %zu", sc.rand_index, sc.patches);
-          std::snprintf(g, sizeof g, "%.3f / %zu", sp.rand_index, sp.patches);
-          std::printf("%-18s %-7s %-5s %7zu | %-24s | %-24s | %-24s | %-18s | %-18s | %6.2f\n", part.c_str(), density,
-                      elem, in.polygons.size(), a, b, c, e, g, t.time());
-          Family_scores& fam = families[folder_name(dir) + " " + density];
-          fam.add(0, sh);
-          fam.add(1, ss);
-          fam.add(2, sc);
-          fam.add(3, sp);
-          ++fam.meshes;
-        }
   }
-  std::printf("\nmean area-weighted Rand index per family (meshes with RI >= 0.99 and the exact patch count)\n");
-  std::printf("%-16s %6s | %-16s | %-16s | %-16s | %-16s\n", "family", "meshes", "automatic", "single pass",
+  std::printf("\nmeans per family: area-weighted Rand index / segment mIoU / patch recall (IoU >= %.1f)\n",
+              sp_bench::found_patch_iou);
+  std::printf("%-24s %6s | %-20s | %-20s | %-20s | %-20s\n", "family", "meshes", "automatic", "single pass",
               "CGAL G1 (30 deg)", "CGAL planes");
   for(const auto& f : families)
   {
-    const Family_scores& s = f.second;
-    std::printf("%-16s %6d |", f.first.c_str(), s.meshes);
-    for(int m = 0; m < 4; ++m) std::printf(" %.4f (%3d)     |", s.rand_index[m] / s.meshes, s.exact[m]);
+    const Family_scores& fs = f.second;
+    std::printf("%-24s %6d |", f.first.c_str(), fs.meshes);
+    for(int m = 0; m < Family_scores::methods; ++m)
+      std::printf(" %.4f %.3f %.3f |", fs.rand_index[m] / fs.meshes, fs.miou[m] / fs.meshes, fs.recall[m] / fs.meshes);
     std::printf("\n");
+  }
+  std::printf("\nautomatic mode: patch recall by ground-truth patch size (found / all); the misses: split,\n"
+              "merged inside a smooth region, merged across a sharp edge G1 does not see, other\n");
+  std::printf("%-24s", "family");
+  for(int k = 0; k < Family_scores::size_classes; ++k) std::printf(" | %-16s", Family_scores::size_class_name(k));
+  std::printf(" | %-6s %-6s %-6s %-6s\n", "split", "smooth", "sharp", "other");
+  for(const auto& f : families)
+  {
+    const Family_scores& fs = f.second;
+    std::printf("%-24s", f.first.c_str());
+    for(int k = 0; k < Family_scores::size_classes; ++k)
+    {
+      char cell[32];
+      std::snprintf(cell, sizeof cell, "%.2f (%zu/%zu)", fs.all_by_size[k] ? double(fs.found_by_size[k]) / fs.all_by_size[k] : 0.,
+                    fs.found_by_size[k], fs.all_by_size[k]);
+      std::printf(" | %-16s", cell);
+    }
+    std::printf(" | %-6zu %-6zu %-6zu %-6zu\n", fs.missed[0], fs.missed[1], fs.missed[2], fs.missed[3]);
   }
   return 0;
 }

@@ -160,7 +160,10 @@ TEST_CASE("the residual is the RMS distance of the nodes to the reported primiti
     CHECK(expected < 0.01);
   }
   {
-    const Soup s = torus_soup(4., 1., 128, 32);
+    // The least-squares fit recovers an exact torus to rounding (its residual is then 0 for
+    // good): a torus squashed by 1 % along its axis lies on no torus, and its residual must be set.
+    Soup s = torus_soup(4., 1., 128, 32);
+    for(Point& p : s.points) p = Point(p.x(), p.y(), 0.99 * p.z());
     const SP::Patch_surface r = classify(s);
     REQUIRE(r.type == SP::Surface_type::TORUS);
     const double expected = rms_of(s, [&](const Point& p) {

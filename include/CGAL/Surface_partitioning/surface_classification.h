@@ -73,19 +73,25 @@ namespace internal {
 inline Vec3 to_vec(const Eigen::Vector3d& v) { return {v[0], v[1], v[2]}; }
 inline Eigen::Vector3d to_eigen(const Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 
-// The least-squares point closest to a family of lines (p_i, d_i) (the axis of a surface of
-// revolution: its normal lines cross the axis) or planes (n_i . (x - p_i) = 0: a cone's apex).
-inline Eigen::Vector3d closest_point_to_planes(const std::vector<Vec3>& p, const std::vector<Vec3>& n)
+// The signed distance of p to the primitive that `s` reports (0 for freeform).
+inline double surface_distance(const Patch_surface& s, const Vec3& p)
 {
-  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d b = Eigen::Vector3d::Zero();
-  for(std::size_t i = 0; i < p.size(); ++i)
+  const Vec3 d = sub(p, s.point);
+  const double along = dot(d, s.axis), across = norm(sub(d, scale(s.axis, along)));
+  switch(s.type)
   {
-    const Eigen::Vector3d ni = to_eigen(n[i]);
-    A += ni * ni.transpose();
-    b += ni * ni.dot(to_eigen(p[i]));
+    case Surface_type::PLANE: return dot(d, s.normal);
+    case Surface_type::SPHERE: return norm(d) - s.radius;
+    case Surface_type::CYLINDER: return across - s.radius;
+    case Surface_type::CONE:
+    {
+      const double t = s.half_angle * CGAL_PI / 180.;
+      return across * std::cos(t) - along * std::sin(t);
+    }
+    case Surface_type::TORUS: return std::hypot(across - s.major_radius, along) - s.radius;
+    case Surface_type::FREEFORM: return 0.;
   }
-  return A.completeOrthogonalDecomposition().solve(b);
+  return 0.;
 }
 
 // What the classification reads from a patch: its nodes, the principal curvatures of its
@@ -93,6 +99,7 @@ inline Eigen::Vector3d closest_point_to_planes(const std::vector<Vec3>& p, const
 struct Patch_samples
 {
   std::vector<Vec3> points;            // the patch's nodes
+  std::vector<Eigen::Vector3d> fit_points, fit_normals; // nodes with a valid record, and its normal: what the fits read
   std::vector<double> k1, k2;          // valid records, interior nodes preferred
   std::vector<Vec3> face_points, face_normals; // area-weighted face normals stand in for node normals
   Vec3 mean_normal{{0., 0., 0.}}, centroid{{0., 0., 0.}};
@@ -133,8 +140,14 @@ inline void gather_node_samples(const Mesh_state& st, const std::vector<Index>& 
 
   std::vector<std::uint32_t> interior_records, border_records;
   auto add_node = [&](Index v, std::uint32_t record, bool interior) {
-    out.points.push_back(a.point(v));
+    const Vec3 p = a.point(v);
+    out.points.push_back(p);
     (interior ? interior_records : border_records).push_back(record);
+    const Curvature_record& rec = st.curvatures.m_records[record];
+    if(!rec.valid) return;
+    const Vec3 n = rec.normal();
+    out.fit_points.emplace_back(p[0], p[1], p[2]);
+    out.fit_normals.emplace_back(n[0], n[1], n[2]);
   };
   if(how == Node_gathering::BY_MARKING)
   {
@@ -207,91 +220,68 @@ inline void gather_face_samples(const Mesh_state& st, const std::vector<Index>& 
   if(out.area > 0.) out.centroid = scale(out.centroid, 1. / out.area);
 }
 
-// Sphere: the centre is the point closest to all normal lines.
-inline void fit_sphere(const Patch_samples& x, Patch_surface& s)
+// The parameters of a patch of type `type` (the feature map's) from the least-squares fit of
+// that kind (internal/primitive_fit.h, the fits of G2 too) to its nodes and their normals,
+// and the RMS distance of all of its nodes to them. False when the fit fails (the patch is
+// then reported freeform).
+inline bool fit_surface(const Patch_samples& x, Surface_type type, Patch_surface& s)
 {
-  s.type = Surface_type::SPHERE;
-  const double H = 0.5 * (s.median_k1 + s.median_k2);
-  s.radius = 1. / std::abs(H);
-  Vec3 c{0., 0., 0.};
-  for(std::size_t i = 0; i < x.face_points.size(); ++i) c = add(c, sub(x.face_points[i], scale(x.face_normals[i], 1. / H)));
-  s.point = scale(c, 1. / double(x.face_points.size()));
-  s.rms_residual = x.rms_to([&](const Vec3& p) { return norm(sub(p, s.point)) - s.radius; });
-}
-
-// Cylinder: a point of the axis. The normal lines cross it, so the planes through the lines
-// perpendicular to the axis, i.e. the planes with normal (axis x n), contain the axis.
-inline void fit_cylinder(const Patch_samples& x, const Vec3& axis, double curvature, Patch_surface& s)
-{
-  s.type = Surface_type::CYLINDER;
-  s.axis = axis;
-  s.radius = 1. / std::abs(curvature);
-  std::vector<Vec3> plane_normals;
-  for(const Vec3& n : x.face_normals) plane_normals.push_back(normalized(cross(axis, n)));
-  const Vec3 cp = to_vec(closest_point_to_planes(x.face_points, plane_normals));
-  s.point = add(cp, scale(axis, dot(sub(x.centroid, cp), axis)));
-  s.rms_residual = x.rms_to([&](const Vec3& p) {
-    const Vec3 d = sub(p, s.point);
-    return norm(sub(d, scale(axis, dot(d, axis)))) - s.radius;
-  });
-}
-
-// Cone: every tangent plane passes through the apex; `normal_along_axis` is the median n . axis.
-inline void fit_cone(const Patch_samples& x, const Vec3& axis, double normal_along_axis, Patch_surface& s)
-{
-  s.type = Surface_type::CONE;
-  s.axis = axis;
-  s.point = to_vec(closest_point_to_planes(x.face_points, x.face_normals));
-  s.half_angle = std::asin(std::min(1., std::abs(normal_along_axis))) * 180. / CGAL_PI;
-  if(dot(sub(x.centroid, s.point), axis) < 0.) s.axis = scale(axis, -1.);
-  const double t = s.half_angle * CGAL_PI / 180.;
-  s.rms_residual = x.rms_to([&](const Vec3& p) {
-    const Vec3 d = sub(p, s.point);
-    const double along = dot(d, s.axis), across = norm(sub(d, scale(s.axis, along)));
-    return across * std::cos(t) - along * std::sin(t);
-  });
-}
-
-// Torus: the centres p - n / tube of the tube circles lie on the spine circle. Its plane gives
-// the axis, its centre and mean radius the axis point and the major radius. The centres are
-// computed where they are used: on the 4M-face torus they and the former n x 3 least-squares
-// system (now the circle fit's normal equations) took 200 MB.
-inline void fit_torus(const Patch_samples& x, double tube, Patch_surface& s)
-{
-  s.type = Surface_type::TORUS;
-  s.radius = 1. / std::abs(tube);
-  const std::size_t n = x.face_points.size();
-  auto centre = [&](std::size_t i) { return sub(x.face_points[i], scale(x.face_normals[i], 1. / tube)); };
-  Vec3 cm{0., 0., 0.};
-  for(std::size_t i = 0; i < n; ++i) cm = add(cm, centre(i));
-  cm = scale(cm, 1. / double(n));
-  Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
-  for(std::size_t i = 0; i < n; ++i) { const Eigen::Vector3d d = to_eigen(sub(centre(i), cm)); add_outer_product(S, d, d); }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> spine(S);
-  s.axis = normalized(to_vec(spine.eigenvectors().col(0)));
-  // the spine circle: the algebraic circle fit of the centres in the spine plane, in
-  // coordinates scaled to a unit RMS (as fit_primitive() scales them: a well-conditioned system)
-  const Vec3 e1 = normalized(to_vec(spine.eigenvectors().col(2))), e2 = cross(s.axis, e1);
-  std::vector<Eigen::Vector2d> in_plane(n);
-  double squares = 0.;
-  for(std::size_t i = 0; i < n; ++i)
+  Fitted_primitive::Kind kind = Fitted_primitive::NONE;
+  switch(type)
   {
-    const Vec3 d = sub(centre(i), cm);
-    in_plane[i] = Eigen::Vector2d(dot(d, e1), dot(d, e2));
-    squares += in_plane[i].squaredNorm();
+    case Surface_type::PLANE: kind = Fitted_primitive::PLANE; break;
+    case Surface_type::SPHERE: kind = Fitted_primitive::SPHERE; break;
+    case Surface_type::CYLINDER: kind = Fitted_primitive::CYLINDER; break;
+    case Surface_type::CONE: kind = Fitted_primitive::REVOLVED_LINE; break;
+    case Surface_type::TORUS: kind = Fitted_primitive::REVOLVED_CIRCLE; break;
+    case Surface_type::FREEFORM: return false;
   }
-  const double unit = squares > 0. ? std::sqrt(squares / double(n)) : 1.;
-  for(Eigen::Vector2d& q : in_plane) q /= unit;
-  Eigen::Vector2d spine_centre;
-  double spine_radius = 0.;
-  if(!fit_circle_or_sphere<2>(in_plane, spine_centre, spine_radius)) spine_radius = 0.;
-  s.point = add(cm, add(scale(e1, unit * spine_centre[0]), scale(e2, unit * spine_centre[1])));
-  s.major_radius = unit * spine_radius;
-  s.rms_residual = x.rms_to([&](const Vec3& p) {
-    const Vec3 d = sub(p, s.point);
-    const double along = dot(d, s.axis), across = norm(sub(d, scale(s.axis, along)));
-    return std::hypot(across - s.major_radius, along) - s.radius;
-  });
+  const Fitted_primitive f = fit_primitive_of_kind(x.fit_points, x.fit_normals, kind);
+  if(f.kind != kind) return false;
+  auto unscaled = [&](const Eigen::Vector3d& q) { return to_vec(f.origin + f.scale * q); };
+  s.type = type;
+  switch(kind)
+  {
+    case Fitted_primitive::PLANE:
+      s.normal = normalized(to_vec(f.a));
+      if(dot(s.normal, x.mean_normal) < 0.) s.normal = scale(s.normal, -1.); // outward
+      s.point = x.centroid;
+      break;
+    case Fitted_primitive::SPHERE:
+      s.point = unscaled(f.c);
+      s.radius = f.scale * f.r;
+      break;
+    case Fitted_primitive::CYLINDER:
+    {
+      s.axis = normalized(to_vec(f.a.cross(f.b)));
+      const Vec3 on_axis = unscaled(f.centre2[0] * f.a + f.centre2[1] * f.b);
+      s.point = add(on_axis, scale(s.axis, dot(sub(x.centroid, on_axis), s.axis))); // the axis point nearest the centroid
+      s.radius = f.scale * f.r;
+      break;
+    }
+    case Fitted_primitive::REVOLVED_LINE: // the meridian (distance from the axis, height) is a line
+    {
+      if(!(std::abs(f.normal2[1]) > 1e-12)) return false; // a plane across the axis, or a cylinder: no apex
+      const double apex_height = f.mean2[1] + f.mean2[0] * f.normal2[0] / f.normal2[1];
+      s.point = unscaled(f.c + apex_height * f.a);
+      s.axis = normalized(to_vec(f.a));
+      if(dot(sub(x.centroid, s.point), s.axis) < 0.) s.axis = scale(s.axis, -1.); // from the apex into the patch
+      s.half_angle = std::atan2(std::abs(f.normal2[1]), std::abs(f.normal2[0])) * 180. / CGAL_PI;
+      break;
+    }
+    case Fitted_primitive::REVOLVED_CIRCLE: // the meridian is a circle: the tube's
+    {
+      const Eigen::Vector2d tube_centre = f.mean2 + f.centre2;
+      s.axis = normalized(to_vec(f.a));
+      s.point = unscaled(f.c + tube_centre[1] * f.a);
+      s.major_radius = f.scale * tube_centre[0];
+      s.radius = f.scale * f.r;
+      break;
+    }
+    case Fitted_primitive::NONE: return false;
+  }
+  s.rms_residual = x.rms_to([&](const Vec3& p) { return surface_distance(s, p); });
+  return true;
 }
 
 // Surfaces of revolution: the axis is the direction the normals vary least along (the
@@ -305,6 +295,15 @@ inline Vec3 axis_of_revolution(const std::vector<Vec3>& normals)
   for(const Vec3& n : normals) { const Eigen::Vector3d d = to_eigen(n) - m; C += d * d.transpose(); }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(C);
   return normalized(to_vec(eig.eigenvectors().col(0)));
+}
+
+// A freeform surface with the medians of `s` (a fit that failed leaves nothing else).
+inline Patch_surface freeform(const Patch_surface& s)
+{
+  Patch_surface f;
+  f.median_k1 = s.median_k1;
+  f.median_k2 = s.median_k2;
+  return f;
 }
 
 // The feature map (paper, Figure 3): which principal curvatures are constant, and which are zero.
@@ -330,17 +329,16 @@ inline Patch_surface classify_patch(const Mesh_state& st, const std::vector<Inde
 
   if(kmax < flat)
   {
+    if(fit_surface(x, Surface_type::PLANE, s)) return s;
+    // too few nodes for a fit: the plane of the mean normal through the centroid
     s.type = Surface_type::PLANE;
     s.normal = normalized(x.mean_normal);
     s.point = x.centroid;
-    s.rms_residual = x.rms_to([&](const Vec3& p) { return dot(sub(p, x.centroid), s.normal); });
+    s.rms_residual = x.rms_to([&](const Vec3& p) { return surface_distance(s, p); });
     return s;
   }
   if(std::abs(s.median_k1 - s.median_k2) < tol && k1_const && k2_const)
-  {
-    fit_sphere(x, s);
-    return s;
-  }
+    return fit_surface(x, Surface_type::SPHERE, s) ? s : freeform(s);
   if(k1_zero || k2_zero)
   {
     const Vec3 axis = axis_of_revolution(x.face_normals);
@@ -349,24 +347,14 @@ inline Patch_surface classify_patch(const Mesh_state& st, const std::vector<Inde
     for(const Vec3& n : x.face_normals) normal_along_axis.push_back(dot(n, axis));
     const double median_along_axis = quantile(normal_along_axis, 0.5);
     if(spread(k1_zero ? x.k2 : x.k1) < tol && std::abs(median_along_axis) < 0.05)
-    {
-      fit_cylinder(x, axis, k1_zero ? s.median_k2 : s.median_k1, s);
-      return s;
-    }
+      return fit_surface(x, Surface_type::CYLINDER, s) ? s : freeform(s);
     if(std::abs(median_along_axis) >= 0.05 && std::abs(median_along_axis) < 0.995)
-    {
-      fit_cone(x, axis, median_along_axis, s);
-      return s;
-    }
+      return fit_surface(x, Surface_type::CONE, s) ? s : freeform(s);
     s.axis = axis;
   }
-  if(k1_const != k2_const && !k1_zero && !k2_zero)
-  {
-    // the tube curvature is constant, the other varies around the tube; a constant zero
-    // curvature is no tube's (an extrusion of a freeform profile)
-    fit_torus(x, k1_const ? s.median_k1 : s.median_k2, s);
-    return s;
-  }
+  // the tube curvature is constant, the other varies around the tube; a constant zero
+  // curvature is no tube's (an extrusion of a freeform profile)
+  if(k1_const != k2_const && !k1_zero && !k2_zero && fit_surface(x, Surface_type::TORUS, s)) return s;
   s.type = Surface_type::FREEFORM;
   return s;
 }

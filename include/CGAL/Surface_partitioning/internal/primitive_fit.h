@@ -2,9 +2,10 @@
 // This file is part of Surface_partitioning, a CGAL-style package.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Least-squares fits of primitives to the nodes of some faces, for the automatic G2 mode's
-// questions "do the pieces of this split lie on primitives, much better than the whole
-// patch?" (automatic_split, guard 3), "do two neighbours lie on one primitive?"
+// The one primitive-fitting code of the package. Least-squares fits of primitives to the
+// nodes of some faces, for the surface classification's parameters (fit_primitive_of_kind())
+// and for the automatic G2 mode's questions "do the pieces of this split lie on primitives,
+// much better than the whole patch?" (guard 3), "do two neighbours lie on one primitive?"
 // (merge_patches_on_one_primitive) and "which faces of a neighbour lie on this patch's
 // primitive?" (grow_primitives_into_misfits: distances and normals of a Fitted_primitive).
 // Planes, spheres and cylinders by algebraic fits; cones,
@@ -173,8 +174,10 @@ inline void keep_better_fit(Fitted_primitive& best, Fitted_primitive candidate, 
 // in Pluecker coordinates meets the normal lines (n, m = q x n): n . a_bar + m . a = 0.
 // Least squares with |a| = 1: a_bar = -C^+ B^T a, a the smallest eigenvector of the Schur
 // complement A - B C^+ B^T (A = sum m m^T, B = sum m n^T, C = sum n n^T).
+// `only`: NONE tries both meridians, REVOLVED_LINE or REVOLVED_CIRCLE only that one.
 inline void fit_revolution(const std::vector<Eigen::Vector3d>& q, const std::vector<Eigen::Vector3d>& normals,
-                           const std::vector<unsigned char>& group, Fitted_primitive& best)
+                           const std::vector<unsigned char>& group, Fitted_primitive& best,
+                           Fitted_primitive::Kind only = Fitted_primitive::NONE)
 {
   if(normals.size() != q.size() || q.size() < 6) return;
   Eigen::Matrix3d A = Eigen::Matrix3d::Zero(), B = Eigen::Matrix3d::Zero(), C = Eigen::Matrix3d::Zero();
@@ -218,9 +221,9 @@ inline void fit_revolution(const std::vector<Eigen::Vector3d>& q, const std::vec
   for(const Eigen::Vector2d& x : profile) add_outer_product(S, x, x);
   f.normal2 = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(S).eigenvectors().col(0);
   f.kind = Fitted_primitive::REVOLVED_LINE;
-  keep_better_fit(best, f, q, group);
+  if(only != Fitted_primitive::REVOLVED_CIRCLE) keep_better_fit(best, f, q, group);
   // a circle
-  if(fit_circle_or_sphere<2>(profile, f.centre2, f.r))
+  if(only != Fitted_primitive::REVOLVED_LINE && fit_circle_or_sphere<2>(profile, f.centre2, f.r))
   {
     f.kind = Fitted_primitive::REVOLVED_CIRCLE;
     keep_better_fit(best, f, q, group);
@@ -234,6 +237,61 @@ enum class Primitive_family
   ALSO_REVOLUTION        // the merge: cones and tori too
 };
 
+// The points centred on their mean and scaled by their bounding-box diagonal, in which the
+// algebraic fits below are well conditioned; `frame` receives the origin and the scale (0 for
+// fewer than 6 points or coincident ones: nothing to fit).
+inline std::vector<Eigen::Vector3d> scaled_points(const std::vector<Eigen::Vector3d>& points, Fitted_primitive& frame)
+{
+  const std::size_t n = points.size();
+  frame.relative_residual = 0.;
+  frame.scale = 0.;
+  if(n < 6) return {};
+  Bounding_box box;
+  for(const Eigen::Vector3d& p : points) { box.add({{p[0], p[1], p[2]}}); frame.origin += p; }
+  frame.origin /= double(n);
+  frame.scale = box.diagonal();
+  if(!(frame.scale > 0.)) { frame.scale = 0.; return {}; }
+  frame.relative_residual = std::numeric_limits<double>::infinity();
+  std::vector<Eigen::Vector3d> q(n);
+  for(std::size_t i = 0; i < n; ++i) q[i] = (points[i] - frame.origin) / frame.scale;
+  return q;
+}
+
+// plane: the smallest eigenvector of the covariance is its normal
+inline void fit_plane(const std::vector<Eigen::Vector3d>& q, const std::vector<unsigned char>& group, Fitted_primitive& best)
+{
+  Fitted_primitive f = best;
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+  for(const Eigen::Vector3d& p : q) add_outer_product(C, p, p);
+  f.kind = Fitted_primitive::PLANE;
+  f.a = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(C).eigenvectors().col(0);
+  keep_better_fit(best, f, q, group);
+}
+
+inline void fit_sphere(const std::vector<Eigen::Vector3d>& q, const std::vector<unsigned char>& group, Fitted_primitive& best)
+{
+  Fitted_primitive f = best;
+  f.kind = Fitted_primitive::SPHERE;
+  if(fit_circle_or_sphere<3>(q, f.c, f.r)) keep_better_fit(best, f, q, group);
+}
+
+// cylinder: the axis is the direction least present in the normals; a circle fit across it
+inline void fit_cylinder(const std::vector<Eigen::Vector3d>& q, const std::vector<Eigen::Vector3d>& normals,
+                         const std::vector<unsigned char>& group, Fitted_primitive& best)
+{
+  if(normals.size() < 3) return;
+  Fitted_primitive f = best;
+  Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
+  for(const Eigen::Vector3d& m : normals) add_outer_product(N, m, m);
+  const Eigen::Vector3d axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(N).eigenvectors().col(0);
+  f.kind = Fitted_primitive::CYLINDER;
+  f.a = axis.unitOrthogonal();
+  f.b = axis.cross(f.a);
+  std::vector<Eigen::Vector2d> across(q.size());
+  for(std::size_t i = 0; i < q.size(); ++i) across[i] = Eigen::Vector2d(q[i].dot(f.a), q[i].dot(f.b));
+  if(fit_circle_or_sphere<2>(across, f.centre2, f.r)) keep_better_fit(best, f, q, group);
+}
+
 // The best primitive of `family` for `points`, judged by the RMS distance of its
 // worse-fitting group (see worst_group_rms) over the points' bounding-box diagonal (the
 // result's `scale`; kind NONE and residual 0 for fewer than 6 points). `normals` give the
@@ -244,43 +302,35 @@ inline Fitted_primitive fit_primitive(const std::vector<Eigen::Vector3d>& points
                                       const std::vector<unsigned char>& group = {})
 {
   Fitted_primitive best;
-  const std::size_t n = points.size();
-  if(n < 6) { best.relative_residual = 0.; best.scale = 0.; return best; }
-  Bounding_box box;
-  for(const Eigen::Vector3d& p : points) { box.add({{p[0], p[1], p[2]}}); best.origin += p; }
-  best.origin /= double(n);
-  best.scale = box.diagonal();
-  if(!(best.scale > 0.)) { best.relative_residual = 0.; return best; }
-  // centred and scaled coordinates: the algebraic fits below are then well conditioned
-  std::vector<Eigen::Vector3d> q(n);
-  for(std::size_t i = 0; i < n; ++i) q[i] = (points[i] - best.origin) / best.scale;
-  Fitted_primitive f = best;
-
-  // plane: the smallest eigenvector of the covariance is its normal
-  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-  for(const Eigen::Vector3d& p : q) add_outer_product(C, p, p);
-  f.kind = Fitted_primitive::PLANE;
-  f.a = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(C).eigenvectors().col(0);
-  keep_better_fit(best, f, q, group);
-
-  // sphere
-  f.kind = Fitted_primitive::SPHERE;
-  if(fit_circle_or_sphere<3>(q, f.c, f.r)) keep_better_fit(best, f, q, group);
-
-  // cylinder: the axis is the direction least present in the normals; a circle fit across it
-  if(normals.size() >= 3)
-  {
-    Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
-    for(const Eigen::Vector3d& m : normals) add_outer_product(N, m, m);
-    const Eigen::Vector3d axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(N).eigenvectors().col(0);
-    f.kind = Fitted_primitive::CYLINDER;
-    f.a = axis.unitOrthogonal();
-    f.b = axis.cross(f.a);
-    std::vector<Eigen::Vector2d> across(n);
-    for(std::size_t i = 0; i < n; ++i) across[i] = Eigen::Vector2d(q[i].dot(f.a), q[i].dot(f.b));
-    if(fit_circle_or_sphere<2>(across, f.centre2, f.r)) keep_better_fit(best, f, q, group);
-  }
+  const std::vector<Eigen::Vector3d> q = scaled_points(points, best);
+  if(q.empty()) return best;
+  fit_plane(q, group, best);
+  fit_sphere(q, group, best);
+  fit_cylinder(q, normals, group, best);
   if(family == Primitive_family::ALSO_REVOLUTION) fit_revolution(q, normals, group, best);
+  if(!std::isfinite(best.relative_residual)) best.kind = Fitted_primitive::NONE;
+  return best;
+}
+
+// The least-squares primitive of one `kind` for `points` (the surface classification: the
+// feature map has chosen the kind), with `normals` the points' own; kind NONE when it cannot
+// be fitted.
+inline Fitted_primitive fit_primitive_of_kind(const std::vector<Eigen::Vector3d>& points,
+                                              const std::vector<Eigen::Vector3d>& normals, Fitted_primitive::Kind kind)
+{
+  Fitted_primitive best;
+  const std::vector<Eigen::Vector3d> q = scaled_points(points, best);
+  if(q.empty()) return best;
+  const std::vector<unsigned char> one_group;
+  switch(kind)
+  {
+    case Fitted_primitive::PLANE: fit_plane(q, one_group, best); break;
+    case Fitted_primitive::SPHERE: fit_sphere(q, one_group, best); break;
+    case Fitted_primitive::CYLINDER: fit_cylinder(q, normals, one_group, best); break;
+    case Fitted_primitive::REVOLVED_LINE:
+    case Fitted_primitive::REVOLVED_CIRCLE: fit_revolution(q, normals, one_group, best, kind); break;
+    case Fitted_primitive::NONE: break;
+  }
   if(!std::isfinite(best.relative_residual)) best.kind = Fitted_primitive::NONE;
   return best;
 }

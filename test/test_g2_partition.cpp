@@ -5,6 +5,7 @@
 
 #include "analytic_meshes.h"
 #include "depth_first_recursion.h"
+#include "state_checks.h"
 
 #include <CGAL/Surface_partitioning/hybrid_partition.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>

@@ -40,7 +40,7 @@ inline Domain_split automatic_split(const Mesh_state& st, const G2_settings& s, 
     if(!c.split) continue;
     const std::size_t before = out.faces.size();
     c.preview.patch = patch;
-    out.apply(c.preview, labels);
+    apply_split(c.preview, out.faces, out.markers, labels, [&out](std::size_t i) { return out.id(i); });
     work.emplace_back(patch, depth + 1);
     for(std::size_t i = before; i < out.faces.size(); ++i) work.emplace_back(i, depth + 1);
   }

@@ -42,9 +42,6 @@ constexpr std::size_t number_of_curvature_types = std::size_t(Curvature_type::K1
 template <typename T>
 using Per_curvature_type = std::array<T, number_of_curvature_types>;
 
-/// the curvature type of index `i` < `number_of_curvature_types`
-inline Curvature_type curvature_type_of_index(std::size_t i) { return Curvature_type(i); }
-
 /// the name used by the command-line tool and the reports: gaussian, mean, k1, k2, k12.
 inline const char* curvature_type_name(Curvature_type t)
 {

@@ -167,11 +167,6 @@ struct Domain_split
   Curvature_histogram first_histogram; // of the domain, when its first type passed guard 1
 
   Index id(std::size_t i) const { return i == 0 ? domain : Index(first_new_id + i - 1); }
-  // Patch_set::apply() on these patches; p.patch is a local index here
-  void apply(const G2_preview& p, std::vector<Index>& labels)
-  {
-    apply_split(p, faces, markers, labels, [this](std::size_t i) { return id(i); });
-  }
 };
 
 // One patch of the automatic mode (beyond the paper, manual "Automatic mode"): the split by

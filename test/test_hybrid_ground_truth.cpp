@@ -1,5 +1,5 @@
 // The hybrid pipeline against ground-truth patches: the bundled part (always), and the
-// medium meshes of ../shared/data/cad where present. Bounds are the scores measured when
+// meshes of ../shared/data (cad, random, real_labelled) where present. Bounds are the scores measured when
 // the defaults were set (benchmark/score_against_ground_truth), so a regression fails here.
 #include "skip.h"
 
@@ -12,9 +12,12 @@
 #include <CGAL/Surface_partitioning/IO/polygon_mesh_io.h>
 
 #include <cstdio>
+#include <dirent.h>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <string>
+#include <vector>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
@@ -84,15 +87,19 @@ TEST_CASE("random parts: the levels of each family", "[hybrid][data][random]")
   // and 0.903. Bounds sit 0.01-0.03 under them, so that a change of the rules that costs one
   // mesh in ten a tenth of its RI fails here. The exact patch count: 10 coarse and 26 medium
   // meshes with the merge (10 and 20 before it); the bounds leave 3 meshes of slack.
+  // Per patch (issue 30; session 15, score_against_ground_truth): the automatic mode's mean
+  // segment mIoU 0.741 coarse, 0.829 medium, patch recall 0.638 and 0.798; the single pass's
+  // recall 0.349 and 0.486. Bounds 0.03 under them: one mesh in ten losing a third of its patches.
   struct Family
   {
     const char* density;
     double automatic, single;
     int minimum_exact;
-    double sum[2] = {0., 0.};
+    double miou, recall;
+    double sum[2] = {0., 0.}, miou_sum = 0., recall_sum[2] = {0., 0.};
     int n = 0, exact = 0;
   };
-  Family families[] = {{"coarse", 0.975, 0.83, 7}, {"medium", 0.985, 0.88, 23}};
+  Family families[] = {{"coarse", 0.975, 0.83, 7, 0.71, 0.61}, {"medium", 0.985, 0.88, 23, 0.80, 0.77}};
   for(int seed = 0; seed < 40; ++seed)
     for(Family& fam : families)
       for(const char* elem : {"tri", "quad"})
@@ -108,18 +115,74 @@ TEST_CASE("random parts: the levels of each family", "[hybrid][data][random]")
         const sp_bench::Scores p = score_file(off, labels, SP::G2_mode::SINGLE);
         fam.sum[0] += a.rand_index;
         fam.sum[1] += p.rand_index;
+        fam.miou_sum += a.segment_miou;
+        fam.recall_sum[0] += a.patch_recall;
+        fam.recall_sum[1] += p.patch_recall;
         fam.exact += (a.patches == a.truth_patches);
         ++fam.n;
       }
   for(const Family& fam : families)
   {
     INFO(fam.density << ": " << fam.n << " meshes, automatic " << fam.sum[0] / fam.n << ", single " << fam.sum[1] / fam.n
-                     << ", exact patch count " << fam.exact);
+                     << ", exact patch count " << fam.exact << ", mIoU " << fam.miou_sum / fam.n << ", recall "
+                     << fam.recall_sum[0] / fam.n << " (single " << fam.recall_sum[1] / fam.n << ")");
     REQUIRE(fam.n > 50);
     CHECK(fam.sum[0] / fam.n >= fam.automatic);
     CHECK(fam.sum[1] / fam.n >= fam.single);
     CHECK(fam.sum[0] >= fam.sum[1]); // the automatic mode is never below the paper's single pass
     CHECK(fam.exact >= fam.minimum_exact);
+    CHECK(fam.miou_sum / fam.n >= fam.miou);
+    CHECK(fam.recall_sum[0] / fam.n >= fam.recall);
+    CHECK(fam.recall_sum[0] >= fam.recall_sum[1]); // nor below its recall
+  }
+}
+
+TEST_CASE("real parts: segment mIoU and patch recall of each family", "[hybrid][data][real]")
+{
+  // 19 real STEP parts (../shared/data/real_labelled), per ground-truth patch whatever its
+  // area (issue 30). Measured in session 15 (score_against_ground_truth): automatic mIoU 0.812
+  // coarse, 0.935 medium, recall 0.777 and 0.913; the single pass's recall 0.728 and 0.839.
+  // Bounds 0.02-0.03 under them (one part in ten losing a quarter of its patches).
+  const std::string dir = std::string(SP_SHARED_DATA_DIR) + "/real_labelled/meshes";
+  if(!std::ifstream(dir + "/ps_b123d_m6_countersunk_screw_coarse_tri.off"))
+    SP_SKIP(dir << " is absent; the real-part levels did not run");
+  // the parts: the names of the coarse meshes
+  std::vector<std::string> parts;
+  if(DIR* d = opendir(dir.c_str()))
+  {
+    const std::string suffix = "_coarse_tri.off";
+    while(dirent* e = readdir(d))
+    {
+      const std::string name = e->d_name;
+      if(name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+        parts.push_back(name.substr(0, name.size() - suffix.size()));
+    }
+    closedir(d);
+  }
+  for(const char* density : {"coarse", "medium"})
+  {
+    double miou = 0., recall[2] = {0., 0.};
+    int n = 0;
+    for(const std::string& part : parts)
+    {
+      const std::string stem = dir + "/" + part + "_" + density + "_tri";
+      const std::string off = sp_bench::plain_copy(stem + ".off", ".off");
+      const std::string labels = sp_bench::plain_copy(stem + ".labels", ".labels");
+      REQUIRE(!off.empty());
+      REQUIRE(!labels.empty());
+      const sp_bench::Scores a = score_file(off, labels);
+      const sp_bench::Scores p = score_file(off, labels, SP::G2_mode::SINGLE);
+      miou += a.segment_miou;
+      recall[0] += a.patch_recall;
+      recall[1] += p.patch_recall;
+      ++n;
+    }
+    INFO(density << ": " << n << " meshes, mIoU " << miou / n << ", recall " << recall[0] / n << " (single " << recall[1] / n << ")");
+    REQUIRE(n == 19);
+    const bool coarse = std::string(density) == "coarse";
+    CHECK(miou / n >= (coarse ? 0.79 : 0.91));
+    CHECK(recall[0] / n >= (coarse ? 0.75 : 0.89));
+    CHECK(recall[0] >= recall[1]); // the automatic mode finds at least the single pass's patches
   }
 }
 

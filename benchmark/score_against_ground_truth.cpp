@@ -15,6 +15,9 @@
 // and the automatic mode's recall by size.
 //
 //   build/bin/score_against_ground_truth [DATA_DIR ...] [--planar] [--fine] [--filter SUBSTRING] [--dump DIR]
+//                                        [--automatic-only] [--set FIELD=VALUE ...]
+// --automatic-only scores the automatic mode alone (the other columns read 0); --set changes a
+// number of G2_automatic_settings by its field name (experiments: tune on some parts, check on others).
 //   (default folders: ../shared/data/cad ../shared/data/random ../shared/data/real_labelled
 //   ../shared/data/tessellated)
 //
@@ -175,6 +178,33 @@ void find_meshes(const std::string& dir, std::vector<Mesh_file>& out)
   }
 }
 
+// Sets the field `name` of the automatic settings; false if there is no such number.
+bool set_automatic_field(SP::G2_automatic_settings& a, const std::string& name, double value)
+{
+  const std::map<std::string, double*> reals{
+    {"peak_concavity_ratio", &a.peak_concavity_ratio}, {"peak_population_ratio", &a.peak_population_ratio},
+    {"flatness_angle", &a.flatness_angle}, {"spread_quantile", &a.spread_quantile},
+    {"peak_separation_factor", &a.peak_separation_factor}, {"peak_separation_quantile", &a.peak_separation_quantile},
+    {"minimum_separability", &a.minimum_separability}, {"maximum_primitive_residual", &a.maximum_primitive_residual},
+    {"minimum_primitive_gain", &a.minimum_primitive_gain}, {"maximum_merge_residual", &a.maximum_merge_residual},
+    {"primitive_growth_tolerance", &a.primitive_growth_tolerance}, {"primitive_growth_angle", &a.primitive_growth_angle},
+    {"minimum_misfit_residual", &a.minimum_misfit_residual}, {"maximum_misfit_leftover", &a.maximum_misfit_leftover},
+    {"minimum_curvature_jump", &a.minimum_curvature_jump}};
+  const std::map<std::string, std::size_t*> counts{
+    {"minimum_cluster_size", &a.minimum_cluster_size}, {"maximum_depth", &a.maximum_depth},
+    {"primitive_sample_faces", &a.primitive_sample_faces}, {"maximum_misfit_pieces", &a.maximum_misfit_pieces},
+    {"misfit_seed_faces", &a.misfit_seed_faces}, {"misfit_seed_candidates", &a.misfit_seed_candidates},
+    {"misfit_refits", &a.misfit_refits}};
+  if(reals.count(name)) *reals.at(name) = value;
+  else if(counts.count(name)) *counts.at(name) = std::size_t(value);
+  else if(name == "snapping_layers") a.snapping_layers = int(value);
+  else if(name == "merge_on_one_primitive") a.merge_on_one_primitive = value != 0.;
+  else if(name == "grow_primitives") a.grow_primitives = value != 0.;
+  else if(name == "split_misfits") a.split_misfits = value != 0.;
+  else return false;
+  return true;
+}
+
 std::string folder_name(const std::string& dir)
 {
   std::string d = dir;
@@ -188,7 +218,8 @@ int run(int argc, char** argv)
 {
   std::vector<std::string> dirs;
   std::string filter, dump;
-  bool planar = false, with_fine = false;
+  bool planar = false, with_fine = false, automatic_only = false;
+  SP::G2_automatic_settings automatic;
   for(int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -196,6 +227,20 @@ int run(int argc, char** argv)
     else if(a == "--fine") with_fine = true;
     else if(a == "--filter" && i + 1 < argc) filter = argv[++i];
     else if(a == "--dump" && i + 1 < argc) dump = argv[++i];
+    else if(a == "--automatic-only") automatic_only = true;
+    else if(a == "--set" && i + 1 < argc)
+    {
+      const std::string field = argv[++i];
+      const std::size_t eq = field.find('=');
+      char* end = nullptr;
+      const double value = eq == std::string::npos ? 0. : std::strtod(field.c_str() + eq + 1, &end);
+      if(eq == std::string::npos || end == field.c_str() + eq + 1 || *end != '\0' ||
+         !set_automatic_field(automatic, field.substr(0, eq), value))
+      {
+        std::cerr << "--set takes FIELD=NUMBER with a field of G2_automatic_settings, not " << field << "\n";
+        return 2;
+      }
+    }
     else if(a.rfind("--", 0) == 0) { std::cerr << "unknown option " << a << "\n"; return 2; }
     else dirs.push_back(a);
   }
@@ -227,27 +272,33 @@ int run(int argc, char** argv)
       if(truth.size() != num_faces(mesh)) { std::cerr << mf.stem << ": the labels do not match the faces\n"; continue; }
       CGAL::Real_timer t;
       t.start();
-      SP::Hybrid_partitioner hp(mesh, SP::parameters::g2_mode(SP::G2_mode::AUTOMATIC).use_planar_regions(planar));
+      SP::Hybrid_partitioner hp(mesh, SP::parameters::g2_mode(SP::G2_mode::AUTOMATIC)
+                                        .use_planar_regions(planar)
+                                        .g2_automatic_settings(automatic));
       t.stop();
-      SP::Hybrid_partitioner single(mesh, SP::parameters::g2_mode(SP::G2_mode::SINGLE).use_planar_regions(planar));
       const std::vector<double>& area = hp.face_areas();
       std::vector<long> hybrid(hp.face_patches().begin(), hp.face_patches().end());
-      std::vector<long> paper(single.face_patches().begin(), single.face_patches().end());
       std::vector<long> g1(hp.face_g1_patches().begin(), hp.face_g1_patches().end());
-
-      auto pid = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:pid", 0).first;
-      auto eif = mesh.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
-      PMP::sharp_edges_segmentation(mesh, 30., eif, pid);
-      std::vector<long> sharp(in.polygons.size());
-      for(auto f : mesh.faces()) sharp[f.idx()] = long(pid[f]);
-      const std::vector<long> planes = cgal_plane_regions(mesh);
+      // the peers, unless --automatic-only (one label for all: they score as one patch)
+      std::vector<long> paper(hybrid.size(), 0), sharp(hybrid.size(), 0), planes(hybrid.size(), 0);
+      if(!automatic_only)
+      {
+        SP::Hybrid_partitioner single(mesh, SP::parameters::g2_mode(SP::G2_mode::SINGLE).use_planar_regions(planar));
+        paper.assign(single.face_patches().begin(), single.face_patches().end());
+        auto pid = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:pid", 0).first;
+        auto eif = mesh.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
+        PMP::sharp_edges_segmentation(mesh, 30., eif, pid);
+        for(auto f : mesh.faces()) sharp[f.idx()] = long(pid[f]);
+        planes = cgal_plane_regions(mesh);
+      }
 
       const std::string name = mf.part + "_" + mf.density + "_" + mf.elem;
       if(!dump.empty())
       {
-        // one line per face: our patch, the truth, the face area (for offline analysis)
+        // one line per face: our patch, the truth, the face area, our G1 patch (for offline analysis)
         std::ofstream out(dump + "/" + name + ".txt");
-        for(std::size_t f = 0; f < hybrid.size(); ++f) out << hybrid[f] << ' ' << truth[f] << ' ' << area[f] << '\n';
+        for(std::size_t f = 0; f < hybrid.size(); ++f)
+          out << hybrid[f] << ' ' << truth[f] << ' ' << area[f] << ' ' << g1[f] << '\n';
       }
       const sp_bench::Scores sh = sp_bench::score(hybrid, truth, area, g1truth);
       const sp_bench::Scores ss = sp_bench::score(paper, truth, area, g1truth);

@@ -11,8 +11,10 @@
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include <algorithm>
+#include <array>
 
 #include <functional>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <random>
@@ -372,6 +374,64 @@ TEST_CASE("fitted primitives: distances and normals off the fitted points", "[g2
   }
 }
 
+TEST_CASE("fitted primitives' shape operators: the principal curvatures, convex positive", "[g2][primitive]")
+{
+  // The misfit split compares the primitives of two pieces on their seam by their shape
+  // operators (the Hessian of the signed distance, oriented by the outward normal). On exact
+  // points the fit is the surface to 1e-6 of its size (previous test), and central
+  // differences of step 1e-4 of the size add ~1e-8: eigenvalues within 1e-4 of the exact
+  // principal curvatures (and 0 along the normal), positive on convex surfaces.
+  using V = Eigen::Vector3d;
+  const double R = 3., r = 1.;
+  struct Surface
+  {
+    const char* name;
+    std::function<V(double, double)> point, normal;
+    std::function<std::array<double, 2>(double, double)> curvatures;
+  };
+  const std::vector<Surface> surfaces = {
+    {"plane", [](double u, double v) { return V(u, v, 0.5 * u - 0.2 * v); },
+     [](double, double) { return V(-0.5, 0.2, 1.).normalized(); }, [](double, double) { return std::array<double, 2>{0., 0.}; }},
+    {"sphere of radius 1", [](double u, double v) { return V(2. + std::cos(u) * std::cos(v), std::sin(u) * std::cos(v), std::sin(v)); },
+     [](double u, double v) { return V(std::cos(u) * std::cos(v), std::sin(u) * std::cos(v), std::sin(v)); },
+     [](double, double) { return std::array<double, 2>{1., 1.}; }},
+    {"cylinder of radius 1.5", [](double u, double v) { return V(1.5 * std::cos(u), 1.5 * std::sin(u), v); },
+     [](double u, double) { return V(std::cos(u), std::sin(u), 0.); },
+     [](double, double) { return std::array<double, 2>{0., 1. / 1.5}; }},
+    {"torus 3 / 1", [&](double u, double v) { return V((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v)); },
+     [](double u, double v) { return V(std::cos(v) * std::cos(u), std::cos(v) * std::sin(u), std::sin(v)); },
+     [&](double, double v) { return std::array<double, 2>{std::cos(v) / (R + r * std::cos(v)), 1. / r}; }}};
+  for(const Surface& surface : surfaces)
+  {
+    std::vector<V> points, normals;
+    for(int i = 0; i < 12; ++i)
+      for(int j = 0; j < 12; ++j)
+      {
+        const double u = -0.8 + 1.6 * i / 11., v = -1.2 + 2.4 * j / 11.;
+        points.push_back(surface.point(u, v));
+        normals.push_back(surface.normal(u, v));
+      }
+    const SP::internal::Fitted_primitive f =
+      SP::internal::fit_primitive(points, normals, SP::internal::Primitive_family::ALSO_REVOLUTION);
+    REQUIRE(f.kind != SP::internal::Fitted_primitive::NONE);
+    for(double u : {-0.5, 0.1, 0.6})
+      for(double v : {-0.9, 0.3})
+      {
+        const Eigen::Matrix3d S = f.shape_operator(surface.point(u, v), surface.normal(u, v));
+        Eigen::Vector3d eigen = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(S).eigenvalues(); // increasing
+        std::array<double, 2> k = surface.curvatures(u, v);
+        std::sort(k.begin(), k.end());
+        // the eigenvalue 0 along the normal sorts below the positive curvatures
+        INFO(surface.name << " at (" << u << ", " << v << "): " << eigen.transpose());
+        CHECK(eigen[0] == Approx(0.).margin(1e-4));
+        CHECK(eigen[1] == Approx(k[0]).margin(1e-4));
+        CHECK(eigen[2] == Approx(k[1]).margin(1e-4));
+        // the opposite normal flips the sign: concave from the other side
+        CHECK((f.shape_operator(surface.point(u, v), -surface.normal(u, v)) + S).norm() < 1e-9);
+      }
+  }
+}
+
 TEST_CASE("the worse group's RMS gives up only when it would reach the bound", "[g2][primitive]")
 {
   // Distances growing along the points, so that a group's partial RMS first stays below and
@@ -656,6 +716,14 @@ TEST_CASE("G2 bad input", "[g2][bad-input]")
   CHECK_THROWS_AS(hp.preview(7, SP::Curvature_type::MEAN, {}), SP::Invalid_input);
   auto lp = lone.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
   CHECK_THROWS_AS(SP::hybrid_partition(lone, lp, SP::parameters::number_of_bins(1)), SP::Invalid_input);
+  // the automatic settings given whole are checked field by field
+  SP::G2_automatic_settings nonsense;
+  nonsense.maximum_misfit_leftover = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_WITH(SP::hybrid_partition(lone, lp, SP::parameters::g2_automatic_settings(nonsense)),
+                    Catch::Contains("maximum_misfit_leftover"));
+  nonsense = SP::G2_automatic_settings();
+  nonsense.maximum_misfit_pieces = 1;
+  CHECK_THROWS_AS(SP::hybrid_partition(lone, lp, SP::parameters::g2_automatic_settings(nonsense)), SP::Invalid_input);
   CHECK_THROWS_AS(SP::hybrid_partition(lone, lp, SP::parameters::user_markers(std::map<std::size_t, std::vector<double>>{{0, {1., 0.}}})),
                   SP::Invalid_input);
 }

@@ -99,7 +99,9 @@ TEST_CASE("random parts: the levels of each family", "[hybrid][data][random]")
     double sum[2] = {0., 0.}, miou_sum = 0., recall_sum[2] = {0., 0.};
     int n = 0, exact = 0;
   };
-  Family families[] = {{"coarse", 0.975, 0.83, 7, 0.71, 0.61}, {"medium", 0.985, 0.88, 23, 0.80, 0.77}};
+  // With the misfit split (session 16): medium mIoU 0.912, recall 0.884 (coarse unchanged);
+  // the medium bounds follow, 0.03 under them.
+  Family families[] = {{"coarse", 0.975, 0.83, 7, 0.71, 0.61}, {"medium", 0.985, 0.88, 23, 0.88, 0.85}};
   for(int seed = 0; seed < 40; ++seed)
     for(Family& fam : families)
       for(const char* elem : {"tri", "quad"})
@@ -134,6 +136,43 @@ TEST_CASE("random parts: the levels of each family", "[hybrid][data][random]")
     CHECK(fam.miou_sum / fam.n >= fam.miou);
     CHECK(fam.recall_sum[0] / fam.n >= fam.recall);
     CHECK(fam.recall_sum[0] >= fam.recall_sum[1]); // nor below its recall
+  }
+}
+
+TEST_CASE("fillets that curvature cannot tell apart come apart by their primitives", "[hybrid][data][random]")
+{
+  // Freeform tops with the four vertical edges filleted: curvature leaves the four fillets in
+  // one patch (7 patches of 10, recall 0.6, measured without the misfit split); that patch
+  // lies on no primitive, and the primitives grown over it are the four fillets (10 of 10,
+  // recall 1.0 on both). Without the split the bound fails, so the test can fail.
+  const std::string dir = std::string(SP_SHARED_DATA_DIR) + "/random";
+  if(!std::ifstream(dir + "/rand_0026/rand_0026_medium_tri.off.gz"))
+    SP_SKIP(dir << " is absent; the misfit split on data did not run");
+  for(const char* name : {"rand_0024", "rand_0026"})
+  {
+    const std::string stem = dir + "/" + name + "/" + name + "_medium_tri";
+    const std::string off = sp_bench::plain_copy(stem + ".off", ".off");
+    const std::string labels = sp_bench::plain_copy(stem + ".labels", ".labels");
+    REQUIRE(!off.empty());
+    REQUIRE(!labels.empty());
+    Mesh m;
+    SP::IO::read_polygon_mesh_in_order(off, m);
+    const std::vector<long> truth = SP::IO::read_labels(labels);
+    for(bool split : {true, false})
+    {
+      SP::G2_automatic_settings automatic;
+      automatic.split_misfits = split;
+      SP::Hybrid_partitioner hp(m, SP::parameters::g2_automatic_settings(automatic));
+      const std::vector<long> ours(hp.face_patches().begin(), hp.face_patches().end());
+      const sp_bench::Scores s = sp_bench::score(ours, truth, hp.face_areas());
+      INFO(name << (split ? " with" : " without") << " the misfit split: " << s.patches << " patches, recall " << s.patch_recall);
+      if(split)
+      {
+        CHECK(s.patches == 10);
+        CHECK(s.patch_recall >= 0.99);
+      }
+      else CHECK(s.patch_recall < 0.7);
+    }
   }
 }
 

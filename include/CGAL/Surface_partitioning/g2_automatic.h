@@ -773,6 +773,250 @@ inline bool grow_primitives_into_misfits(const Mesh_state& st, const G2_settings
   return moved;
 }
 
+// Step 4 (issue 30, "no misfit is left"): a patch that lies on no primitive is either one
+// freeform face or several surfaces that curvature could not tell apart (two fillets of one
+// radius along different edges, a plane and its fillets in one coarse G1 patch). Such a patch
+// is covered by primitives grown one by one from the best-fitting seed; it splits into them
+// when a few pieces cover it, and stays whole (freeform) when they do not.
+class Misfit_split
+{
+public:
+  Misfit_split(const Mesh_state& st, const G2_settings& s, Patch_fits& fits, std::vector<Index>& piece,
+               std::vector<Index>& queue)
+    : m_st(st), m_s(s), m_fits(fits), m_piece(piece), m_queue(queue),
+      m_tolerance_per_edge(s.automatic.primitive_growth_tolerance),
+      m_minimum_cosine(std::cos(s.automatic.primitive_growth_angle * CGAL_PI / 180.))
+  {}
+
+  // The pieces of `faces`, or none when they do not cover it (see the class).
+  std::vector<std::vector<Index>> operator()(const std::vector<Index>& faces)
+  {
+    for(Index f : faces) m_piece[f] = FREE;
+    std::vector<std::vector<Index>> pieces;
+    const double maximum_left_over = m_s.automatic.maximum_misfit_leftover * double(faces.size());
+    bool rejected = false;
+    std::size_t free_faces = faces.size(), left_over = 0;
+    // each round takes a seed's faces at least, and a rejection ends it early: on a freeform
+    // face, the small pieces pass the leftover bound after a few rounds
+    while(!rejected && free_faces >= m_fits.minimum_faces())
+    {
+      std::vector<Index> seed = best_seed(faces, free_faces);
+      if(seed.empty()) break;
+      std::vector<Index> grown = grow(seed, Index(pieces.size()));
+      free_faces -= grown.size();
+      if(grown.size() < m_fits.minimum_faces())
+      {
+        for(Index f : grown) m_piece[f] = LEFT_OVER;
+        left_over += grown.size();
+        rejected = double(left_over) > maximum_left_over;
+        continue;
+      }
+      pieces.push_back(std::move(grown));
+      rejected = pieces.size() > m_s.automatic.maximum_misfit_pieces;
+    }
+    rejected = rejected || pieces.size() < 2 || double(left_over + free_faces) > maximum_left_over;
+    if(!rejected)
+    {
+      give_left_over_to_pieces(faces, pieces);
+      join_pieces_of_one_smooth_surface(pieces);
+    }
+    for(Index f : faces) m_piece[f] = NO_FACE;
+    if(rejected || pieces.size() < 2) pieces.clear();
+    return pieces;
+  }
+
+private:
+  static constexpr Index FREE = NO_FACE - 1, LEFT_OVER = NO_FACE - 2, SEEDING = NO_FACE - 3;
+
+  bool crossable(std::size_t c) const { return !m_st.barrier_corner[c]; }
+
+  // The first `misfit_seed_faces` free faces reached breadth-first from f.
+  std::vector<Index> neighbourhood(Index f)
+  {
+    m_piece[f] = SEEDING;
+    m_queue.assign(1, f);
+    const Face_graph_arrays& a = m_st.arrays;
+    for(std::size_t head = 0; head < m_queue.size() && m_queue.size() < m_s.automatic.misfit_seed_faces; ++head)
+      for(std::size_t c = a.face_start[m_queue[head]]; c < a.face_start[m_queue[head] + 1]; ++c)
+      {
+        const Index g = a.corner_neighbor[c];
+        if(g == NO_FACE || !crossable(c) || m_piece[g] != FREE) continue;
+        m_piece[g] = SEEDING;
+        m_queue.push_back(g);
+        if(m_queue.size() >= m_s.automatic.misfit_seed_faces) break;
+      }
+    for(Index g : m_queue) m_piece[g] = FREE;
+    std::vector<Index> out(m_queue.begin(), m_queue.end());
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+  // Of evenly spread free faces, the neighbourhood that lies best on a primitive, if any lies
+  // on one within the merge's residual.
+  std::vector<Index> best_seed(const std::vector<Index>& faces, std::size_t free_faces)
+  {
+    const std::size_t stride = (std::max<std::size_t>)(1, free_faces / (std::max<std::size_t>)(1, m_s.automatic.misfit_seed_candidates));
+    std::vector<Index> best;
+    double best_residual = m_s.automatic.maximum_merge_residual;
+    std::size_t k = 0;
+    for(Index f : faces)
+    {
+      if(m_piece[f] != FREE || k++ % stride != 0) continue;
+      std::vector<Index> around = neighbourhood(f);
+      if(around.size() < m_s.automatic.misfit_seed_faces) continue; // at an end of the free faces
+      const Patch_fit fit = m_fits.fit_of(around);
+      if(fit.primitive.kind != Fitted_primitive::NONE && fit.residual_per_edge <= best_residual)
+      {
+        best_residual = fit.residual_per_edge;
+        best.swap(around);
+      }
+    }
+    return best;
+  }
+
+  // Grows piece `id` from `seed` over the free faces on its primitive, refitted as it grows.
+  std::vector<Index> grow(const std::vector<Index>& seed, Index id)
+  {
+    std::vector<Index> region = seed;
+    for(Index f : region) m_piece[f] = id;
+    for(std::size_t refit = 0; refit < m_s.automatic.misfit_refits; ++refit)
+    {
+      const Patch_fit fit = m_fits.fit_of(region);
+      if(fit.primitive.kind == Fitted_primitive::NONE) break;
+      const double tolerance = m_tolerance_per_edge * fit.mean_edge_length;
+      const std::size_t before = region.size();
+      m_queue.assign(region.begin(), region.end());
+      const Face_graph_arrays& a = m_st.arrays;
+      for(std::size_t head = 0; head < m_queue.size(); ++head)
+        for(std::size_t c = a.face_start[m_queue[head]]; c < a.face_start[m_queue[head] + 1]; ++c)
+        {
+          const Index g = a.corner_neighbor[c];
+          if(g == NO_FACE || !crossable(c) || m_piece[g] != FREE ||
+             !face_on_primitive(m_st, g, fit.primitive, tolerance, m_minimum_cosine))
+            continue;
+          m_piece[g] = id;
+          m_queue.push_back(g);
+        }
+      region.assign(m_queue.begin(), m_queue.end());
+      std::sort(region.begin(), region.end());
+      if(region.size() == before) break;
+    }
+    return region;
+  }
+
+  // The faces on no piece's primitive join the piece they touch first, breadth-first from all.
+  void give_left_over_to_pieces(const std::vector<Index>& faces, std::vector<std::vector<Index>>& pieces)
+  {
+    for(Index f : faces)
+      if(m_piece[f] == LEFT_OVER) m_piece[f] = FREE;
+    m_queue.clear();
+    for(const std::vector<Index>& r : pieces) m_queue.insert(m_queue.end(), r.begin(), r.end());
+    const Face_graph_arrays& a = m_st.arrays;
+    for(std::size_t head = 0; head < m_queue.size(); ++head)
+      for(std::size_t c = a.face_start[m_queue[head]]; c < a.face_start[m_queue[head] + 1]; ++c)
+      {
+        const Index g = a.corner_neighbor[c];
+        if(g == NO_FACE || !crossable(c) || m_piece[g] != FREE) continue;
+        m_piece[g] = m_piece[m_queue[head]];
+        m_queue.push_back(g);
+      }
+    for(std::vector<Index>& r : pieces) r.clear();
+    for(Index f : faces) pieces[m_piece[f] == FREE ? 0 : m_piece[f]].push_back(f); // unreached: the first piece
+  }
+
+  // Pieces whose primitives meet with continuous curvature on their seam are one smooth
+  // (freeform) surface: curvature variation alone is no boundary. The curvature jump is the
+  // median over the seam's nodes of the difference of the two shape operators, against the
+  // larger curvature of the two; below `minimum_curvature_jump` of it, the pieces join.
+  void join_pieces_of_one_smooth_surface(std::vector<std::vector<Index>>& pieces)
+  {
+    const Face_graph_arrays& a = m_st.arrays;
+    const std::size_t n = pieces.size();
+    std::vector<Patch_fit> fit(n);
+    for(std::size_t k = 0; k < n; ++k)
+    {
+      for(Index f : pieces[k]) m_piece[f] = Index(k);
+      fit[k] = m_fits.fit_of(pieces[k]);
+    }
+    // the seam nodes of each pair of pieces, with the normal of their record
+    std::map<std::pair<Index, Index>, std::vector<std::pair<Index, Vec3>>> seam;
+    for(std::size_t k = 0; k < n; ++k)
+      for(Index f : pieces[k])
+        for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+        {
+          const Index g = a.corner_neighbor[c];
+          if(g == NO_FACE || !crossable(c) || m_piece[g] >= n || m_piece[g] <= Index(k)) continue;
+          const Curvature_record& r = m_st.corner(c);
+          if(r.valid) seam[{Index(k), m_piece[g]}].emplace_back(a.corner_vertex[c], r.normal());
+        }
+    std::vector<Index> root(n);
+    for(std::size_t k = 0; k < n; ++k) root[k] = Index(k);
+    auto find = [&](Index x) { while(root[x] != x) x = root[x] = root[root[x]]; return x; };
+    for(const auto& pair_nodes : seam)
+    {
+      const Index i = pair_nodes.first.first, j = pair_nodes.first.second;
+      if(fit[i].primitive.kind == Fitted_primitive::NONE || fit[j].primitive.kind == Fitted_primitive::NONE) continue;
+      std::vector<double> jump, curvature;
+      for(const auto& node : pair_nodes.second)
+      {
+        const Vec3 p = a.point(node.first);
+        const Eigen::Vector3d x(p[0], p[1], p[2]), normal(node.second[0], node.second[1], node.second[2]);
+        const Eigen::Matrix3d si = fit[i].primitive.shape_operator(x, normal), sj = fit[j].primitive.shape_operator(x, normal);
+        jump.push_back((si - sj).norm());
+        curvature.push_back((std::max)(si.norm(), sj.norm()));
+      }
+      if(jump.empty()) continue;
+      const double median_jump = quantile_in_place(jump, 0.5), median_curvature = quantile_in_place(curvature, 0.5);
+      if(median_jump <= m_s.automatic.minimum_curvature_jump * median_curvature) root[find(i)] = find(j);
+    }
+    std::vector<std::vector<Index>> joined;
+    std::vector<Index> joined_id(n, NO_FACE);
+    for(std::size_t k = 0; k < n; ++k)
+    {
+      const Index r = find(Index(k));
+      if(joined_id[r] == NO_FACE) { joined_id[r] = Index(joined.size()); joined.emplace_back(); }
+      std::vector<Index>& out = joined[joined_id[r]];
+      out.insert(out.end(), pieces[k].begin(), pieces[k].end());
+    }
+    for(std::vector<Index>& r : joined) std::sort(r.begin(), r.end());
+    pieces.swap(joined);
+  }
+
+  const Mesh_state& m_st;
+  const G2_settings& m_s;
+  Patch_fits& m_fits;
+  std::vector<Index>& m_piece;
+  std::vector<Index>& m_queue;
+  double m_tolerance_per_edge, m_minimum_cosine;
+};
+
+// Step 4: every patch from `first_domain` on, outside G1 patches with user markers, that lies
+// on no primitive is split by Misfit_split when its pieces cover it. Returns whether any split.
+inline bool split_misfits(const Mesh_state& st, const G2_settings& s, Patch_set& patches, std::size_t first_domain,
+                          G2_scratch& scratch)
+{
+  Patch_fits fits(st, s, patches, scratch);
+  std::vector<Index> piece(st.arrays.number_of_faces, NO_FACE), queue;
+  Misfit_split split(st, s, fits, piece, queue);
+  const std::size_t old_size = patches.size();
+  std::size_t next_id = old_size;
+  for(std::size_t p = first_domain; p < old_size; ++p)
+  {
+    const std::vector<Index>& faces = patches.faces[p];
+    if(!can_hold_two_patches(faces.size(), fits.minimum_faces()) || s.user_markers.count(st.g1[faces.front()]) != 0) continue;
+    const Patch_fit& whole = fits(Index(p));
+    if(whole.primitive.kind != Fitted_primitive::NONE && whole.residual_per_edge <= s.automatic.minimum_misfit_residual)
+      continue;
+    const std::vector<std::vector<Index>> pieces = split(faces);
+    for(std::size_t k = 1; k < pieces.size(); ++k, ++next_id)
+      for(Index f : pieces[k]) patches.labels[f] = Index(next_id);
+  }
+  if(next_id == old_size) return false;
+  patches.markers.resize(next_id, {Curvature_type::MEAN, {}});
+  patches.rebuild_faces(next_id);
+  return true;
+}
+
 // The automatic mode on the domains from `first_domain` on (Algorithm 1, step 2, beyond the
 // paper), step by step. A domain of a G1 patch with user markers gets their one pass instead.
 // `peak_separation` is automatic_peak_separations()'s; the histogram of each domain's first
@@ -813,6 +1057,9 @@ inline void automatic_g2_partition(const Mesh_state& st, const G2_settings& s,
   // 3. Primitives grow into misfits; the growth makes neighbours of pieces of one surface that
   //    a misfit kept apart, so the merge runs again.
   if(s.automatic.grow_primitives && grow_primitives_into_misfits(st, s, patches, first_domain, scratch))
+    merge_patches_on_one_primitive(st, s, patches, first_domain);
+  // 4. A patch on no primitive splits into the primitives that cover it, unless it is freeform.
+  if(s.automatic.split_misfits && split_misfits(st, s, patches, first_domain, scratch))
     merge_patches_on_one_primitive(st, s, patches, first_domain);
 }
 

@@ -162,6 +162,11 @@ inline void run_g2_stage(const Mesh_state& st, const G2_settings& s, const Per_c
  *     \cgalParamType{`double`, in [0, 1]}
  *     \cgalParamDefault{0.05 in the single pass (the paper's 5 %); 0 in the automatic mode}
  *   \cgalParamNEnd
+ *   \cgalParamNBegin{g2_automatic_settings}
+ *     \cgalParamDescription{every number of the automatic mode at once (experiments, tuning); the named parameters of single fields, given too, override theirs}
+ *     \cgalParamType{`G2_automatic_settings`, each field in the range it documents}
+ *     \cgalParamDefault{`G2_automatic_settings()`}
+ *   \cgalParamNEnd
  *   \cgalParamNBegin{maximum_primitive_residual}
  *     \cgalParamDescription{the automatic mode's guard 3: a split whose pieces' mean relative RMS residual to their best primitives is at most this is kept even when its curvatures overlap (see `G2_automatic_settings`)}
  *     \cgalParamType{`double`, >= 0}

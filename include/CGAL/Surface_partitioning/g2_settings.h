@@ -165,6 +165,29 @@ struct G2_automatic_settings
   std::size_t growth_rounds_per_patch = 4;
   std::size_t growth_round_allowance = 16; ///< see `growth_rounds_per_patch`
   /// @}
+
+  /// \name Misfits: the patches that lie on no primitive (issue 30)
+  /// @{
+
+  /// split the patches that lie on no primitive: after the growth, a patch whose primitive
+  /// misses it by more than `minimum_misfit_residual` mean edge lengths (RMS) is covered by
+  /// primitives grown one by one, each from the best-fitting seed among the free faces (within
+  /// `maximum_merge_residual`) over the faces on it (the growth's tolerance and angle), refitted
+  /// as it grows. It splits into them when at most `maximum_misfit_pieces` pieces of the
+  /// minimum cluster size leave at most `maximum_misfit_leftover` of its faces off every
+  /// primitive, and stays whole (freeform) otherwise
+  bool split_misfits = true;
+  double minimum_misfit_residual = 0.05;    ///< see `split_misfits`, >= 0
+  std::size_t maximum_misfit_pieces = 16;   ///< see `split_misfits`, >= 2
+  double maximum_misfit_leftover = 0.1;     ///< see `split_misfits`, in [0, 1]
+  std::size_t misfit_seed_faces = 16;       ///< faces of a seed, >= 6
+  std::size_t misfit_seed_candidates = 32;  ///< seeds tried per piece, evenly spread, >= 1
+  std::size_t misfit_refits = 6;            ///< refits of a growing piece, >= 1
+  /// pieces whose primitives' shape operators differ on their seam by less than this share of
+  /// the larger curvature are one smooth surface and join again, in [0, 2]
+  double minimum_curvature_jump = 1.2;
+  /// @}
+
 };
 
 /*!
@@ -220,6 +243,28 @@ struct G2_settings
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
+// The ranges that G2_automatic_settings documents; Invalid_input names the first field out of its range.
+inline void check_automatic_settings(const G2_automatic_settings& a)
+{
+  auto in = [](double x, double lo, double hi) { return x >= lo && x <= hi; }; // false for NaN
+  const double inf = std::numeric_limits<double>::infinity();
+  const struct { const char* name; bool ok; } checks[] = {
+    {"peak_concavity_ratio", in(a.peak_concavity_ratio, 0., 1.)}, {"peak_population_ratio", in(a.peak_population_ratio, 0., 1.)},
+    {"flatness_angle", in(a.flatness_angle, 0., 180.)}, {"spread_quantile", in(a.spread_quantile, 0., 0.5)},
+    {"peak_separation_factor", in(a.peak_separation_factor, 0., inf) && a.peak_separation_factor < inf},
+    {"peak_separation_quantile", in(a.peak_separation_quantile, 0., 1.)},
+    {"minimum_separability", in(a.minimum_separability, 0., 1.)},
+    {"minimum_primitive_gain", in(a.minimum_primitive_gain, 1., inf) && a.minimum_primitive_gain < inf},
+    {"primitive_growth_angle", in(a.primitive_growth_angle, 0., 90.)}, {"primitive_sample_faces", a.primitive_sample_faces >= 1},
+    {"snapping_layers", a.snapping_layers >= 0}, {"types", !a.types.empty()},
+    {"minimum_misfit_residual", in(a.minimum_misfit_residual, 0., inf) && a.minimum_misfit_residual < inf},
+    {"maximum_misfit_pieces", a.maximum_misfit_pieces >= 2}, {"maximum_misfit_leftover", in(a.maximum_misfit_leftover, 0., 1.)},
+    {"misfit_seed_faces", a.misfit_seed_faces >= 6}, {"misfit_seed_candidates", a.misfit_seed_candidates >= 1},
+    {"misfit_refits", a.misfit_refits >= 1}, {"minimum_curvature_jump", in(a.minimum_curvature_jump, 0., 2.)}};
+  for(const auto& c : checks)
+    if(!c.ok) throw Invalid_input(std::string("G2_automatic_settings::") + c.name + " is out of its range (see its documentation)");
+}
+
 template <typename NamedParameters>
 G2_settings g2_settings_from(const NamedParameters& np)
 {
@@ -227,6 +272,8 @@ G2_settings g2_settings_from(const NamedParameters& np)
   using parameters::get_parameter;
   using parameters::is_default_parameter;
   G2_settings s;
+  // every number of the automatic mode at once; the named parameters below override theirs
+  s.automatic = choose_parameter(get_parameter(np, internal_np::g2_automatic_settings), s.automatic);
   G2_automatic_settings& a = s.automatic;
   s.mode = choose_parameter(get_parameter(np, internal_np::g2_mode), s.mode);
   s.type = choose_parameter(get_parameter(np, internal_np::curvature_type), s.type);
@@ -261,6 +308,7 @@ G2_settings g2_settings_from(const NamedParameters& np)
     choose_parameter(get_parameter(np, internal_np::minimum_cluster_size), s.rules.minimum_cluster_size);
   if(!(s.rules.minimum_cluster_ratio >= 0. && s.rules.minimum_cluster_ratio <= 1.))
     throw Invalid_input("minimum_cluster_ratio must be in [0, 1]");
+  check_automatic_settings(a); // after the named parameters that override its fields
   s.user_markers = choose_parameter(get_parameter(np, internal_np::user_markers), s.user_markers);
   for(const auto& um : s.user_markers) check_markers(um.second);
   return s;

@@ -33,7 +33,8 @@
   X(minimum_cluster_ratio_t, minimum_cluster_ratio, minimum_cluster_ratio)                    \
   X(minimum_cluster_size_t, minimum_cluster_size, minimum_cluster_size)                       \
   X(user_markers_t, user_markers, user_markers)                                               \
-  /* the automatic G2 mode's primitive tolerances (G2_automatic_settings) */                 \
+  /* the automatic G2 mode: all its numbers, then its primitive tolerances (G2_automatic_settings) */ \
+  X(g2_automatic_settings_t, g2_automatic_settings, g2_automatic_settings)                    \
   X(maximum_primitive_residual_t, maximum_primitive_residual, maximum_primitive_residual)     \
   X(maximum_merge_residual_t, maximum_merge_residual, maximum_merge_residual)                 \
   X(primitive_growth_tolerance_t, primitive_growth_tolerance, primitive_growth_tolerance)     \

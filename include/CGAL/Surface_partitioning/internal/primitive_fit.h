@@ -150,6 +150,27 @@ struct Fitted_primitive
     }
     return g.normalized();
   }
+  // The shape operator at (near) p as a 3x3 matrix in the points' units: the Hessian of the
+  // signed distance, by central differences, with the sign that makes `n` its outward side.
+  // Two primitives that meet with continuous curvature have equal ones on their seam.
+  Eigen::Matrix3d shape_operator(const Eigen::Vector3d& p, const Eigen::Vector3d& n) const
+  {
+    const Eigen::Vector3d q = (p - origin) / scale;
+    const double eps = 1e-4, d0 = scaled_distance(q);
+    Eigen::Matrix3d H;
+    for(int i = 0; i < 3; ++i)
+      for(int j = i; j < 3; ++j)
+      {
+        Eigen::Vector3d ei = Eigen::Vector3d::Zero(), ej = Eigen::Vector3d::Zero();
+        ei[i] = eps;
+        ej[j] = eps;
+        H(i, j) = H(j, i) = i == j ? (scaled_distance(q + ei) - 2. * d0 + scaled_distance(q - ei)) / (eps * eps)
+                                   : (scaled_distance(q + ei + ej) - scaled_distance(q + ei - ej) -
+                                      scaled_distance(q - ei + ej) + scaled_distance(q - ei - ej)) / (4. * eps * eps);
+      }
+    const double side = normal(p).dot(n) >= 0. ? 1. : -1.;
+    return side * H / scale;
+  }
   // (distance from the axis of revolution, height along it)
   Eigen::Vector2d profile(const Eigen::Vector3d& q) const
   {

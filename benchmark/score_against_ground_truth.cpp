@@ -16,7 +16,7 @@
 //
 //   build/bin/score_against_ground_truth [DATA_DIR ...] [--planar] [--fine] [--filter SUBSTRING] [--dump DIR]
 //                                        [--automatic-only] [--set FIELD=VALUE ...]
-// --automatic-only scores the automatic mode alone (the other columns read 0); --set changes a
+// --automatic-only scores the automatic mode alone (the other columns read "-"); --set changes a
 // number of G2_automatic_settings by its field name (experiments: tune on some parts, check on others).
 //   (default folders: ../shared/data/cad ../shared/data/random ../shared/data/real_labelled
 //   ../shared/data/tessellated)
@@ -279,8 +279,8 @@ int run(int argc, char** argv)
       const std::vector<double>& area = hp.face_areas();
       std::vector<long> hybrid(hp.face_patches().begin(), hp.face_patches().end());
       std::vector<long> g1(hp.face_g1_patches().begin(), hp.face_g1_patches().end());
-      // the peers, unless --automatic-only (one label for all: they score as one patch)
-      std::vector<long> paper(hybrid.size(), 0), sharp(hybrid.size(), 0), planes(hybrid.size(), 0);
+      // the peers, unless --automatic-only (their columns then read "-")
+      std::vector<long> paper, sharp(automatic_only ? 0 : hybrid.size(), 0), planes;
       if(!automatic_only)
       {
         SP::Hybrid_partitioner single(mesh, SP::parameters::g2_mode(SP::G2_mode::SINGLE).use_planar_regions(planar));
@@ -301,10 +301,14 @@ int run(int argc, char** argv)
           out << hybrid[f] << ' ' << truth[f] << ' ' << area[f] << ' ' << g1[f] << '\n';
       }
       const sp_bench::Scores sh = sp_bench::score(hybrid, truth, area, g1truth);
-      const sp_bench::Scores ss = sp_bench::score(paper, truth, area, g1truth);
-      const sp_bench::Scores sc = sp_bench::score(sharp, truth, area);
-      const sp_bench::Scores sp = sp_bench::score(planes, truth, area);
-      char a[64], b[64], c[64], e[64], g[64];
+      sp_bench::Scores ss, sc, sp;
+      if(!automatic_only)
+      {
+        ss = sp_bench::score(paper, truth, area, g1truth);
+        sc = sp_bench::score(sharp, truth, area);
+        sp = sp_bench::score(planes, truth, area);
+      }
+      char a[64], b[64], c[64] = "-", e[64] = "-", g[64] = "-";
       if(g1truth.size() == truth.size())
       {
         const sp_bench::Scores sg = sp_bench::score(g1, g1truth, area);
@@ -313,16 +317,22 @@ int run(int argc, char** argv)
       else std::snprintf(a, sizeof a, "-");
       std::snprintf(b, sizeof b, "%.3f / %.3f / %.3f / %zu (%zu)", sh.rand_index, sh.segment_miou, sh.patch_recall,
                     sh.patches, sh.truth_patches);
-      std::snprintf(c, sizeof c, "%.3f / %.3f / %.3f", ss.rand_index, ss.segment_miou, ss.patch_recall);
-      std::snprintf(e, sizeof e, "%.3f / %.3f", sc.rand_index, sc.segment_miou);
-      std::snprintf(g, sizeof g, "%.3f / %.3f", sp.rand_index, sp.segment_miou);
+      if(!automatic_only)
+      {
+        std::snprintf(c, sizeof c, "%.3f / %.3f / %.3f", ss.rand_index, ss.segment_miou, ss.patch_recall);
+        std::snprintf(e, sizeof e, "%.3f / %.3f", sc.rand_index, sc.segment_miou);
+        std::snprintf(g, sizeof g, "%.3f / %.3f", sp.rand_index, sp.segment_miou);
+      }
       std::printf("%-34s %-10s %-5s %7zu | %-22s | %-30s | %-24s | %-14s | %-14s | %6.2f\n", mf.part.c_str(),
                   mf.density.c_str(), mf.elem.c_str(), in.polygons.size(), a, b, c, e, g, t.time());
       Family_scores& fam = families[folder_name(dir) + " " + mf.density];
       fam.add(0, sh);
-      fam.add(1, ss);
-      fam.add(2, sc);
-      fam.add(3, sp);
+      if(!automatic_only)
+      {
+        fam.add(1, ss);
+        fam.add(2, sc);
+        fam.add(3, sp);
+      }
       ++fam.meshes;
     }
   }
@@ -335,7 +345,8 @@ int run(int argc, char** argv)
     const Family_scores& fs = f.second;
     std::printf("%-24s %6d |", f.first.c_str(), fs.meshes);
     for(int m = 0; m < Family_scores::methods; ++m)
-      std::printf(" %.4f %.3f %.3f |", fs.rand_index[m] / fs.meshes, fs.miou[m] / fs.meshes, fs.recall[m] / fs.meshes);
+      if(m > 0 && automatic_only) std::printf(" %-18s |", "-");
+      else std::printf(" %.4f %.3f %.3f |", fs.rand_index[m] / fs.meshes, fs.miou[m] / fs.meshes, fs.recall[m] / fs.meshes);
     std::printf("\n");
   }
   std::printf("\nautomatic mode: patch recall by ground-truth patch size (found / all); the misses: split,\n"

@@ -331,35 +331,58 @@ TEST_CASE("primitive residuals: zero on planes, spheres and cylinders, large on 
   CHECK(folded > 0.03);
 }
 
+namespace {
+
+// Four surfaces with exact points, normals and principal curvatures (convex positive), and
+// the primitive fitted to a 12 x 12 grid of their exact points.
+struct Exact_surface
+{
+  const char* name;
+  std::function<Eigen::Vector3d(double, double)> point, normal;
+  std::function<std::array<double, 2>(double, double)> curvatures;
+};
+
+std::vector<Exact_surface> exact_surfaces()
+{
+  using V = Eigen::Vector3d;
+  using K = std::array<double, 2>;
+  const double R = 3., r = 1.;
+  return {
+    {"plane", [](double u, double v) { return V(u, v, 0.5 * u - 0.2 * v); },
+     [](double, double) { return V(-0.5, 0.2, 1.).normalized(); }, [](double, double) { return K{0., 0.}; }},
+    {"sphere of radius 1", [](double u, double v) { return V(2. + std::cos(u) * std::cos(v), std::sin(u) * std::cos(v), std::sin(v)); },
+     [](double u, double v) { return V(std::cos(u) * std::cos(v), std::sin(u) * std::cos(v), std::sin(v)); },
+     [](double, double) { return K{1., 1.}; }},
+    {"cylinder of radius 1.5", [](double u, double v) { return V(1.5 * std::cos(u), 1.5 * std::sin(u), v); },
+     [](double u, double) { return V(std::cos(u), std::sin(u), 0.); }, [](double, double) { return K{0., 1. / 1.5}; }},
+    {"torus 3 / 1", [=](double u, double v) { return V((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v)); },
+     [](double u, double v) { return V(std::cos(v) * std::cos(u), std::cos(v) * std::sin(u), std::sin(v)); },
+     [=](double, double v) { return K{std::cos(v) / (R + r * std::cos(v)), 1. / r}; }}};
+}
+
+SP::internal::Fitted_primitive fit_to_grid(const Exact_surface& surface)
+{
+  std::vector<Eigen::Vector3d> points, normals;
+  for(int i = 0; i < 12; ++i)
+    for(int j = 0; j < 12; ++j)
+    {
+      const double u = -0.8 + 1.6 * i / 11., v = -1.2 + 2.4 * j / 11.;
+      points.push_back(surface.point(u, v));
+      normals.push_back(surface.normal(u, v));
+    }
+  return SP::internal::fit_primitive(points, normals, SP::internal::Primitive_family::ALSO_REVOLUTION);
+}
+
+} // namespace
+
 TEST_CASE("fitted primitives: distances and normals off the fitted points", "[g2][primitive]")
 {
   // Exact points and normals of four surfaces; the fit must be the surface itself, so a point
   // moved by d along the normal is at distance d (to rounding of the fit: 1e-6 of the size),
   // and the primitive's normal is the surface's (up to sign).
-  using V = Eigen::Vector3d;
-  struct Surface { const char* name; std::function<V(double, double)> point, normal; };
-  const double R = 3., r = 1.;
-  const std::vector<Surface> surfaces = {
-    {"plane", [](double u, double v) { return V(u, v, 0.5 * u - 0.2 * v); },
-     [](double, double) { return V(-0.5, 0.2, 1.).normalized(); }},
-    {"sphere", [](double u, double v) { return V(2. + std::cos(u) * std::cos(v), std::sin(u) * std::cos(v), std::sin(v)); },
-     [](double u, double v) { return V(std::cos(u) * std::cos(v), std::sin(u) * std::cos(v), std::sin(v)); }},
-    {"cylinder", [](double u, double v) { return V(1.5 * std::cos(u), 1.5 * std::sin(u), v); },
-     [](double u, double) { return V(std::cos(u), std::sin(u), 0.); }},
-    {"torus", [&](double u, double v) { return V((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v)); },
-     [](double u, double v) { return V(std::cos(v) * std::cos(u), std::cos(v) * std::sin(u), std::sin(v)); }}};
-  for(const Surface& surface : surfaces)
+  for(const Exact_surface& surface : exact_surfaces())
   {
-    std::vector<V> points, normals;
-    for(int i = 0; i < 12; ++i)
-      for(int j = 0; j < 12; ++j)
-      {
-        const double u = -0.8 + 1.6 * i / 11., v = -1.2 + 2.4 * j / 11.;
-        points.push_back(surface.point(u, v));
-        normals.push_back(surface.normal(u, v));
-      }
-    const SP::internal::Fitted_primitive f =
-      SP::internal::fit_primitive(points, normals, SP::internal::Primitive_family::ALSO_REVOLUTION);
+    const SP::internal::Fitted_primitive f = fit_to_grid(surface);
     INFO(surface.name << ": kind " << int(f.kind) << ", residual " << f.relative_residual);
     REQUIRE(f.kind != SP::internal::Fitted_primitive::NONE);
     CHECK(f.relative_residual < 1e-6);
@@ -367,7 +390,7 @@ TEST_CASE("fitted primitives: distances and normals off the fitted points", "[g2
       for(double v : {-0.9, 0.3})
         for(double d : {0., 0.05, -0.1})
         {
-          const V x = surface.point(u, v) + d * surface.normal(u, v);
+          const Eigen::Vector3d x = surface.point(u, v) + d * surface.normal(u, v);
           CHECK(f.distance(x) == Approx(std::abs(d)).margin(1e-6));
           CHECK(std::abs(f.normal(x).dot(surface.normal(u, v))) > 1. - 1e-6);
         }
@@ -381,44 +404,15 @@ TEST_CASE("fitted primitives' shape operators: the principal curvatures, convex 
   // points the fit is the surface to 1e-6 of its size (previous test), and central
   // differences of step 1e-4 of the size add ~1e-8: eigenvalues within 1e-4 of the exact
   // principal curvatures (and 0 along the normal), positive on convex surfaces.
-  using V = Eigen::Vector3d;
-  const double R = 3., r = 1.;
-  struct Surface
+  for(const Exact_surface& surface : exact_surfaces())
   {
-    const char* name;
-    std::function<V(double, double)> point, normal;
-    std::function<std::array<double, 2>(double, double)> curvatures;
-  };
-  const std::vector<Surface> surfaces = {
-    {"plane", [](double u, double v) { return V(u, v, 0.5 * u - 0.2 * v); },
-     [](double, double) { return V(-0.5, 0.2, 1.).normalized(); }, [](double, double) { return std::array<double, 2>{0., 0.}; }},
-    {"sphere of radius 1", [](double u, double v) { return V(2. + std::cos(u) * std::cos(v), std::sin(u) * std::cos(v), std::sin(v)); },
-     [](double u, double v) { return V(std::cos(u) * std::cos(v), std::sin(u) * std::cos(v), std::sin(v)); },
-     [](double, double) { return std::array<double, 2>{1., 1.}; }},
-    {"cylinder of radius 1.5", [](double u, double v) { return V(1.5 * std::cos(u), 1.5 * std::sin(u), v); },
-     [](double u, double) { return V(std::cos(u), std::sin(u), 0.); },
-     [](double, double) { return std::array<double, 2>{0., 1. / 1.5}; }},
-    {"torus 3 / 1", [&](double u, double v) { return V((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v)); },
-     [](double u, double v) { return V(std::cos(v) * std::cos(u), std::cos(v) * std::sin(u), std::sin(v)); },
-     [&](double, double v) { return std::array<double, 2>{std::cos(v) / (R + r * std::cos(v)), 1. / r}; }}};
-  for(const Surface& surface : surfaces)
-  {
-    std::vector<V> points, normals;
-    for(int i = 0; i < 12; ++i)
-      for(int j = 0; j < 12; ++j)
-      {
-        const double u = -0.8 + 1.6 * i / 11., v = -1.2 + 2.4 * j / 11.;
-        points.push_back(surface.point(u, v));
-        normals.push_back(surface.normal(u, v));
-      }
-    const SP::internal::Fitted_primitive f =
-      SP::internal::fit_primitive(points, normals, SP::internal::Primitive_family::ALSO_REVOLUTION);
+    const SP::internal::Fitted_primitive f = fit_to_grid(surface);
     REQUIRE(f.kind != SP::internal::Fitted_primitive::NONE);
     for(double u : {-0.5, 0.1, 0.6})
       for(double v : {-0.9, 0.3})
       {
         const Eigen::Matrix3d S = f.shape_operator(surface.point(u, v), surface.normal(u, v));
-        Eigen::Vector3d eigen = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(S).eigenvalues(); // increasing
+        const Eigen::Vector3d eigen = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(S).eigenvalues(); // increasing
         std::array<double, 2> k = surface.curvatures(u, v);
         std::sort(k.begin(), k.end());
         // the eigenvalue 0 along the normal sorts below the positive curvatures

@@ -781,17 +781,19 @@ inline bool grow_primitives_into_misfits(const Mesh_state& st, const G2_settings
 class Misfit_split
 {
 public:
-  Misfit_split(const Mesh_state& st, const G2_settings& s, Patch_fits& fits, std::vector<Index>& piece,
-               std::vector<Index>& queue)
-    : m_st(st), m_s(s), m_fits(fits), m_piece(piece), m_queue(queue),
+  // `piece` is NO_FACE on every face and is left so; `labels` are the patches' labels
+  Misfit_split(const Mesh_state& st, const G2_settings& s, Patch_fits& fits, const std::vector<Index>& labels,
+               std::vector<Index>& piece, std::vector<Index>& queue)
+    : m_st(st), m_s(s), m_fits(fits), m_labels(labels), m_piece(piece), m_queue(queue),
       m_tolerance_per_edge(s.automatic.primitive_growth_tolerance),
       m_minimum_cosine(std::cos(s.automatic.primitive_growth_angle * CGAL_PI / 180.))
   {}
 
-  // The pieces of `faces`, or none when they do not cover it (see the class).
-  std::vector<std::vector<Index>> operator()(const std::vector<Index>& faces)
+  // The pieces of patch `patch` (its faces `faces`), or none when they do not cover it (see
+  // the class). A free face of the patch has piece NO_FACE, a face taken the id of its piece.
+  std::vector<std::vector<Index>> operator()(Index patch, const std::vector<Index>& faces)
   {
-    for(Index f : faces) m_piece[f] = FREE;
+    m_patch = patch;
     std::vector<std::vector<Index>> pieces;
     const double maximum_left_over = m_s.automatic.maximum_misfit_leftover * double(faces.size());
     bool rejected = false;
@@ -826,26 +828,18 @@ public:
   }
 
 private:
-  static constexpr Index FREE = NO_FACE - 1, LEFT_OVER = NO_FACE - 2, SEEDING = NO_FACE - 3;
+  static constexpr Index LEFT_OVER = NO_FACE - 1, SEEDING = NO_FACE - 2;
 
-  bool crossable(std::size_t c) const { return !m_st.barrier_corner[c]; }
+  // the growth's test, but for its own: across no barrier, into the patch
+  bool may_enter(std::size_t c, Index g) const { return !m_st.barrier_corner[c] && m_labels[g] == m_patch; }
 
-  // The first `misfit_seed_faces` free faces reached breadth-first from f.
+  // The first `misfit_seed_faces` free faces reached breadth-first from the free face f.
   std::vector<Index> neighbourhood(Index f)
   {
-    m_piece[f] = SEEDING;
-    m_queue.assign(1, f);
-    const Face_graph_arrays& a = m_st.arrays;
-    for(std::size_t head = 0; head < m_queue.size() && m_queue.size() < m_s.automatic.misfit_seed_faces; ++head)
-      for(std::size_t c = a.face_start[m_queue[head]]; c < a.face_start[m_queue[head] + 1]; ++c)
-      {
-        const Index g = a.corner_neighbor[c];
-        if(g == NO_FACE || !crossable(c) || m_piece[g] != FREE) continue;
-        m_piece[g] = SEEDING;
-        m_queue.push_back(g);
-        if(m_queue.size() >= m_s.automatic.misfit_seed_faces) break;
-      }
-    for(Index g : m_queue) m_piece[g] = FREE;
+    const std::size_t size = m_s.automatic.misfit_seed_faces;
+    grow_faces(m_st.arrays, m_piece, f, SEEDING,
+               [&](Index, std::size_t c, Index g) { return m_queue.size() < size && may_enter(c, g); }, m_queue);
+    for(Index g : m_queue) m_piece[g] = NO_FACE;
     std::vector<Index> out(m_queue.begin(), m_queue.end());
     std::sort(out.begin(), out.end());
     return out;
@@ -861,7 +855,7 @@ private:
     std::size_t k = 0;
     for(Index f : faces)
     {
-      if(m_piece[f] != FREE || k++ % stride != 0) continue;
+      if(m_piece[f] != NO_FACE || k++ % stride != 0) continue;
       std::vector<Index> around = neighbourhood(f);
       if(around.size() < m_s.automatic.misfit_seed_faces) continue; // at an end of the free faces
       const Patch_fit fit = m_fits.fit_of(around);
@@ -886,17 +880,9 @@ private:
       const double tolerance = m_tolerance_per_edge * fit.mean_edge_length;
       const std::size_t before = region.size();
       m_queue.assign(region.begin(), region.end());
-      const Face_graph_arrays& a = m_st.arrays;
-      for(std::size_t head = 0; head < m_queue.size(); ++head)
-        for(std::size_t c = a.face_start[m_queue[head]]; c < a.face_start[m_queue[head] + 1]; ++c)
-        {
-          const Index g = a.corner_neighbor[c];
-          if(g == NO_FACE || !crossable(c) || m_piece[g] != FREE ||
-             !face_on_primitive(m_st, g, fit.primitive, tolerance, m_minimum_cosine))
-            continue;
-          m_piece[g] = id;
-          m_queue.push_back(g);
-        }
+      grow_faces_from_queue(m_st.arrays, m_piece, [&](Index, std::size_t c, Index g) {
+        return may_enter(c, g) && face_on_primitive(m_st, g, fit.primitive, tolerance, m_minimum_cosine);
+      }, m_queue);
       region.assign(m_queue.begin(), m_queue.end());
       std::sort(region.begin(), region.end());
       if(region.size() == before) break;
@@ -908,20 +894,12 @@ private:
   void give_left_over_to_pieces(const std::vector<Index>& faces, std::vector<std::vector<Index>>& pieces)
   {
     for(Index f : faces)
-      if(m_piece[f] == LEFT_OVER) m_piece[f] = FREE;
+      if(m_piece[f] == LEFT_OVER) m_piece[f] = NO_FACE;
     m_queue.clear();
     for(const std::vector<Index>& r : pieces) m_queue.insert(m_queue.end(), r.begin(), r.end());
-    const Face_graph_arrays& a = m_st.arrays;
-    for(std::size_t head = 0; head < m_queue.size(); ++head)
-      for(std::size_t c = a.face_start[m_queue[head]]; c < a.face_start[m_queue[head] + 1]; ++c)
-      {
-        const Index g = a.corner_neighbor[c];
-        if(g == NO_FACE || !crossable(c) || m_piece[g] != FREE) continue;
-        m_piece[g] = m_piece[m_queue[head]];
-        m_queue.push_back(g);
-      }
+    grow_faces_from_queue(m_st.arrays, m_piece, [&](Index, std::size_t c, Index g) { return may_enter(c, g); }, m_queue);
     for(std::vector<Index>& r : pieces) r.clear();
-    for(Index f : faces) pieces[m_piece[f] == FREE ? 0 : m_piece[f]].push_back(f); // unreached: the first piece
+    for(Index f : faces) pieces[m_piece[f] == NO_FACE ? 0 : m_piece[f]].push_back(f); // unreached: the first piece
   }
 
   // Pieces whose primitives meet with continuous curvature on their seam are one smooth
@@ -945,7 +923,7 @@ private:
         for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
         {
           const Index g = a.corner_neighbor[c];
-          if(g == NO_FACE || !crossable(c) || m_piece[g] >= n || m_piece[g] <= Index(k)) continue;
+          if(g == NO_FACE || !may_enter(c, g) || m_piece[g] <= Index(k)) continue; // each pair once
           const Curvature_record& r = m_st.corner(c);
           if(r.valid) seam[{Index(k), m_piece[g]}].emplace_back(a.corner_vertex[c], r.normal());
         }
@@ -985,9 +963,11 @@ private:
   const Mesh_state& m_st;
   const G2_settings& m_s;
   Patch_fits& m_fits;
+  const std::vector<Index>& m_labels;
   std::vector<Index>& m_piece;
   std::vector<Index>& m_queue;
   double m_tolerance_per_edge, m_minimum_cosine;
+  Index m_patch = NO_FACE;
 };
 
 // Step 4: every patch from `first_domain` on, outside G1 patches with user markers, that lies
@@ -997,7 +977,7 @@ inline bool split_misfits(const Mesh_state& st, const G2_settings& s, Patch_set&
 {
   Patch_fits fits(st, s, patches, scratch);
   std::vector<Index> piece(st.arrays.number_of_faces, NO_FACE), queue;
-  Misfit_split split(st, s, fits, piece, queue);
+  Misfit_split split(st, s, fits, patches.labels, piece, queue);
   const std::size_t old_size = patches.size();
   std::size_t next_id = old_size;
   for(std::size_t p = first_domain; p < old_size; ++p)
@@ -1007,7 +987,7 @@ inline bool split_misfits(const Mesh_state& st, const G2_settings& s, Patch_set&
     const Patch_fit& whole = fits(Index(p));
     if(whole.primitive.kind != Fitted_primitive::NONE && whole.residual_per_edge <= s.automatic.minimum_misfit_residual)
       continue;
-    const std::vector<std::vector<Index>> pieces = split(faces);
+    const std::vector<std::vector<Index>> pieces = split(Index(p), faces);
     for(std::size_t k = 1; k < pieces.size(); ++k, ++next_id)
       for(Index f : pieces[k]) patches.labels[f] = Index(next_id);
   }

@@ -189,7 +189,8 @@ bool set_automatic_field(SP::G2_automatic_settings& a, const std::string& name, 
     {"minimum_primitive_gain", &a.minimum_primitive_gain}, {"maximum_merge_residual", &a.maximum_merge_residual},
     {"primitive_growth_tolerance", &a.primitive_growth_tolerance}, {"primitive_growth_angle", &a.primitive_growth_angle},
     {"minimum_misfit_residual", &a.minimum_misfit_residual}, {"maximum_misfit_leftover", &a.maximum_misfit_leftover},
-    {"minimum_curvature_jump", &a.minimum_curvature_jump}};
+    {"minimum_curvature_jump", &a.minimum_curvature_jump}, {"chord_kink_tolerance", &a.chord_kink_tolerance},
+    {"maximum_chord_kink", &a.maximum_chord_kink}, {"merge_normal_angle", &a.merge_normal_angle}};
   const std::map<std::string, std::size_t*> counts{
     {"minimum_cluster_size", &a.minimum_cluster_size}, {"maximum_depth", &a.maximum_depth},
     {"primitive_sample_faces", &a.primitive_sample_faces}, {"maximum_misfit_pieces", &a.maximum_misfit_pieces},
@@ -199,6 +200,7 @@ bool set_automatic_field(SP::G2_automatic_settings& a, const std::string& name, 
   else if(counts.count(name)) *counts.at(name) = std::size_t(value);
   else if(name == "snapping_layers") a.snapping_layers = int(value);
   else if(name == "merge_on_one_primitive") a.merge_on_one_primitive = value != 0.;
+  else if(name == "merge_across_creases") a.merge_across_creases = value != 0.;
   else if(name == "grow_primitives") a.grow_primitives = value != 0.;
   else if(name == "split_misfits") a.split_misfits = value != 0.;
   else return false;

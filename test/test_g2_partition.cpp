@@ -515,7 +515,8 @@ double union_residual(const Mesh& m, const InFirst& in_first)
   std::vector<SP::internal::Index> first, second;
   for(auto f : m.faces()) (in_first(f) ? first : second).push_back(SP::internal::Index(f.idx()));
   std::vector<char> seen(st.arrays.number_of_vertices, 0);
-  return SP::internal::union_primitive_residual_per_edge(st, first, second, seen, 2000);
+  return SP::internal::union_primitive_residual_per_edge(st, first, second, seen, 2000,
+                                                         std::cos(SP::G2_automatic_settings().merge_normal_angle * CGAL_PI / 180.));
 }
 
 } // namespace
@@ -573,6 +574,43 @@ TEST_CASE("a revolved fillet and a torus: the pieces curvature cuts merge into o
   Mesh torus = to_mesh(torus_soup(3., 1., 24, 24));
   auto tid = torus.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
   CHECK(SP::hybrid_partition(torus, tid) == 1);
+}
+
+TEST_CASE("a coarse tube and torus: G1 cuts them at every chord, the merge joins them again", "[g2][automatic][primitive]")
+{
+  // 6 or 8 chords around meet at 60 or 45 degrees, over the G1 angle (30): one G1 patch per
+  // strip of flat faces. Every node lies on one cylinder, every kink is a chord's (the
+  // cylinder's normal on it bisects the faces'), so the automatic merge gives one patch.
+  // Without merge_across_creases, and in g2_partition() on those G1 patches, the strips stay.
+  for(int chords : {6, 8})
+  {
+    Mesh tube = to_mesh(cylinder_soup(1., 3., chords, 6));
+    auto pid = tube.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+    auto g1 = tube.add_property_map<Mesh::Face_index, std::size_t>("f:g1", 0).first;
+    std::vector<std::size_t> parent;
+    INFO(chords << " chords");
+    CHECK(SP::hybrid_partition(tube, pid, SP::parameters::face_g1_patch_id_map(g1).patch_parent_output(std::ref(parent))) == 1);
+    CHECK(parent == std::vector<std::size_t>{0}); // the G1 patch of its smallest face
+    std::size_t g1_patches = 0;
+    for(auto f : tube.faces()) g1_patches = (std::max)(g1_patches, g1[f] + 1);
+    CHECK(g1_patches == std::size_t(chords));
+    SP::G2_automatic_settings automatic;
+    automatic.merge_across_creases = false;
+    CHECK(SP::hybrid_partition(tube, pid, SP::parameters::g2_automatic_settings(automatic)) == std::size_t(chords));
+    CHECK(SP::g2_partition(tube, g1, pid) == std::size_t(chords));
+  }
+  // 4 chords: a square tube's 90 degrees are a pocket's corners, not chords (maximum_chord_kink)
+  Mesh square = to_mesh(cylinder_soup(1., 3., 4, 6));
+  auto sid = square.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+  CHECK(SP::hybrid_partition(square, sid) == 4);
+  // a torus with 8 cells around its tube: 8 rings of G1 patches, one torus
+  Mesh torus = to_mesh(torus_soup(3., 1., 32, 8));
+  auto tid = torus.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+  auto tg1 = torus.add_property_map<Mesh::Face_index, std::size_t>("f:g1", 0).first;
+  CHECK(SP::hybrid_partition(torus, tid, SP::parameters::face_g1_patch_id_map(tg1)) == 1);
+  std::size_t torus_g1 = 0;
+  for(auto f : torus.faces()) torus_g1 = (std::max)(torus_g1, tg1[f] + 1);
+  CHECK(torus_g1 == 8);
 }
 
 TEST_CASE("stage_callback names the stages of Algorithm 1 in order", "[hybrid][parameters]")
@@ -718,6 +756,18 @@ TEST_CASE("G2 bad input", "[g2][bad-input]")
   nonsense = SP::G2_automatic_settings();
   nonsense.maximum_misfit_pieces = 1;
   CHECK_THROWS_AS(SP::hybrid_partition(lone, lp, SP::parameters::g2_automatic_settings(nonsense)), SP::Invalid_input);
+  nonsense = SP::G2_automatic_settings();
+  nonsense.chord_kink_tolerance = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_WITH(SP::hybrid_partition(lone, lp, SP::parameters::g2_automatic_settings(nonsense)),
+                    Catch::Contains("chord_kink_tolerance"));
+  nonsense = SP::G2_automatic_settings();
+  nonsense.maximum_chord_kink = 200.;
+  CHECK_THROWS_WITH(SP::hybrid_partition(lone, lp, SP::parameters::g2_automatic_settings(nonsense)),
+                    Catch::Contains("maximum_chord_kink"));
+  nonsense = SP::G2_automatic_settings();
+  nonsense.merge_normal_angle = -1.;
+  CHECK_THROWS_WITH(SP::hybrid_partition(lone, lp, SP::parameters::g2_automatic_settings(nonsense)),
+                    Catch::Contains("merge_normal_angle"));
   CHECK_THROWS_AS(SP::hybrid_partition(lone, lp, SP::parameters::user_markers(std::map<std::size_t, std::vector<double>>{{0, {1., 0.}}})),
                   SP::Invalid_input);
 }

@@ -446,20 +446,24 @@ inline void commit_domain_split(Domain_split& d, Patch_set& patches, std::vector
 }
 
 // The pairs (p, q), p < q, of patches from `first_domain` on, outside G1 patches with user
-// markers, that are neighbours across an edge that growth may cross; sorted.
+// markers, that are neighbours across an edge that growth may cross, or across a border of
+// their G1 patches when `merge_across_creases` is set; sorted.
 inline std::vector<std::pair<Index, Index>> neighbouring_patches(const Mesh_state& st, const G2_settings& s,
                                                                  const Patch_set& patches, std::size_t first_domain)
 {
   const Face_graph_arrays& a = st.arrays;
+  auto automatic = [&](Index f) { return patches.labels[f] >= first_domain && s.user_markers.count(st.g1[f]) == 0; };
   std::vector<std::pair<Index, Index>> pairs;
   for(Index f = 0; f < a.number_of_faces; ++f)
   {
+    if(!automatic(f)) continue;
     const Index p = patches.labels[f];
-    if(p < first_domain || s.user_markers.count(st.g1[f]) != 0) continue;
     for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
     {
       const Index g = a.corner_neighbor[c];
-      if(g == NO_FACE || st.barrier_corner[c] || st.g1[g] != st.g1[f]) continue;
+      if(g == NO_FACE || !automatic(g)) continue;
+      const bool crossable = st.g1[g] == st.g1[f] ? !st.barrier_corner[c] : s.automatic.merge_across_creases;
+      if(!crossable) continue;
       const Index q = patches.labels[g];
       if(q > p) pairs.emplace_back(p, q);
     }
@@ -469,13 +473,57 @@ inline std::vector<std::pair<Index, Index>> neighbouring_patches(const Mesh_stat
   return pairs;
 }
 
+// Whether every edge between faces of `first` and faces of patch q that is a border of their
+// G1 patches is a chord kink of `primitive` (oriented by `side`, see faces_along_primitive):
+// the primitive's normal at the edge's midpoint is within `chord_kink_tolerance` times the
+// kink of the mean of the two faces' normals. Where both faces are chords of the surface, it
+// bisects them: G1 cuts a hole of 6-8 chords, or a fillet of one or two rows, at every node.
+inline bool creases_are_chord_kinks(const Mesh_state& st, const G2_settings& s, const Patch_set& patches,
+                                    const std::vector<Index>& first, Index q, const Fitted_primitive& primitive, int side)
+{
+  const Face_graph_arrays& a = st.arrays;
+  for(Index f : first)
+    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+    {
+      const Index g = a.corner_neighbor[c];
+      if(g == NO_FACE || patches.labels[g] != q || st.g1[g] == st.g1[f]) continue;
+      const Vec3 u = a.point(a.corner_vertex[c]), w = a.point(a.corner_vertex[next_corner(a, f, c)]);
+      const Vec3 nf = normalized(st.normals[f]), ng = normalized(st.normals[g]);
+      const double kink = std::acos(std::clamp(dot(nf, ng), -1., 1.));
+      const Vec3 mean = normalized(add(nf, ng));
+      const Eigen::Vector3d n =
+        double(side) * primitive.normal(Eigen::Vector3d(u[0] + w[0], u[1] + w[1], u[2] + w[2]) * 0.5);
+      const double off = std::acos(std::clamp(n.dot(Eigen::Vector3d(mean[0], mean[1], mean[2])), -1., 1.));
+      if(!(off <= s.automatic.chord_kink_tolerance * kink) || kink > s.automatic.maximum_chord_kink * CGAL_PI / 180.) return false;
+    }
+  return true;
+}
+
+// The merge's measure for the neighbours p and q: the residual per edge length of their
+// union's primitive (union_primitive_residual_per_edge), infinite unless the creases between
+// them that G1 saw are chord kinks of it.
+inline double merge_residual(const Mesh_state& st, const G2_settings& s, const Patch_set& patches, Index p, Index q,
+                             std::vector<char>& node_seen)
+{
+  Fitted_primitive primitive;
+  int side = 0;
+  const double residual = union_primitive_residual_per_edge(
+    st, patches.faces[p], patches.faces[q], node_seen, s.automatic.primitive_sample_faces,
+    std::cos(s.automatic.merge_normal_angle * CGAL_PI / 180.), &primitive, &side);
+  if(!(residual <= s.automatic.maximum_merge_residual) || !s.automatic.merge_across_creases) return residual;
+  const bool p_smaller = patches.faces[p].size() <= patches.faces[q].size();
+  return creases_are_chord_kinks(st, s, patches, patches.faces[p_smaller ? p : q], p_smaller ? q : p, primitive, side)
+           ? residual : std::numeric_limits<double>::infinity();
+}
+
 // Beyond the paper (issue 14 item 4, the merge half; the manual, "Automatic mode"): an
 // engineer wants one patch per surface, so neighbours in one G1 patch whose union lies on
 // one primitive (plane, sphere, cylinder, cone, torus) become one patch, the best-fitting
 // union first. The pieces into which curvature cuts a coarse fillet or a torus come together
 // this way; a plane and its fillet, or two tangent cylinders of different radii, fit no one
-// primitive. Planar regions (ids below `first_domain`) and the patches of G1 patches with
-// user markers are kept as they are.
+// primitive. So do the G1 patches of a coarse hole, cut at its chords' kinks (see
+// merge_residual). Planar regions (ids below `first_domain`) and the patches of G1 patches
+// with user markers are kept as they are.
 inline void merge_patches_on_one_primitive(const Mesh_state& st, const G2_settings& s, Patch_set& patches,
                                            std::size_t first_domain)
 {
@@ -503,8 +551,7 @@ inline void merge_patches_on_one_primitive(const Mesh_state& st, const G2_settin
     residual.assign(to_fit.size(), 0.);
     for_each_task_with_scratch<CGAL::Parallel_if_available_tag>(to_fit.size(), [&](std::size_t i, std::vector<char>& seen) {
       if(seen.size() != st.arrays.number_of_vertices) seen.assign(st.arrays.number_of_vertices, 0);
-      residual[i] = union_primitive_residual_per_edge(st, patches.faces[to_fit[i].first], patches.faces[to_fit[i].second],
-                                                      seen, s.automatic.primitive_sample_faces);
+      residual[i] = merge_residual(st, s, patches, to_fit[i].first, to_fit[i].second, seen);
     }, node_seen);
     for(std::size_t i = 0; i < to_fit.size(); ++i) union_residual.emplace(to_fit[i], residual[i]);
     std::pair<Index, Index> best{NO_FACE, NO_FACE};

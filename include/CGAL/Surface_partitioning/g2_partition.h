@@ -30,7 +30,8 @@ namespace internal {
 
 // Splits every patch into its connected components across the barriers: a crease that closes
 // a loop with other boundaries separates patches even where no marker splits the curvature
-// (two planes meeting at a shallow crease have one curvature).
+// (two planes meeting at a shallow crease have one curvature). A border of two G1 patches
+// that the automatic merge crossed (merge_across_creases) joins its two sides.
 inline void split_at_creases(const Mesh_state& st, Patch_set& patches)
 {
   // Each patch's components in parallel (numbered in the patch by their smallest face), then
@@ -44,8 +45,8 @@ inline void split_at_creases(const Mesh_state& st, Patch_set& patches)
     for(Index seed : patches.faces[p])
     {
       if(component[seed] != NO_FACE) continue;
-      grow_faces</*accept_first=*/true>(a, component, seed, n, [&](Index, std::size_t c, Index g) {
-        return !st.barrier_corner[c] && patches.labels[g] == p;
+      grow_faces</*accept_first=*/true>(a, component, seed, n, [&](Index f, std::size_t c, Index g) {
+        return (!st.barrier_corner[c] || st.g1[g] != st.g1[f]) && patches.labels[g] == p;
       }, queue);
       ++n;
     }
@@ -242,7 +243,8 @@ std::size_t g2_partition(const PolygonMesh& pmesh, FaceG1PatchMap face_g1_patch_
   using parameters::get_parameter_reference;
   using parameters::is_default_parameter;
   internal::check_face_id_map<FacePatchIdMap>();
-  const G2_settings settings = internal::g2_settings_from(np);
+  G2_settings settings = internal::g2_settings_from(np);
+  settings.automatic.merge_across_creases = false; // the given G1 patches' borders stay
 
   internal::Mesh_state st;
   internal::build_state_from_patches<CGAL::Parallel_if_available_tag>(pmesh, face_g1_patch_map, np, st);

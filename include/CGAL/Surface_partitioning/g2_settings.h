@@ -136,6 +136,29 @@ struct G2_automatic_settings
   /// merge neighbours of one G1 patch whose union lies on one primitive (plane, sphere,
   /// cylinder, cone, torus): curvature cuts a torus, or a coarse fillet, into pieces
   bool merge_on_one_primitive = true;
+  /// the merge also joins neighbours across a border of their G1 patches where every edge
+  /// between them is a chord kink of the union's primitive (`chord_kink_tolerance`): G1 cuts a
+  /// coarse hole of 6-8 chords, or a fillet of one or two rows, at every node. Only
+  /// `hybrid_partition()`: `g2_partition()` keeps the borders of the G1 patches it is given.
+  /// A patch may then lie in several G1 patches; its parent is the G1 patch of its smallest
+  /// face. Coarse meshes' patch recall: random 0.638 -> 0.667, real 0.777 -> 0.800
+  bool merge_across_creases = true;
+  /// an edge between the two is a chord kink when the union's primitive's normal at its
+  /// midpoint is within this share of the kink angle of the mean of the two faces' normals,
+  /// in [0, 1]: chords of the primitive on both sides make it 0. The fits' error made 1/8
+  /// lose 0.012 of the coarse random recall; 1/4 lost none, 3/8 let an STL tessellation's
+  /// cones and annuli join their cylinders (a torus passes through any three circles of nodes)
+  double chord_kink_tolerance = 0.25;
+  /// ...and its kink is at most this angle, in degrees in [0, 180]: a pentagon's 72 degrees may
+  /// be a hole of five chords, a square is a pocket. Bounds of 50-89 degrees scored alike;
+  /// without one, the annuli at the ends of tessellated cylinders (90 degrees) joined them
+  double maximum_chord_kink = 75.;
+  /// the faces of a merge lie along the union's primitive: at most a tenth of each part's area
+  /// has a normal further than this angle from the primitive's normal at the face's centroid,
+  /// or on its other side; in degrees in [0, 90]. Chords of a surface cut at 60 degrees are 10
+  /// degrees off at their centroids; 10-45 degrees scored within 0.004 on the gmsh families,
+  /// and 20 best on the tessellations
+  double merge_normal_angle = 20.;
   /// the merge's test: the RMS distance of each of the two to the union's primitive, in mean
   /// edge lengths, is at most this (named parameter `maximum_merge_residual`, >= 0). On the even
   /// seeds, 65 % of the 204 pairs on one B-rep surface are below 0.05, and 4 of the 1058
@@ -255,6 +278,7 @@ inline void check_automatic_settings(const G2_automatic_settings& a)
     {"peak_separation_quantile", in(a.peak_separation_quantile, 0., 1.)},
     {"minimum_separability", in(a.minimum_separability, 0., 1.)},
     {"minimum_primitive_gain", in(a.minimum_primitive_gain, 1., inf) && a.minimum_primitive_gain < inf},
+    {"chord_kink_tolerance", in(a.chord_kink_tolerance, 0., 1.)}, {"maximum_chord_kink", in(a.maximum_chord_kink, 0., 180.)}, {"merge_normal_angle", in(a.merge_normal_angle, 0., 90.)},
     {"primitive_growth_angle", in(a.primitive_growth_angle, 0., 90.)}, {"primitive_sample_faces", a.primitive_sample_faces >= 1},
     {"snapping_layers", a.snapping_layers >= 0}, {"types", !a.types.empty()},
     {"minimum_misfit_residual", in(a.minimum_misfit_residual, 0., inf) && a.minimum_misfit_residual < inf},

@@ -175,7 +175,8 @@ public:
   const Partition_statistics& statistics() const { return m_statistics; }
   /// the nodal curvature records, per (vertex, G1 patch), and per side of an open crease
   const Patch_curvatures& curvatures() const { return m_state.curvatures; }
-  /// the G1 patch each current patch lies in
+  /// the G1 patch each current patch lies in: of its smallest face, where the automatic merge
+  /// joined patches across chord kinks that G1 saw (`G2_automatic_settings::merge_across_creases`)
   std::size_t parent_g1_patch(std::size_t patch) const { check_patch(patch); return m_state.g1[m_patches.faces[patch].front()]; }
   /// the curvature type and markers that made each current patch (empty when none)
   const std::vector<double>& patch_markers(std::size_t patch) const { check_patch(patch); return m_patches.markers[patch].second; }
@@ -512,7 +513,7 @@ private:
  *     \cgalParamDefault{not written}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{patch_parent_output}
- *     \cgalParamDescription{receives the G1 patch of each final patch}
+ *     \cgalParamDescription{receives the G1 patch of each final patch (of its smallest face: see `Hybrid_partitioner::parent_g1_patch()`)}
  *     \cgalParamType{`std::reference_wrapper<std::vector<std::size_t>>`}
  *     \cgalParamDefault{not written}
  *   \cgalParamNEnd
@@ -572,8 +573,7 @@ std::size_t hybrid_partition(const PolygonMesh& pmesh, FacePatchIdMap face_patch
   {
     std::vector<std::size_t>& parents = get_parameter_reference(np, internal_np::patch_parent_output);
     parents.assign(partitioner.number_of_patches(), 0);
-    for(std::size_t f = 0; f < partitioner.number_of_faces(); ++f)
-      parents[partitioner.face_patches()[f]] = partitioner.face_g1_patches()[f];
+    for(std::size_t p = 0; p < parents.size(); ++p) parents[p] = partitioner.parent_g1_patch(p);
   }
   if constexpr(!is_default_parameter<NamedParameters, internal_np::histograms_output_t>::value)
     get_parameter_reference(np, internal_np::histograms_output) = partitioner.domain_histograms();

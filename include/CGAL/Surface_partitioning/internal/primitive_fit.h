@@ -468,12 +468,59 @@ inline Patch_fit fit_patches_primitive(const Mesh_state& st, const std::vector<I
   return fit;
 }
 
-// The merge's measure: the union's residual per edge length (see fit_patches_primitive).
+// The share of the area of `faces` (every k-th of more than `maximum_faces`) that lies across
+// `primitive` rather than along it: faces whose normal is not within the angle of cosine
+// `minimum_cosine` of the primitive's normal at their centroid, on the side `side` (+1 or -1
+// for the primitive's normal or its opposite). Nodes alone cannot tell a disk whose nodes are
+// all on its rim from a cap of a sphere through the rim; the disk lies across it. A share,
+// not the worst face: a sliver's normal is off by up to its curvature times its length over
+// its width (64 degrees on a jittered torus of 24 x 24 cells).
+inline double share_across_primitive(const Mesh_state& st, const std::vector<Index>& faces, const Fitted_primitive& primitive,
+                                     double minimum_cosine, std::size_t maximum_faces, int side)
+{
+  const Face_graph_arrays& a = st.arrays;
+  const std::size_t stride = faces.size() > maximum_faces ? (faces.size() + maximum_faces - 1) / maximum_faces : 1;
+  double across = 0., total = 0.;
+  for(std::size_t k = 0; k < faces.size(); k += stride)
+  {
+    const Index f = faces[k];
+    const Vec3& m = st.normals[f];
+    if(is_degenerate(m)) continue;
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+    {
+      const Vec3 p = a.point(a.corner_vertex[c]);
+      centroid += Eigen::Vector3d(p[0], p[1], p[2]);
+    }
+    centroid /= double(a.face_start[f + 1] - a.face_start[f]);
+    const Vec3 n = normalized(m);
+    const double cosine = double(side) * primitive.normal(centroid).dot(Eigen::Vector3d(n[0], n[1], n[2]));
+    total += st.areas[f];
+    if(!(cosine >= minimum_cosine)) across += st.areas[f];
+  }
+  return total > 0. ? across / total : 0.;
+}
+
+// The merge's measure: the residual per edge length of the union's primitive (see
+// fit_patches_primitive), or infinity when the union has too few nodes to fit one (a residual
+// of 0 there merged the two-triangle planes of a CAD tessellation into their neighbours) or
+// a part lies across it (share_across_primitive; `side` receives the side they lie on).
 inline double union_primitive_residual_per_edge(const Mesh_state& st, const std::vector<Index>& first,
                                                 const std::vector<Index>& second, std::vector<char>& node_seen,
-                                                std::size_t maximum_faces)
+                                                std::size_t maximum_faces, double minimum_cosine,
+                                                Fitted_primitive* primitive = nullptr, int* side = nullptr)
 {
-  return fit_patches_primitive(st, first, second, node_seen, maximum_faces).residual_per_edge;
+  const Patch_fit fit = fit_patches_primitive(st, first, second, node_seen, maximum_faces);
+  if(!(fit.mean_edge_length > 0.)) return std::numeric_limits<double>::infinity();
+  // the side of the first part's majority; each part at most a tenth across (bounds of 0 to
+  // 0.3 scored within 0.001 on ../shared/data)
+  int on_side = share_across_primitive(st, first, fit.primitive, 0., maximum_faces, 1) <= 0.5 ? 1 : -1;
+  for(const std::vector<Index>* part : {&first, &second})
+    if(share_across_primitive(st, *part, fit.primitive, minimum_cosine, maximum_faces, on_side) > 0.1)
+      return std::numeric_limits<double>::infinity();
+  if(primitive) *primitive = fit.primitive;
+  if(side) *side = on_side;
+  return fit.residual_per_edge;
 }
 
 } // namespace internal

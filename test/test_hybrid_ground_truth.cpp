@@ -100,9 +100,9 @@ TEST_CASE("random parts: the levels of each family", "[hybrid][data][random]")
     int n = 0, exact = 0;
   };
   // With the misfit split (session 16): medium mIoU 0.912, recall 0.884 (coarse unchanged);
-  // with the merge across chord kinks (session 17): coarse mIoU 0.766, recall 0.667 (medium
-  // recall 0.883). The bounds follow, 0.03 under them.
-  Family families[] = {{"coarse", 0.975, 0.83, 7, 0.73, 0.63}, {"medium", 0.985, 0.88, 23, 0.88, 0.85}};
+  // with the merge across chord kinks and clusters of 5 faces (session 17): coarse RI 0.991,
+  // mIoU 0.816, recall 0.719; medium mIoU 0.920, recall 0.888. The bounds follow, 0.03 under.
+  Family families[] = {{"coarse", 0.98, 0.83, 7, 0.78, 0.69}, {"medium", 0.985, 0.88, 23, 0.89, 0.86}};
   for(int seed = 0; seed < 40; ++seed)
     for(Family& fam : families)
       for(const char* elem : {"tri", "quad"})
@@ -182,7 +182,8 @@ TEST_CASE("real parts: segment mIoU and patch recall of each family", "[hybrid][
   // 19 real STEP parts (../shared/data/real_labelled), per ground-truth patch whatever its
   // area (issue 30). Measured in session 15 (score_against_ground_truth): automatic mIoU 0.812
   // coarse, 0.935 medium, recall 0.777 and 0.913; the single pass's recall 0.728 and 0.839.
-  // With the merge across chord kinks (session 17): coarse mIoU 0.826, recall 0.800.
+  // With the merge across chord kinks and clusters of 5 faces (session 17): mIoU 0.875
+  // coarse, 0.951 medium, recall 0.864 and 0.929.
   // Bounds 0.02-0.03 under them (one part in ten losing a quarter of its patches).
   const std::string dir = std::string(SP_SHARED_DATA_DIR) + "/real_labelled/meshes";
   if(!std::ifstream(dir + "/ps_b123d_m6_countersunk_screw_coarse_tri.off"))
@@ -221,8 +222,8 @@ TEST_CASE("real parts: segment mIoU and patch recall of each family", "[hybrid][
     INFO(density << ": " << n << " meshes, mIoU " << miou / n << ", recall " << recall[0] / n << " (single " << recall[1] / n << ")");
     REQUIRE(n == 19);
     const bool coarse = std::string(density) == "coarse";
-    CHECK(miou / n >= (coarse ? 0.80 : 0.91));
-    CHECK(recall[0] / n >= (coarse ? 0.77 : 0.89));
+    CHECK(miou / n >= (coarse ? 0.85 : 0.93));
+    CHECK(recall[0] / n >= (coarse ? 0.83 : 0.90));
     CHECK(recall[0] >= recall[1]); // the automatic mode finds at least the single pass's patches
   }
 }
@@ -253,11 +254,12 @@ TEST_CASE("CAD tessellations: segment mIoU and patch recall of each family", "[h
 {
   // The STL exports of the development parts (../shared/data/tessellated: cad, 12 of random,
   // all of real_labelled; 39 meshes per variant). Measured in session 17
-  // (score_against_ground_truth): automatic RI / mIoU / recall 0.949 / 0.816 / 0.796 fine,
-  // 0.896 / 0.742 / 0.671 coarse. Before it, 0.927 / 0.773 / 0.749 and 0.894 / 0.726 / 0.659:
+  // (score_against_ground_truth): automatic RI / mIoU / recall 0.958 / 0.865 / 0.846 fine,
+  // 0.920 / 0.801 / 0.713 coarse. Before it, 0.927 / 0.773 / 0.749 and 0.894 / 0.726 / 0.659:
   // a union of too few nodes for a fit (the two triangles of a plane) had residual 0 and
-  // merged, and faces across the primitive (a disk whose nodes are on its cylinder's rim)
-  // were not looked at. Bounds 0.02-0.03 under today's.
+  // merged, faces across the primitive (a disk whose nodes are on its cylinder's rim) were
+  // not looked at, and clusters below 20 faces (a fillet of a few rows) merged away. Bounds
+  // 0.02-0.03 under today's.
   const std::string dir = std::string(SP_SHARED_DATA_DIR) + "/tessellated";
   if(!std::ifstream(dir + "/cad/box_fillet_stl_fine_tri.off"))
     SP_SKIP(dir << " is absent; the tessellation levels did not run");
@@ -289,9 +291,9 @@ TEST_CASE("CAD tessellations: segment mIoU and patch recall of each family", "[h
                  << miou / n << ", recall " << recall[0] / n << " (single " << recall[1] / n << ")");
     REQUIRE(n == 39);
     const bool fine = std::string(variant) == "stl_fine";
-    CHECK(rand_index[0] / n >= (fine ? 0.93 : 0.88));
-    CHECK(miou / n >= (fine ? 0.79 : 0.72));
-    CHECK(recall[0] / n >= (fine ? 0.77 : 0.65));
+    CHECK(rand_index[0] / n >= (fine ? 0.94 : 0.90));
+    CHECK(miou / n >= (fine ? 0.84 : 0.77));
+    CHECK(recall[0] / n >= (fine ? 0.82 : 0.69));
     CHECK(rand_index[0] >= rand_index[1]); // issue 31: never below the paper's single pass
     CHECK(recall[0] >= recall[1]);
   }

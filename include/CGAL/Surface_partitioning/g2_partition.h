@@ -156,7 +156,7 @@ inline void run_g2_stage(const Mesh_state& st, const G2_settings& s, const Per_c
  *   \cgalParamNBegin{minimum_cluster_size}
  *     \cgalParamDescription{clusters below max(`minimum_cluster_size`, `minimum_cluster_ratio` * faces of the patch) merge into a neighbour}
  *     \cgalParamType{`std::size_t`}
- *     \cgalParamDefault{1 in the single pass; 20 in the automatic mode}
+ *     \cgalParamDefault{1 in the single pass; 5 in the automatic mode}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{minimum_cluster_ratio}
  *     \cgalParamDescription{see `minimum_cluster_size`}

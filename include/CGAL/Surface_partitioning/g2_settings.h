@@ -80,8 +80,11 @@ struct G2_automatic_settings
   double peak_population_ratio = 0.01; ///< see `peak_concavity_ratio`
   /// clusters below this many faces merge into a neighbour (named parameter `minimum_cluster_size`;
   /// the minimum patch size). No share of the patch: a 1 % share merged away every small fillet
-  /// of a large patch (14 fillets of r = 0.66 on a 55k-face patch of `rand_0022`)
-  std::size_t minimum_cluster_size = 20;
+  /// of a large patch (14 fillets of r = 0.66 on a 55k-face patch of `rand_0022`). 5, not 20
+  /// (session 17): the merge puts the pieces of one surface together again, and a fillet of one
+  /// or two rows has 10-30 faces (coarse recall: random 0.668 -> 0.719, real 0.800 -> 0.864;
+  /// 3 and 1 gained more, at 1.6 and 5.7 times the automatic mode's time on ../shared/data)
+  std::size_t minimum_cluster_size = 5;
   /// layers of leftover faces that snap to the neighbouring grown region whose median they
   /// match best, >= 0: nodes on a G2 boundary take in-between values, which otherwise make
   /// extra strips (48 patches instead of 26 on the filleted box without it)

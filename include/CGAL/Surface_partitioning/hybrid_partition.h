@@ -465,7 +465,7 @@ private:
  *   \cgalParamNBegin{minimum_cluster_size}
  *     \cgalParamDescription{clusters below max(`minimum_cluster_size`, `minimum_cluster_ratio` * faces of the patch) merge into a neighbour}
  *     \cgalParamType{`std::size_t`}
- *     \cgalParamDefault{1 in the single pass; 20 in the automatic mode}
+ *     \cgalParamDefault{1 in the single pass; 5 in the automatic mode}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{minimum_cluster_ratio}
  *     \cgalParamDescription{see `minimum_cluster_size`}

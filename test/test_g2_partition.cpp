@@ -589,11 +589,9 @@ TEST_CASE("a coarse tube and torus: G1 cuts them at every chord, the merge joins
     auto g1 = tube.add_property_map<Mesh::Face_index, std::size_t>("f:g1", 0).first;
     std::vector<std::size_t> parent;
     INFO(chords << " chords");
-    CHECK(SP::hybrid_partition(tube, pid, SP::parameters::face_g1_patch_id_map(g1).patch_parent_output(std::ref(parent))) == 1);
+    CHECK(SP::hybrid_partition(tube, pid, SP::parameters::patch_parent_output(std::ref(parent))) == 1);
     CHECK(parent == std::vector<std::size_t>{0}); // the G1 patch of its smallest face
-    std::size_t g1_patches = 0;
-    for(auto f : tube.faces()) g1_patches = (std::max)(g1_patches, g1[f] + 1);
-    CHECK(g1_patches == std::size_t(chords));
+    CHECK(SP::g1_partition(tube, g1) == std::size_t(chords));
     SP::G2_automatic_settings automatic;
     automatic.merge_across_creases = false;
     CHECK(SP::hybrid_partition(tube, pid, SP::parameters::g2_automatic_settings(automatic)) == std::size_t(chords));
@@ -606,11 +604,8 @@ TEST_CASE("a coarse tube and torus: G1 cuts them at every chord, the merge joins
   // a torus with 8 cells around its tube: 8 rings of G1 patches, one torus
   Mesh torus = to_mesh(torus_soup(3., 1., 32, 8));
   auto tid = torus.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
-  auto tg1 = torus.add_property_map<Mesh::Face_index, std::size_t>("f:g1", 0).first;
-  CHECK(SP::hybrid_partition(torus, tid, SP::parameters::face_g1_patch_id_map(tg1)) == 1);
-  std::size_t torus_g1 = 0;
-  for(auto f : torus.faces()) torus_g1 = (std::max)(torus_g1, tg1[f] + 1);
-  CHECK(torus_g1 == 8);
+  CHECK(SP::hybrid_partition(torus, tid) == 1);
+  CHECK(SP::g1_partition(torus, tid) == 8);
 }
 
 TEST_CASE("stage_callback names the stages of Algorithm 1 in order", "[hybrid][parameters]")

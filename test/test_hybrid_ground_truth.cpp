@@ -25,15 +25,33 @@ namespace SP = CGAL::Surface_partitioning;
 
 namespace {
 
-sp_bench::Scores score_file(const std::string& off, const std::string& labels, SP::G2_mode mode = SP::G2_mode::AUTOMATIC)
+sp_bench::Scores score_file(const std::string& off, const std::string& labels, SP::G2_mode mode = SP::G2_mode::AUTOMATIC,
+                            const SP::G2_automatic_settings& automatic = SP::G2_automatic_settings())
 {
   Mesh m;
   SP::IO::read_polygon_mesh_in_order(off, m);
   const std::vector<long> truth = SP::IO::read_labels(labels);
   REQUIRE(truth.size() == num_faces(m));
-  SP::Hybrid_partitioner hp(m, SP::parameters::g2_mode(mode));
+  SP::Hybrid_partitioner hp(m, SP::parameters::g2_mode(mode).g2_automatic_settings(automatic));
   std::vector<long> ours(hp.face_patches().begin(), hp.face_patches().end());
   return sp_bench::score(ours, truth, hp.face_areas());
+}
+
+// The names in `dir` that end with `suffix`, without it.
+std::vector<std::string> names_ending_with(const std::string& dir, const std::string& suffix)
+{
+  std::vector<std::string> out;
+  if(DIR* d = opendir(dir.c_str()))
+  {
+    while(dirent* e = readdir(d))
+    {
+      const std::string name = e->d_name;
+      if(name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+        out.push_back(name.substr(0, name.size() - suffix.size()));
+    }
+    closedir(d);
+  }
+  return out;
 }
 
 } // namespace
@@ -156,16 +174,11 @@ TEST_CASE("fillets that curvature cannot tell apart come apart by their primitiv
     const std::string labels = sp_bench::plain_copy(stem + ".labels", ".labels");
     REQUIRE(!off.empty());
     REQUIRE(!labels.empty());
-    Mesh m;
-    SP::IO::read_polygon_mesh_in_order(off, m);
-    const std::vector<long> truth = SP::IO::read_labels(labels);
     for(bool split : {true, false})
     {
       SP::G2_automatic_settings automatic;
       automatic.split_misfits = split;
-      SP::Hybrid_partitioner hp(m, SP::parameters::g2_automatic_settings(automatic));
-      const std::vector<long> ours(hp.face_patches().begin(), hp.face_patches().end());
-      const sp_bench::Scores s = sp_bench::score(ours, truth, hp.face_areas());
+      const sp_bench::Scores s = score_file(off, labels, SP::G2_mode::AUTOMATIC, automatic);
       INFO(name << (split ? " with" : " without") << " the misfit split: " << s.patches << " patches, recall " << s.patch_recall);
       if(split)
       {
@@ -189,18 +202,7 @@ TEST_CASE("real parts: segment mIoU and patch recall of each family", "[hybrid][
   if(!std::ifstream(dir + "/ps_b123d_m6_countersunk_screw_coarse_tri.off"))
     SP_SKIP(dir << " is absent; the real-part levels did not run");
   // the parts: the names of the coarse meshes
-  std::vector<std::string> parts;
-  if(DIR* d = opendir(dir.c_str()))
-  {
-    const std::string suffix = "_coarse_tri.off";
-    while(dirent* e = readdir(d))
-    {
-      const std::string name = e->d_name;
-      if(name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
-        parts.push_back(name.substr(0, name.size() - suffix.size()));
-    }
-    closedir(d);
-  }
+  const std::vector<std::string> parts = names_ending_with(dir, "_coarse_tri.off");
   for(const char* density : {"coarse", "medium"})
   {
     double miou = 0., recall[2] = {0., 0.};
@@ -265,27 +267,21 @@ TEST_CASE("CAD tessellations: segment mIoU and patch recall of each family", "[h
     SP_SKIP(dir << " is absent; the tessellation levels did not run");
   for(const char* variant : {"stl_fine", "stl_coarse"})
   {
-    const std::string suffix = std::string("_") + variant + "_tri.off";
+    const std::string suffix = std::string("_") + variant + "_tri";
     double rand_index[2] = {0., 0.}, miou = 0., recall[2] = {0., 0.};
     int n = 0;
     for(const char* family : {"cad", "random", "real"})
-      if(DIR* d = opendir((dir + "/" + family).c_str()))
+      for(const std::string& part : names_ending_with(dir + "/" + family, suffix + ".off"))
       {
-        while(dirent* e = readdir(d))
-        {
-          const std::string name = e->d_name;
-          if(name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
-          const std::string stem = dir + "/" + family + "/" + name.substr(0, name.size() - 4);
-          const sp_bench::Scores a = score_file(stem + ".off", stem + ".labels");
-          const sp_bench::Scores p = score_file(stem + ".off", stem + ".labels", SP::G2_mode::SINGLE);
-          rand_index[0] += a.rand_index;
-          rand_index[1] += p.rand_index;
-          miou += a.segment_miou;
-          recall[0] += a.patch_recall;
-          recall[1] += p.patch_recall;
-          ++n;
-        }
-        closedir(d);
+        const std::string stem = dir + "/" + family + "/" + part + suffix;
+        const sp_bench::Scores a = score_file(stem + ".off", stem + ".labels");
+        const sp_bench::Scores p = score_file(stem + ".off", stem + ".labels", SP::G2_mode::SINGLE);
+        rand_index[0] += a.rand_index;
+        rand_index[1] += p.rand_index;
+        miou += a.segment_miou;
+        recall[0] += a.patch_recall;
+        recall[1] += p.patch_recall;
+        ++n;
       }
     INFO(variant << ": " << n << " meshes, RI " << rand_index[0] / n << " (single " << rand_index[1] / n << "), mIoU "
                  << miou / n << ", recall " << recall[0] / n << " (single " << recall[1] / n << ")");

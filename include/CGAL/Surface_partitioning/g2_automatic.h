@@ -474,7 +474,7 @@ inline std::vector<std::pair<Index, Index>> neighbouring_patches(const Mesh_stat
 }
 
 // Whether every edge between faces of `first` and faces of patch q that is a border of their
-// G1 patches is a chord kink of `primitive` (oriented by `side`, see share_across_primitive):
+// G1 patches is a chord kink of `primitive` (oriented by `side`, see Primitive_alignment):
 // the primitive's normal at the edge's midpoint is within `chord_kink_tolerance` times the
 // kink of the mean of the two faces' normals. Where both faces are chords of the surface, it
 // bisects them: G1 cuts a hole of 6-8 chords, or a fillet of one or two rows, at every node.

@@ -468,19 +468,31 @@ inline Patch_fit fit_patches_primitive(const Mesh_state& st, const std::vector<I
   return fit;
 }
 
-// The share of the area of `faces` (every k-th of more than `maximum_faces`) that lies across
-// `primitive` rather than along it: faces whose normal is not within the angle of cosine
-// `minimum_cosine` of the primitive's normal at their centroid, on the side `side` (+1 or -1
-// for the primitive's normal or its opposite). Nodes alone cannot tell a disk whose nodes are
-// all on its rim from a cap of a sphere through the rim; the disk lies across it. A share,
-// not the worst face: a sliver's normal is off by up to its curvature times its length over
-// its width (64 degrees on a jittered torus of 24 x 24 cells).
-inline double share_across_primitive(const Mesh_state& st, const std::vector<Index>& faces, const Fitted_primitive& primitive,
-                                     double minimum_cosine, std::size_t maximum_faces, int side)
+// How faces lie against a primitive, by area: in all, on the side of its normal, and along
+// it (the face's normal within an angle of the primitive's normal at its centroid) on either
+// side. Nodes alone cannot tell a disk whose nodes are all on its rim from a cap of a sphere
+// through the rim; the disk lies across it. Shares, not the worst face: a sliver's normal is
+// off by up to its curvature times its length over its width (64 degrees on a jittered torus
+// of 24 x 24 cells).
+struct Primitive_alignment
+{
+  double total = 0., on_positive_side = 0., along[2] = {0., 0.}; // along[0]: +normal, along[1]: -normal
+
+  // +1 when at least half of the area is on the side of the primitive's normal, else -1
+  int side() const { return total - on_positive_side <= 0.5 * total ? 1 : -1; }
+  // the share of the area that is not along the primitive on `side`
+  double share_across(int side) const { return total > 0. ? (total - along[side > 0 ? 0 : 1]) / total : 0.; }
+};
+
+// The alignment of `faces` (every k-th of more than `maximum_faces`) with `primitive`, along
+// within the angle of cosine `minimum_cosine`.
+inline Primitive_alignment alignment_with_primitive(const Mesh_state& st, const std::vector<Index>& faces,
+                                                    const Fitted_primitive& primitive, double minimum_cosine,
+                                                    std::size_t maximum_faces)
 {
   const Face_graph_arrays& a = st.arrays;
   const std::size_t stride = faces.size() > maximum_faces ? (faces.size() + maximum_faces - 1) / maximum_faces : 1;
-  double across = 0., total = 0.;
+  Primitive_alignment out;
   for(std::size_t k = 0; k < faces.size(); k += stride)
   {
     const Index f = faces[k];
@@ -494,17 +506,22 @@ inline double share_across_primitive(const Mesh_state& st, const std::vector<Ind
     }
     centroid /= double(a.face_start[f + 1] - a.face_start[f]);
     const Vec3 n = normalized(m);
-    const double cosine = double(side) * primitive.normal(centroid).dot(Eigen::Vector3d(n[0], n[1], n[2]));
-    total += st.areas[f];
-    if(!(cosine >= minimum_cosine)) across += st.areas[f];
+    const double cosine = primitive.normal(centroid).dot(Eigen::Vector3d(n[0], n[1], n[2]));
+    const double area = st.areas[f];
+    out.total += area;
+    if(cosine >= 0.) out.on_positive_side += area;
+    if(cosine >= minimum_cosine) out.along[0] += area;
+    if(-cosine >= minimum_cosine) out.along[1] += area;
   }
-  return total > 0. ? across / total : 0.;
+  return out;
 }
 
 // The merge's measure: the residual per edge length of the union's primitive (see
 // fit_patches_primitive), or infinity when the union has too few nodes to fit one (a residual
 // of 0 there merged the two-triangle planes of a CAD tessellation into their neighbours) or
-// a part lies across it (share_across_primitive; `side` receives the side they lie on).
+// more than a tenth of a part's area lies across it, on the side of the first part's majority
+// (Primitive_alignment; `side` receives that side). Shares of 0 to 0.3 scored within 0.001 on
+// ../shared/data.
 inline double union_primitive_residual_per_edge(const Mesh_state& st, const std::vector<Index>& first,
                                                 const std::vector<Index>& second, std::vector<char>& node_seen,
                                                 std::size_t maximum_faces, double minimum_cosine,
@@ -512,12 +529,11 @@ inline double union_primitive_residual_per_edge(const Mesh_state& st, const std:
 {
   const Patch_fit fit = fit_patches_primitive(st, first, second, node_seen, maximum_faces);
   if(!(fit.mean_edge_length > 0.)) return std::numeric_limits<double>::infinity();
-  // the side of the first part's majority; each part at most a tenth across (bounds of 0 to
-  // 0.3 scored within 0.001 on ../shared/data)
-  int on_side = share_across_primitive(st, first, fit.primitive, 0., maximum_faces, 1) <= 0.5 ? 1 : -1;
-  for(const std::vector<Index>* part : {&first, &second})
-    if(share_across_primitive(st, *part, fit.primitive, minimum_cosine, maximum_faces, on_side) > 0.1)
-      return std::numeric_limits<double>::infinity();
+  const Primitive_alignment of_first = alignment_with_primitive(st, first, fit.primitive, minimum_cosine, maximum_faces);
+  const int on_side = of_first.side();
+  if(of_first.share_across(on_side) > 0.1 ||
+     alignment_with_primitive(st, second, fit.primitive, minimum_cosine, maximum_faces).share_across(on_side) > 0.1)
+    return std::numeric_limits<double>::infinity();
   if(primitive) *primitive = fit.primitive;
   if(side) *side = on_side;
   return fit.residual_per_edge;

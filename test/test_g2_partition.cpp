@@ -608,6 +608,64 @@ TEST_CASE("a coarse tube and torus: G1 cuts them at every chord, the merge joins
   CHECK(SP::g1_partition(torus, tid) == 8);
 }
 
+// The nodes of each patch of `pid` (distinct vertices of its faces).
+std::map<std::size_t, std::set<Mesh::Vertex_index>> nodes_per_patch(const Mesh& m,
+                                                                    const Mesh::Property_map<Mesh::Face_index, std::size_t>& pid)
+{
+  std::map<std::size_t, std::set<Mesh::Vertex_index>> nodes;
+  for(auto f : m.faces())
+    for(auto v : CGAL::vertices_around_face(m.halfedge(f), m)) nodes[pid[f]].insert(v);
+  return nodes;
+}
+
+TEST_CASE("every automatic patch inside a G1 patch has the 6 nodes a primitive needs", "[g2][automatic]")
+{
+  // Every cluster of the recursion is kept (minimum_cluster_size = 1): the faces between two
+  // grown regions stay as clusters of 1-2 faces that fit neither neighbour. Without
+  // absorb_patches_without_a_surface(), the capsule gave 84 patches in session 17 and a
+  // 19k-face filleted cylinder 105 (4 surfaces). Each of these meshes is one G1 patch, so no
+  // patch of it may have fewer than 6 nodes.
+  const std::vector<Mesh> meshes{capsule(), rounded_edge(), plane_and_cylinder(), sheet_with_partial_fillet(),
+                                 to_mesh(torus_soup(3., 1., 48, 24, 0.3, 5u)), to_mesh(icosphere_soup(1., 4, 0.3))};
+  for(std::size_t i = 0; i < meshes.size(); ++i)
+  {
+    Mesh m = meshes[i];
+    auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+    auto g1 = m.add_property_map<Mesh::Face_index, std::size_t>("f:g1", 0).first;
+    INFO("mesh " << i);
+    const std::size_t n = SP::hybrid_partition(m, pid);
+    if(SP::g1_partition(m, g1) != 1) continue; // sheet_with_partial_fillet has creases
+    for(const auto& patch : nodes_per_patch(m, pid))
+    {
+      INFO("patch " << patch.first << " of " << n);
+      CHECK(patch.second.size() >= 6);
+    }
+  }
+}
+
+TEST_CASE("a union judged by its larger part's own fit merges as the union's fit does", "[g2][automatic][primitive]")
+{
+  // own_fit_ratio at its largest judges every union by a fit of the union: the merge of
+  // session 17, 20-90 % slower with clusters of 1 face. The fast judgement must not change
+  // what merges on these shapes, each several surfaces that curvature cuts into many pieces.
+  SP::G2_automatic_settings every_union_fitted;
+  every_union_fitted.own_fit_ratio = std::numeric_limits<std::size_t>::max() / 2;
+  const std::vector<Mesh> meshes{capsule(), rounded_edge(), revolved_cap(), to_mesh(torus_soup(3., 1., 48, 24, 0.3, 5u)),
+                                 to_mesh(pipe_elbow_soup(5., 1., 6., 24, 40, 32))};
+  for(std::size_t i = 0; i < meshes.size(); ++i)
+  {
+    Mesh fast = meshes[i], fitted = meshes[i];
+    auto a = fast.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+    auto b = fitted.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+    INFO("mesh " << i);
+    const std::size_t n = SP::hybrid_partition(fast, a);
+    CHECK(n == SP::hybrid_partition(fitted, b, SP::parameters::g2_automatic_settings(every_union_fitted)));
+    std::size_t same = 0;
+    for(auto f : fast.faces()) same += a[f] == b[f];
+    CHECK(double(same) >= 0.99 * double(fast.number_of_faces()));
+  }
+}
+
 TEST_CASE("stage_callback names the stages of Algorithm 1 in order", "[hybrid][parameters]")
 {
   Mesh m = rounded_edge();

@@ -499,21 +499,74 @@ inline bool creases_are_chord_kinks(const Mesh_state& st, const G2_settings& s, 
   return true;
 }
 
+// A patch's own primitive for the merge, made when first needed (`faces`: the patch's size
+// then, 0 for none yet), and whether the patch lies along it on `side` (Primitive_alignment).
+struct Own_fit
+{
+  Patch_fit fit;
+  std::size_t faces = 0;
+  int side = 1;
+  bool along = false;
+};
+
+inline Own_fit own_fit_of(const Mesh_state& st, const G2_settings& s, const std::vector<Index>& faces,
+                          std::vector<char>& node_seen)
+{
+  Own_fit own;
+  own.faces = faces.size();
+  own.fit = fit_patches_primitive(st, faces, std::vector<Index>(), node_seen, s.automatic.primitive_sample_faces);
+  if(!(own.fit.mean_edge_length > 0.)) return own;
+  const Primitive_alignment alignment =
+    alignment_with_primitive(st, faces, own.fit.primitive, std::cos(s.automatic.merge_normal_angle * CGAL_PI / 180.),
+                             s.automatic.primitive_sample_faces);
+  own.side = alignment.side();
+  own.along = alignment.share_across(own.side) <= 0.1;
+  return own;
+}
+
+// Whether the union of p and q is judged by the primitive of its larger part alone: that part
+// has at least `own_fit_ratio` times the faces of the other, whose nodes hardly move its fit.
+inline bool judged_by_larger_part(const G2_settings& s, const Patch_set& patches, Index p, Index q)
+{
+  const std::size_t a = patches.faces[p].size(), b = patches.faces[q].size();
+  return (std::max)(a, b) >= s.automatic.own_fit_ratio * (std::min)(a, b);
+}
+
 // The merge's measure for the neighbours p and q: the residual per edge length of their
 // union's primitive (union_primitive_residual_per_edge), infinite unless the creases between
-// them that G1 saw are chord kinks of it.
+// them that G1 saw are chord kinks of it. A union judged by its larger part takes that part's
+// own primitive (`own[larger]`, made): the worse of the two parts' RMS distances to it over
+// the larger part's mean edge length, and both parts along it. Without this, a patch that
+// takes in its many small neighbours one by one refits all its pairs each time; with clusters
+// of 1 face, that was 90 % of the automatic mode's time.
 inline double merge_residual(const Mesh_state& st, const G2_settings& s, const Patch_set& patches, Index p, Index q,
-                             std::vector<char>& node_seen)
+                             const std::vector<Own_fit>& own, std::vector<char>& node_seen)
 {
+  const double none = std::numeric_limits<double>::infinity();
+  const double minimum_cosine = std::cos(s.automatic.merge_normal_angle * CGAL_PI / 180.);
+  const bool p_larger = patches.faces[p].size() >= patches.faces[q].size();
+  const Index larger = p_larger ? p : q, smaller = p_larger ? q : p;
   Fitted_primitive primitive;
   int side = 0;
-  const double residual = union_primitive_residual_per_edge(
-    st, patches.faces[p], patches.faces[q], node_seen, s.automatic.primitive_sample_faces,
-    std::cos(s.automatic.merge_normal_angle * CGAL_PI / 180.), &primitive, &side);
+  double residual = none;
+  if(judged_by_larger_part(s, patches, p, q))
+  {
+    const Own_fit& o = own[larger];
+    if(!o.along ||
+       alignment_with_primitive(st, patches.faces[smaller], o.fit.primitive, minimum_cosine,
+                                s.automatic.primitive_sample_faces).share_across(o.side) > 0.1)
+      return none;
+    const double rms = nodes_rms_to_primitive(st, patches.faces[smaller], o.fit.primitive, node_seen,
+                                              s.automatic.primitive_sample_faces);
+    residual = (std::max)(o.fit.residual_per_edge, rms / o.fit.mean_edge_length);
+    primitive = o.fit.primitive;
+    side = o.side;
+  }
+  else
+    residual = union_primitive_residual_per_edge(st, patches.faces[p], patches.faces[q], node_seen,
+                                                 s.automatic.primitive_sample_faces, minimum_cosine, &primitive, &side);
   if(!(residual <= s.automatic.maximum_merge_residual) || !s.automatic.merge_across_creases) return residual;
-  const bool p_smaller = patches.faces[p].size() <= patches.faces[q].size();
-  return creases_are_chord_kinks(st, s, patches, patches.faces[p_smaller ? p : q], p_smaller ? q : p, primitive, side)
-           ? residual : std::numeric_limits<double>::infinity();
+  return creases_are_chord_kinks(st, s, patches, patches.faces[smaller], larger, primitive, side) ? residual : none;
 }
 
 // Beyond the paper (issue 14 item 4, the merge half; the manual, "Automatic mode"): an
@@ -530,37 +583,72 @@ inline void merge_patches_on_one_primitive(const Mesh_state& st, const G2_settin
   std::vector<std::pair<Index, Index>> pairs = neighbouring_patches(st, s, patches, first_domain);
   if(pairs.empty()) return;
 
-  std::map<std::pair<Index, Index>, double> union_residual;
-  // A patch that absorbs k neighbours one by one refits its pairs each time, O(k^2) fits: the
-  // fits are bounded by a multiple of the first pairs, so that no input makes the merge slow;
-  // once they are spent, only pairs already fitted may still merge. On ../shared/data the
-  // bound is never reached (the scores are the same without it).
-  std::size_t fits_left = s.automatic.merge_fits_per_pair * pairs.size() + s.automatic.merge_fit_allowance;
+  // A pair's measure, and the patch by whose own fit it was judged (judged_by_larger_part), or
+  // NO_FACE for a fit of the union.
+  struct Judgement
+  {
+    double residual;
+    Index judge;
+  };
+  std::map<std::pair<Index, Index>, Judgement> judged;
+  // A patch that absorbs k neighbours one by one refits its pairs each time, O(k^2) fits of
+  // unions: those fits are bounded by a multiple of the first pairs, so that no input makes the
+  // merge slow; once they are spent, only pairs judged by a part's own fit, or judged already,
+  // may still merge. With clusters of 1 face the bound was reached on 37k faces and left 60
+  // patches of 4-20 faces on their cylinders, before judgements by own fits were free.
+  std::size_t union_fits_left = s.automatic.merge_fits_per_pair * pairs.size() + s.automatic.merge_fit_allowance;
   // The fits of one round are independent: they run in parallel, the same pairs as in turn (the
-  // first ones not fitted yet, as many as are left). On the 20k torus the merge was 2/3 of the
+  // first ones not judged yet, as many as are left). On the 20k torus the merge was 2/3 of the
   // G2 stage.
   Scratch_per_thread<std::vector<char>> node_seen;
-  std::vector<std::pair<Index, Index>> to_fit;
+  auto sized = [&](std::vector<char>& seen) -> std::vector<char>& {
+    if(seen.size() != st.arrays.number_of_vertices) seen.assign(st.arrays.number_of_vertices, 0);
+    return seen;
+  };
+  auto larger_of = [&](Index x, Index y) { return patches.faces[x].size() >= patches.faces[y].size() ? x : y; };
+  std::vector<Own_fit> own(patches.size());
+  std::vector<Index> to_own;
+  std::vector<std::pair<Index, Index>> to_judge;
   std::vector<double> residual;
   while(true)
   {
-    to_fit.clear();
+    to_judge.clear();
     for(const auto& pq : pairs)
-      if(to_fit.size() < fits_left && union_residual.find(pq) == union_residual.end()) to_fit.push_back(pq);
-    fits_left -= to_fit.size();
-    residual.assign(to_fit.size(), 0.);
-    for_each_task_with_scratch<CGAL::Parallel_if_available_tag>(to_fit.size(), [&](std::size_t i, std::vector<char>& seen) {
-      if(seen.size() != st.arrays.number_of_vertices) seen.assign(st.arrays.number_of_vertices, 0);
-      residual[i] = merge_residual(st, s, patches, to_fit[i].first, to_fit[i].second, seen);
+    {
+      if(judged.find(pq) != judged.end()) continue;
+      if(judged_by_larger_part(s, patches, pq.first, pq.second)) to_judge.push_back(pq);
+      else if(union_fits_left > 0)
+      {
+        to_judge.push_back(pq);
+        --union_fits_left;
+      }
+    }
+    // first the own fits that these pairs need, then the pairs
+    to_own.clear();
+    for(const auto& pq : to_judge)
+      if(judged_by_larger_part(s, patches, pq.first, pq.second) && own[larger_of(pq.first, pq.second)].faces == 0)
+        to_own.push_back(larger_of(pq.first, pq.second));
+    std::sort(to_own.begin(), to_own.end());
+    to_own.erase(std::unique(to_own.begin(), to_own.end()), to_own.end());
+    for_each_task_with_scratch<CGAL::Parallel_if_available_tag>(to_own.size(), [&](std::size_t i, std::vector<char>& seen) {
+      own[to_own[i]] = own_fit_of(st, s, patches.faces[to_own[i]], sized(seen));
     }, node_seen);
-    for(std::size_t i = 0; i < to_fit.size(); ++i) union_residual.emplace(to_fit[i], residual[i]);
+    residual.assign(to_judge.size(), 0.);
+    for_each_task_with_scratch<CGAL::Parallel_if_available_tag>(to_judge.size(), [&](std::size_t i, std::vector<char>& seen) {
+      residual[i] = merge_residual(st, s, patches, to_judge[i].first, to_judge[i].second, own, sized(seen));
+    }, node_seen);
+    for(std::size_t i = 0; i < to_judge.size(); ++i)
+    {
+      const Index x = to_judge[i].first, y = to_judge[i].second;
+      judged.emplace(to_judge[i], Judgement{residual[i], judged_by_larger_part(s, patches, x, y) ? larger_of(x, y) : NO_FACE});
+    }
     std::pair<Index, Index> best{NO_FACE, NO_FACE};
     double best_residual = std::numeric_limits<double>::infinity();
     for(const auto& pq : pairs)
     {
-      const auto it = union_residual.find(pq);
-      if(it == union_residual.end()) continue; // no fits left for it
-      const double r = it->second;
+      const auto it = judged.find(pq);
+      if(it == judged.end()) continue; // no union fits left for it
+      const double r = it->second.residual;
       if(r <= s.automatic.maximum_merge_residual && r < best_residual)
       {
         best = pq;
@@ -568,8 +656,21 @@ inline void merge_patches_on_one_primitive(const Mesh_state& st, const G2_settin
       }
     }
     if(best.first == NO_FACE) break;
-    // q joins p
+    // q joins p. The larger part's own fit is kept until the patch has grown by a share of
+    // 1 / own_fit_ratio since it was made; while it is, the larger part's judgements of the
+    // neighbours that the smaller part did not touch stay as they were.
     const Index p = best.first, q = best.second;
+    const Index larger = larger_of(p, q), smaller = larger == p ? q : p;
+    Own_fit kept = own[larger];
+    if(double(patches.faces[p].size() + patches.faces[q].size()) >
+       double(kept.faces) * (1. + 1. / double(s.automatic.own_fit_ratio)))
+      kept = Own_fit();
+    own[p] = kept;
+    own[q] = Own_fit();
+    std::vector<Index> neighbours_of_smaller;
+    for(const auto& xy : pairs)
+      if(xy.first == smaller || xy.second == smaller) neighbours_of_smaller.push_back(xy.first == smaller ? xy.second : xy.first);
+    std::sort(neighbours_of_smaller.begin(), neighbours_of_smaller.end());
     std::vector<Index> both;
     std::merge(patches.faces[p].begin(), patches.faces[p].end(), patches.faces[q].begin(), patches.faces[q].end(),
                std::back_inserter(both));
@@ -585,9 +686,18 @@ inline void merge_patches_on_one_primitive(const Mesh_state& st, const G2_settin
     std::sort(renamed.begin(), renamed.end());
     renamed.erase(std::unique(renamed.begin(), renamed.end()), renamed.end());
     pairs.swap(renamed);
-    for(auto it = union_residual.begin(); it != union_residual.end();)
-      it = (it->first.first == p || it->first.second == p || it->first.first == q || it->first.second == q)
-             ? union_residual.erase(it) : std::next(it);
+    std::vector<std::pair<std::pair<Index, Index>, Judgement>> still_valid;
+    for(auto it = judged.begin(); it != judged.end();)
+    {
+      const Index x = it->first.first, y = it->first.second;
+      if(x != p && y != p && x != q && y != q) { ++it; continue; }
+      const Index other = (x == p || x == q) ? y : x;
+      if(kept.faces != 0 && it->second.judge == larger && other != smaller &&
+         !std::binary_search(neighbours_of_smaller.begin(), neighbours_of_smaller.end(), other))
+        still_valid.push_back({{(std::min)(p, other), (std::max)(p, other)}, Judgement{it->second.residual, p}});
+      it = judged.erase(it);
+    }
+    for(const auto& kv : still_valid) judged.insert(kv);
   }
 }
 
@@ -1044,6 +1154,64 @@ inline bool split_misfits(const Mesh_state& st, const G2_settings& s, Patch_set&
   return true;
 }
 
+// Step 5: a patch from `first_domain` on, outside G1 patches with user markers, with fewer
+// than 6 nodes holds no primitive of its own (fit_patches_primitive needs 6), so it is no
+// surface an engineer could name: it joins the neighbour in its G1 patch with which it shares
+// the longest border (ties: the larger one). With clusters of one face, the faces between two
+// grown regions stay as patches of 1-2 faces that fit neither neighbour (101 on a 19k-face
+// filleted cylinder). A whole G1 patch, such as the two triangles of a tessellated plane, has
+// no such neighbour and stays. Returns whether any patch joined another.
+inline bool absorb_patches_without_a_surface(const Mesh_state& st, const G2_settings& s, Patch_set& patches,
+                                             std::size_t first_domain)
+{
+  const Face_graph_arrays& a = st.arrays;
+  // a connected set of k >= 5 triangles or quads has at least 6 nodes
+  const std::size_t surely_enough_faces = 5, minimum_nodes = 6;
+  bool any = false;
+  std::vector<Index> nodes;
+  std::map<Index, double> border;
+  // a patch may join a neighbour that is too small itself; the union is looked at again
+  for(bool changed = true; changed;)
+  {
+    changed = false;
+    for(std::size_t p = first_domain; p < patches.size(); ++p)
+    {
+      const std::vector<Index>& faces = patches.faces[p];
+      if(faces.empty() || faces.size() >= surely_enough_faces || s.user_markers.count(st.g1[faces.front()]) != 0)
+        continue;
+      nodes.clear();
+      for(Index f : faces)
+        for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c) nodes.push_back(a.corner_vertex[c]);
+      std::sort(nodes.begin(), nodes.end());
+      if(std::size_t(std::unique(nodes.begin(), nodes.end()) - nodes.begin()) >= minimum_nodes) continue;
+      border.clear();
+      for(Index f : faces)
+        for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+        {
+          const Index g = a.corner_neighbor[c];
+          if(g == NO_FACE || st.barrier_corner[c] || st.g1[g] != st.g1[f] || patches.labels[g] == Index(p) ||
+             patches.labels[g] < first_domain)
+            continue;
+          border[patches.labels[g]] += norm(sub(a.point(a.corner_vertex[next_corner(a, f, c)]), a.point(a.corner_vertex[c])));
+        }
+      Index best = NO_FACE;
+      for(const auto& qb : border)
+        if(best == NO_FACE || qb.second > border[best] ||
+           (qb.second == border[best] && patches.faces[qb.first].size() > patches.faces[best].size()))
+          best = qb.first;
+      if(best == NO_FACE) continue;
+      std::vector<Index> both;
+      std::merge(patches.faces[best].begin(), patches.faces[best].end(), faces.begin(), faces.end(),
+                 std::back_inserter(both));
+      for(Index f : faces) patches.labels[f] = best;
+      patches.faces[best].swap(both);
+      patches.faces[p].clear();
+      changed = any = true;
+    }
+  }
+  return any;
+}
+
 // The automatic mode on the domains from `first_domain` on (Algorithm 1, step 2, beyond the
 // paper), step by step. A domain of a G1 patch with user markers gets their one pass instead.
 // `peak_separation` is automatic_peak_separations()'s; the histogram of each domain's first
@@ -1088,6 +1256,8 @@ inline void automatic_g2_partition(const Mesh_state& st, const G2_settings& s,
   // 4. A patch on no primitive splits into the primitives that cover it, unless it is freeform.
   if(s.automatic.split_misfits && split_misfits(st, s, patches, first_domain, scratch))
     merge_patches_on_one_primitive(st, s, patches, first_domain);
+  // 5. What is too small to hold a surface joins a neighbour.
+  absorb_patches_without_a_surface(st, s, patches, first_domain);
 }
 
 } // namespace internal

@@ -84,7 +84,7 @@ struct G2_automatic_settings
   /// (session 17): the merge puts the pieces of one surface together again, and a fillet of one
   /// or two rows has 10-30 faces (coarse recall: random 0.668 -> 0.719, real 0.800 -> 0.864;
   /// 3 and 1 gained more, at 1.6 and 5.7 times the automatic mode's time on ../shared/data)
-  std::size_t minimum_cluster_size = 5;
+  std::size_t minimum_cluster_size = 1;
   /// layers of leftover faces that snap to the neighbouring grown region whose median they
   /// match best, >= 0: nodes on a G2 boundary take in-between values, which otherwise make
   /// extra strips (48 patches instead of 26 on the filleted box without it)
@@ -175,6 +175,11 @@ struct G2_automatic_settings
   /// `../shared/data` (same scores without it)
   std::size_t merge_fits_per_pair = 8;
   std::size_t merge_fit_allowance = 64; ///< see `merge_fits_per_pair`
+  /// a union whose larger part has at least this many times the faces of the other is judged
+  /// by the larger part's own primitive, made once and kept until the part has grown by a
+  /// share of 1 / `own_fit_ratio`, >= 2: the nodes of a small part hardly move the fit, and a
+  /// patch that takes in its small neighbours one by one no longer refits all its pairs
+  std::size_t own_fit_ratio = 16;
   /// after the merge, a patch on one primitive takes from a neighbour on none the faces on
   /// its primitive when what is left of the neighbour lies on primitives piece by piece (a
   /// torus bend between cylinders of its tube radius); the merge then runs again
@@ -288,7 +293,8 @@ inline void check_automatic_settings(const G2_automatic_settings& a)
     {"minimum_misfit_residual", in(a.minimum_misfit_residual, 0., inf) && a.minimum_misfit_residual < inf},
     {"maximum_misfit_pieces", a.maximum_misfit_pieces >= 2}, {"maximum_misfit_leftover", in(a.maximum_misfit_leftover, 0., 1.)},
     {"misfit_seed_faces", a.misfit_seed_faces >= 6}, {"misfit_seed_candidates", a.misfit_seed_candidates >= 1},
-    {"misfit_refits", a.misfit_refits >= 1}, {"minimum_curvature_jump", in(a.minimum_curvature_jump, 0., 2.)}};
+    {"misfit_refits", a.misfit_refits >= 1}, {"own_fit_ratio", a.own_fit_ratio >= 2},
+    {"minimum_curvature_jump", in(a.minimum_curvature_jump, 0., 2.)}};
   for(const auto& c : checks)
     if(!c.ok) throw Invalid_input(std::string("G2_automatic_settings::") + c.name + " is out of its range (see its documentation)");
 }

@@ -516,6 +516,32 @@ inline Primitive_alignment alignment_with_primitive(const Mesh_state& st, const 
   return out;
 }
 
+// The RMS distance to `primitive` of the nodes of `faces` with valid records (every k-th face
+// of more than `maximum_faces`); infinity without such a node.
+inline double nodes_rms_to_primitive(const Mesh_state& st, const std::vector<Index>& faces,
+                                     const Fitted_primitive& primitive, std::vector<char>& node_seen,
+                                     std::size_t maximum_faces)
+{
+  const Face_graph_arrays& a = st.arrays;
+  const std::size_t stride = faces.size() > maximum_faces ? (faces.size() + maximum_faces - 1) / maximum_faces : 1;
+  double sum = 0.;
+  std::size_t n = 0;
+  for(std::size_t k = 0; k < faces.size(); k += stride)
+    for(std::size_t c = a.face_start[faces[k]]; c < a.face_start[faces[k] + 1]; ++c)
+    {
+      const Index v = a.corner_vertex[c];
+      if(node_seen[v] || !st.corner(c).valid) continue;
+      node_seen[v] = 1;
+      const Vec3 p = a.point(v);
+      const double d = primitive.distance(Eigen::Vector3d(p[0], p[1], p[2]));
+      sum += d * d;
+      ++n;
+    }
+  for(std::size_t k = 0; k < faces.size(); k += stride)
+    for(std::size_t c = a.face_start[faces[k]]; c < a.face_start[faces[k] + 1]; ++c) node_seen[a.corner_vertex[c]] = 0;
+  return n > 0 ? std::sqrt(sum / double(n)) : std::numeric_limits<double>::infinity();
+}
+
 // The merge's measure: the residual per edge length of the union's primitive (see
 // fit_patches_primitive), or infinity when the union has too few nodes to fit one (a residual
 // of 0 there merged the two-triangle planes of a CAD tessellation into their neighbours) or

@@ -471,6 +471,19 @@ int run(int argc, char** argv)
     const double t_ply = best_time(reps, [&] { SP::IO::write_partitioned_mesh(scratch_output(".ply"), in, labels); });
     row(c.name, "write labels", nf, "faces", t_write);
     row(c.name, "write PLY", nf, "faces", t_ply);
+    // the FE formats' readers on the same mesh as shells, against our .msh read (goal <= 1.5x)
+    {
+      double t_msh = 0.;
+      for(const char* extension : {".msh", ".bdf", ".k"})
+      {
+        const std::string path = scratch_output(std::string("_fe") + extension);
+        SP::IO::write_partitioned_mesh(path, in, labels);
+        const double t = best_time(reps, [&] { Mesh m; SP::IO::read_polygon_mesh_in_order(path, m); });
+        if(t_msh == 0.) t_msh = t;
+        row(c.name, std::string("read ") + extension + " (shells)", nf, "faces", t, t_msh, "our .msh read");
+        std::remove(path.c_str());
+      }
+    }
     const double t_cli = t_read + t_hybrid + t_write + t_ply;
     row(c.name, "read+pipeline+write (CLI work)", nf, "faces", t_cli, t_cgal_read, "CGAL read");
     double cli_seconds = 0., cli_mb = 0.;

@@ -6,7 +6,9 @@
 //   partition(points, faces, g1_angle=30, g2="auto", planar=False, planar_angle=5, curvature=None,
 //             bins=50, markers=None, estimator="quadric", return_report=False) -> labels [, report]
 //   curvatures(points, faces, estimator="quadric", g1_angle=30) -> (n, 5): k1, k2, mean, gaussian, k12
-//   write_partition(path, points, faces, labels)   .ply, .off, .msh, .vtu or .inp, as the CLI's -o
+//   write_partition(path, points, faces, labels)   every writable format of IO/mesh_formats.h, as the CLI's -o
+//   from_meshio(mesh) -> (points, faces, cells, point_index)   the surface of a meshio.Mesh
+//   to_meshio(points, faces, labels) -> meshio.Mesh           with cell data "patch"
 //
 // Bad input raises ValueError with the library's message; the GIL is released while the
 // library computes.
@@ -16,6 +18,7 @@
 
 #include <CGAL/Surface_partitioning/hybrid_partition.h>
 #include <CGAL/Surface_partitioning/IO/partition_report.h>
+#include <CGAL/Surface_partitioning/IO/fe_model.h>
 #include <CGAL/Surface_partitioning/IO/polygon_mesh_io.h>
 
 #include <pybind11/numpy.h>
@@ -238,6 +241,141 @@ void write_partition(const std::string& path, const py::object& points, const py
   SP::IO::write_partitioned_mesh(path, in, patch, SP::IO::Partition_fields());
 }
 
+// meshio's cell types read by from_meshio(): the shape of their corners (VTK's node order,
+// which is the package's; higher-order cells keep their corners)
+const std::map<std::string, SP::IO::Element_shape>& meshio_shapes()
+{
+  typedef SP::IO::Element_shape S;
+  static const std::map<std::string, S> shapes{
+    {"triangle", S::TRIANGLE}, {"triangle6", S::TRIANGLE}, {"triangle7", S::TRIANGLE},
+    {"quad", S::QUADRILATERAL}, {"quad8", S::QUADRILATERAL}, {"quad9", S::QUADRILATERAL},
+    {"tetra", S::TETRAHEDRON}, {"tetra10", S::TETRAHEDRON}, {"hexahedron", S::HEXAHEDRON},
+    {"hexahedron20", S::HEXAHEDRON}, {"hexahedron27", S::HEXAHEDRON}, {"wedge", S::PRISM}, {"wedge15", S::PRISM},
+    {"pyramid", S::PYRAMID}, {"pyramid13", S::PYRAMID}};
+  return shapes;
+}
+
+py::tuple from_meshio(const py::object& mesh)
+{
+  if(!py::hasattr(mesh, "points") || !py::hasattr(mesh, "cells"))
+    throw SP::Invalid_input("from_meshio() takes a meshio.Mesh (with .points and .cells)");
+  SP::IO::FE_model model;
+  model.format = "meshio";
+  for(const Point& p : points_from(mesh.attr("points")))
+  {
+    model.nodes.push_back({p.x(), p.y(), p.z()});
+    model.node_ids.push_back((long long)model.node_ids.size());
+  }
+  std::vector<std::array<std::int64_t, 2>> cell_of_element; // meshio block, cell in block
+  std::int64_t block = 0;
+  for(const py::handle cells : mesh.attr("cells"))
+  {
+    const std::string type = py::str(cells.attr("type"));
+    const auto shape = meshio_shapes().find(type);
+    const auto data = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(cells.attr("data"));
+    if(!data || data.ndim() != 2) throw SP::Invalid_input("from_meshio(): the cells of type " + type + " are not a 2-D array");
+    if(shape == meshio_shapes().end())
+    {
+      model.number_of_ignored_elements += std::size_t(data.shape(0)); // vertices, lines, polygons, ...
+      model.ignored_element_types.push_back(type);
+      ++block;
+      continue;
+    }
+    const std::size_t corners = SP::IO::corner_count(shape->second);
+    if(std::size_t(data.shape(1)) < corners)
+      throw SP::Invalid_input("from_meshio(): cells of type " + type + " with " + std::to_string(data.shape(1)) + " nodes");
+    auto d = data.unchecked<2>();
+    std::vector<std::size_t> element(corners);
+    for(py::ssize_t c = 0; c < data.shape(0); ++c)
+    {
+      for(std::size_t k = 0; k < corners; ++k)
+      {
+        const std::int64_t v = d(c, py::ssize_t(k));
+        if(v < 0 || std::size_t(v) >= model.nodes.size())
+          throw SP::Invalid_input("from_meshio(): cell " + std::to_string(c) + " of type " + type + " has point index " +
+                                  std::to_string(v) + " (" + std::to_string(model.nodes.size()) + " points)");
+        element[k] = std::size_t(v);
+      }
+      model.add_element(shape->second, (long long)model.number_of_elements(), element);
+      cell_of_element.push_back({block, std::int64_t(c)});
+    }
+    ++block;
+  }
+  SP::IO::FE_surface surface;
+  {
+    py::gil_scoped_release release;
+    surface = SP::IO::extract_boundary_surface(model, "from_meshio()");
+  }
+  py::array_t<double> points({py::ssize_t(surface.points.size()), py::ssize_t(3)});
+  auto p = points.mutable_unchecked<2>();
+  py::array_t<std::int64_t> point_index(py::ssize_t(surface.points.size()));
+  for(std::size_t i = 0; i < surface.points.size(); ++i)
+  {
+    for(int k = 0; k < 3; ++k) p(py::ssize_t(i), k) = surface.points[i][std::size_t(k)];
+    point_index.mutable_at(py::ssize_t(i)) = std::int64_t(surface.point_node[i]);
+  }
+  py::array_t<std::int64_t> cells({py::ssize_t(surface.polygons.size()), py::ssize_t(3)});
+  auto c = cells.mutable_unchecked<2>();
+  for(std::size_t f = 0; f < surface.polygons.size(); ++f)
+  {
+    c(py::ssize_t(f), 0) = cell_of_element[surface.face_element[f]][0];
+    c(py::ssize_t(f), 1) = cell_of_element[surface.face_element[f]][1];
+    c(py::ssize_t(f), 2) = surface.face_local_face[f];
+  }
+  bool uniform = true;
+  for(const auto& q : surface.polygons) uniform = uniform && q.size() == surface.polygons.front().size();
+  py::object faces;
+  if(!uniform || surface.polygons.empty()) faces = py::cast(surface.polygons);
+  else
+  {
+    py::array_t<std::int64_t> a({py::ssize_t(surface.polygons.size()), py::ssize_t(surface.polygons.front().size())});
+    auto f = a.mutable_unchecked<2>();
+    for(std::size_t i = 0; i < surface.polygons.size(); ++i)
+      for(std::size_t k = 0; k < surface.polygons[i].size(); ++k) f(py::ssize_t(i), py::ssize_t(k)) = std::int64_t(surface.polygons[i][k]);
+    faces = a;
+  }
+  return py::make_tuple(points, faces, cells, point_index);
+}
+
+py::object to_meshio(const py::object& points, const py::object& faces, const py::object& labels)
+{
+  py::module_ meshio = py::module_::import("meshio"); // ImportError without it
+  Soup soup = soup_from(points, faces, "to_meshio()");
+  const auto ids = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(labels);
+  if(!ids || ids.ndim() != 1 || std::size_t(ids.shape(0)) != soup.polygons.size())
+    throw SP::Invalid_input("labels must be a 1-D integer array with one id per face (" +
+                            std::to_string(soup.polygons.size()) + " faces)");
+  std::vector<std::vector<std::size_t>> by_size[2];
+  std::vector<std::int64_t> patch_by_size[2];
+  for(std::size_t f = 0; f < soup.polygons.size(); ++f)
+  {
+    const std::size_t n = soup.polygons[f].size();
+    if(n != 3 && n != 4) throw SP::Invalid_input("to_meshio(): face " + std::to_string(f) + " has " + std::to_string(n) +
+                                                 " corners (meshio blocks of triangles and quads only)");
+    by_size[n - 3].push_back(soup.polygons[f]);
+    patch_by_size[n - 3].push_back(ids.at(py::ssize_t(f)));
+  }
+  py::list cells, patch;
+  const char* type[2] = {"triangle", "quad"};
+  for(int k = 0; k < 2; ++k)
+  {
+    if(by_size[k].empty()) continue;
+    py::array_t<std::int64_t> a({py::ssize_t(by_size[k].size()), py::ssize_t(3 + k)});
+    auto w = a.mutable_unchecked<2>();
+    for(std::size_t i = 0; i < by_size[k].size(); ++i)
+      for(int j = 0; j < 3 + k; ++j) w(py::ssize_t(i), j) = std::int64_t(by_size[k][i][std::size_t(j)]);
+    cells.append(py::make_tuple(type[k], a));
+    patch.append(py::array_t<std::int64_t>(py::ssize_t(patch_by_size[k].size()), patch_by_size[k].data()));
+  }
+  py::array_t<double> p({py::ssize_t(soup.points.size()), py::ssize_t(3)});
+  auto w = p.mutable_unchecked<2>();
+  for(std::size_t i = 0; i < soup.points.size(); ++i)
+    for(int k = 0; k < 3; ++k) w(py::ssize_t(i), k) = soup.points[i][k];
+  py::dict cell_data;
+  cell_data["patch"] = patch;
+  return meshio.attr("Mesh")(p, cells, py::arg("cell_data") = cell_data);
+}
+
 } // namespace
 
 PYBIND11_MODULE(surface_partitioning, m)
@@ -269,6 +407,17 @@ PYBIND11_MODULE(surface_partitioning, m)
         py::arg("g1_angle") = 30.,
         "Nodal curvatures, per G1 patch (a vertex on several reports the one with the most faces around it).\n"
         "Returns an (n, 5) float64 array: k1, k2, mean, gaussian, k12 (convex-positive; NaN where no estimate).");
+  m.def("from_meshio", &from_meshio, py::arg("mesh"),
+        "The surface of a meshio.Mesh: its surface cells, or the boundary of its volume cells (faces used by\n"
+        "one volume cell, outward), as for the finite element formats. Cells: triangle(6, 7), quad(8, 9),\n"
+        "tetra(10), hexahedron(20, 27), wedge(15), pyramid(13), by their corners; other types are skipped.\n"
+        "Returns (points, faces, cells, point_index): the surface's points (n, 3), its faces ((m, 3), (m, 4)\n"
+        "or a list of lists), for each face (meshio cell block, cell in that block, local face from 0 in\n"
+        "Abaqus order or -1 for a surface cell) as an (m, 3) int64 array, and each point's index in mesh.points.\n"
+        "Together with partition() and to_meshio(), every format meshio reads and writes.");
+  m.def("to_meshio", &to_meshio, py::arg("points"), py::arg("faces"), py::arg("labels"),
+        "A meshio.Mesh of the faces with their patch ids as cell data 'patch': a block of triangles, then\n"
+        "one of quads, each in face order. Needs meshio (Debian: python3-meshio); ImportError without it.");
   m.def("write_partition", &write_partition, py::arg("path"), py::arg("points"), py::arg("faces"), py::arg("labels"),
         write_doc.c_str());
 }

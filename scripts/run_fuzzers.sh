@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-600}
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
   -DSP_BUILD_TESTS=OFF -DSP_BUILD_BENCHMARKS=OFF -DSP_BUILD_FUZZERS=ON >/dev/null
-targets=(fuzz_read_msh fuzz_read_vtk fuzz_read_vtu fuzz_read_inp fuzz_read_off fuzz_partition)
+targets=(fuzz_read_msh fuzz_read_vtk fuzz_read_vtu fuzz_read_inp fuzz_read_bdf fuzz_read_k fuzz_read_off fuzz_partition)
 cmake --build build-fuzz -j2 --target "${targets[@]}"
 run() {
   local t=$1 seeds

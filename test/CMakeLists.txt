@@ -87,4 +87,8 @@ if(SP_SYSTEM_PYTHON AND TARGET surface_partitioning_python)
            ${SP_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/examples/python/partition_mesh.py
            ${CMAKE_SOURCE_DIR}/examples/data/plate_holes.off ${CMAKE_CURRENT_BINARY_DIR}/plate_holes_patches.vtu)
   set_tests_properties(example_python PROPERTIES PASS_REGULAR_EXPRESSION "16 patches")
+  add_test(NAME example_python_meshio COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
+           ${SP_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/examples/python/partition_with_meshio.py ""
+           ${CMAKE_CURRENT_BINARY_DIR}/plate_patches_meshio.xdmf)
+  set_tests_properties(example_python_meshio PROPERTIES SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION "16 patches")
 endif()

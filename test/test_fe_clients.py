@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Our finite element outputs, checked by the real clients: Gmsh (python3-gmsh), VTK
-(python3-vtk9) and CalculiX (calculix-ccx).
+(python3-vtk9), CalculiX (calculix-ccx) and meshio (python3-meshio).
 
   test_fe_clients.py TOOL BREP WORKDIR
 
@@ -15,6 +15,10 @@
 5. CalculiX solves a static model of the tetrahedral part: our largest patch fixed, our second
    largest loaded by a pressure *DLOAD on our *SURFACE; the run must finish with non-zero
    displacements on the loaded patch.
+6. Nastran and LS-DYNA: the tetrahedral part and the surface mesh go through our .bdf and .k
+   and come back with the patches of the .msh path, label for label. meshio reads our .bdf
+   (the same nodes and elements, the patch as the property id) and we read the .bdf meshio
+   writes of the tetrahedra (the same patches).
 A client that is not installed is skipped with a loud message (exit 77 if all are missing).
 """
 import os
@@ -69,6 +73,10 @@ try:
 except ImportError:
     vtk = None
 ccx = shutil.which("ccx")
+try:
+    import meshio
+except ImportError:
+    meshio = None
 
 if gmsh is None:
     print("\n*** SKIPPED: python3-gmsh is not installed; no Gmsh check and no tetrahedral part ***\n")
@@ -237,6 +245,38 @@ U
     moving = sum(1 for v in values if max(abs(x) for x in v) > 1e-9)
     check(len(values) > 0 and moving > 0.9 * len(values),
           f"CalculiX reports displacements on the loaded patch PATCH_{loaded}: {moving} of {len(values)} nodes move")
+
+# ---- 6. Nastran and LS-DYNA, and meshio's Nastran ------------------------------------------------
+tet_labels = read_labels(W("part_tet.msh.labels"))
+for model, reference in [("part_tet.msh", tet_labels), ("part_surface.msh", surface_labels)]:
+    for ext in [".bdf", ".k"]:
+        out = W(model + ".patches" + ext)
+        run(W(model), "-o", out, "--quiet")
+        run(out, "--labels", out + ".labels", "--quiet")
+        check(read_labels(out + ".labels") == reference,
+              f"{model} through our {ext}: the same {len(set(reference))} patches, label for label")
+if meshio is None:
+    print("\n*** SKIPPED: python3-meshio is not installed; our .bdf is not checked by meshio ***\n")
+    skipped.append("meshio")
+else:
+    shells = meshio.read(W("part_surface.msh.patches.bdf"), file_format="nastran")
+    gm = meshio.read(W("part_surface.msh"))
+    triangles = sum(len(c.data) for c in shells.cells if c.type == "triangle")
+    refs = [int(x) for c, r in zip(shells.cells, shells.cell_data["nastran:ref"]) if c.type == "triangle" for x in r]
+    check(len(shells.points) == len(gm.points) and triangles == len(surface_labels),
+          f"meshio reads our shell .bdf: {len(shells.points)} nodes, {triangles} triangles")
+    check(refs == [l + 1 for l in surface_labels], "meshio reads our shell .bdf: the property id of each element is its patch + 1")
+    solids = meshio.read(W("part_tet.msh.patches.bdf"), file_format="nastran")
+    tets = sum(len(c.data) for c in solids.cells if c.type == "tetra")
+    check(tets == sum(len(c.data) for c in meshio.read(W("part_tet.msh")).cells if c.type == "tetra") and tets > 0,
+          f"meshio reads our solid .bdf: {tets} tetrahedra")
+    # meshio writes the tetrahedra as Nastran; we read its file
+    tet_only = meshio.Mesh(solids.points, [(c.type, c.data) for c in solids.cells if c.type == "tetra"])
+    meshio.write(W("meshio_tet.bdf"), tet_only, file_format="nastran")
+    run(W("meshio_tet.bdf"), "--labels", W("meshio_tet.labels"), "--quiet")
+    again = read_labels(W("meshio_tet.labels"))
+    check(len(again) == len(tet_labels) and rand_index(again, tet_labels) == 1.0,
+          f"meshio's .bdf of the tetrahedra partitions as ours ({len(set(again))} patches)")
 
 if skipped:
     print("\n*** SKIPPED clients: " + ", ".join(skipped) + " ***\n")

@@ -1,5 +1,5 @@
-// Finite element formats: boundary extraction from volume elements, the Gmsh, VTK and Abaqus
-// readers and writers, and the bad-input catalogue for them.
+// Finite element formats: boundary extraction from volume elements, the Gmsh, VTK, Abaqus,
+// Nastran and LS-DYNA readers and writers, and the bad-input catalogue for them.
 #define CATCH_CONFIG_MAIN
 #include <catch2/catch.hpp>
 
@@ -288,4 +288,207 @@ TEST_CASE("writers: .msh, .vtu and .inp round-trip through our readers", "[fe]")
       CHECK(text.find(name) != std::string::npos);
   }
   std::remove("sp_fe_rt_fields.vtu");
+}
+
+namespace {
+
+// Nastran small field: field 1 left-justified in 8 columns, data fields right-justified.
+std::string small_field(const std::vector<std::string>& f)
+{
+  std::string line;
+  for(std::size_t i = 0; i < f.size(); ++i)
+    line += i == 0 ? f[i] + std::string(8 - f[i].size(), ' ') : std::string(8 - f[i].size(), ' ') + f[i];
+  return line + "\n";
+}
+
+std::string text_of(const std::string& path)
+{
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+} // namespace
+
+TEST_CASE("Nastran bulk data: small, large and free fields, continuations, INCLUDE, solids by their corners", "[fe][nastran]")
+{
+  // the two unit cubes of two_hex_nodes as CHEXA, every form of card once
+  write("sp_fe_nas_grids.bdf", "$ grids 9-12, included\n" + small_field({"GRID", "9", "", "2.", "0.", "0."}) +
+                               "GRID,10,,2.0,1.0,0.0\n"
+                               "GRID*,11,,2.0,0.0\n*,1.0\n" +
+                               small_field({"GRID", "12", "0", "20.-1", "1.", ".1+1"}));
+  const std::string deck =
+    "SOL 101\nCEND\nTITLE = two cubes\nBEGIN BULK\n" + small_field({"GRID", "1", "", "0.", "0.", "0."}) +
+    small_field({"GRID", "2", "", "1.", "0.", "0."}) + small_field({"GRID", "3", "", "1.", "1.", "0."}) +
+    small_field({"GRID", "4", "", "0.", "1.", "0."}) + small_field({"GRID", "5", "", "0.", "0.", "1."}) +
+    // large field: GRID* with a '*' continuation, 16 columns
+    "GRID*                  6                              1.              0.\n*                     1.\n" +
+    small_field({"GRID", "7", "", "1.", "1.", "1.D0"}) + "GRID,8,,0.,1.,1. $ free field\n"
+    "INCLUDE 'sp_fe_nas_grids.bdf'\n" +
+    // a continuation marked '+' in field 10 and field 1
+    small_field({"CHEXA", "11", "1", "1", "2", "3", "4", "5", "6", "+A"}) + small_field({"+A", "7", "8"}) +
+    // a free-field card continued by a line that starts with a comma
+    "CHEXA,12,1,2,9,10,3,6,11\n,12,7\n" +
+    small_field({"CBAR", "20", "1", "1", "2"}) + small_field({"PSOLID", "1", "1"}) + "ENDDATA\n" +
+    small_field({"GRID", "99", "", "9.", "9.", "9."});
+  Mesh m;
+  const IO::Input_summary s = read("sp_fe_two_hex.bdf", deck, m);
+  std::remove("sp_fe_nas_grids.bdf");
+  CHECK(s.from_volume);
+  CHECK(s.number_of_volume_elements == 2);
+  CHECK(s.number_of_polygons == 10); // the shared face is inside
+  CHECK(s.number_of_points == 12);   // grid 99 is after ENDDATA
+  CHECK(s.number_of_ignored_elements == 1);
+  CHECK(s.fe_model->ignored_element_types == std::vector<std::string>{"CBAR"});
+  CHECK(s.fe_model->element_groups == std::vector<long long>{1, 1});
+  CHECK(enclosed_volume(s) == Approx(2.0)); // 20.-1 = 2.0 and .1+1 = 1.0
+  for(long long id : s.polygon_element_ids) CHECK((id == 11 || id == 12));
+
+  // shells: CTRIA6 and CQUAD8 by their corners, a blank PID is the element id
+  const IO::Input_summary shells = read("sp_fe_shells.nas",
+    "GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nGRID,3,,1.,1.,0.\nGRID,4,,0.,1.,0.\nGRID,5,,2.,0.,0.\n"
+    "GRID,6,,.5,0.,0.\nGRID,7,,1.,.5,0.\nGRID,8,,.5,1.,0.\nGRID,9,,0.,.5,0.\nGRID,10,,1.5,0.,0.\nGRID,11,,1.5,.5,0.\n"
+    "CQUAD8,7,3,1,2,3,4,6,7,+\n+,8,9\nCTRIA6,8,,2,5,3,10,11,7\n", m);
+  CHECK(!shells.from_volume);
+  CHECK(shells.number_of_quads == 1);
+  CHECK(shells.number_of_triangles == 1);
+  CHECK(shells.polygon_element_ids == std::vector<long long>{7, 8});
+  CHECK(shells.fe_model->element_groups == std::vector<long long>{3, 8});
+}
+
+TEST_CASE("LS-DYNA keyword files: fixed and comma forms, *PART titles, *INCLUDE, degenerate solids", "[fe][lsdyna]")
+{
+  // written by hand from the keyword manual's layouts: *NODE nid (8) x y z (16 each) tc rc;
+  // *ELEMENT_SOLID eid pid n1..n8 (8 each); *PART a title line, then pid secid mid (10 each)
+  write("sp_fe_dyna_nodes.k", "*KEYWORD\n*NODE\n       9             2.0             0.0             0.0\n"
+                              "10,2.0,1.0,0.0\n11,2.0,0.0,1.0\n12,2.0,1.0,1.0\n*END\n");
+  const std::string deck =
+    "*KEYWORD\n$ two cubes: one hexahedron, one hexahedron written as two prisms\n*PART\nleft cube\n"
+    "         1         1         1\n*PART\nright cube\n         2         1         1\n*NODE\n"
+    "$#   nid               x               y               z      tc      rc\n"
+    "       1             0.0             0.0             0.0       0       0\n"
+    "       2             1.0             0.0             0.0\n       3             1.0             1.0             0.0\n"
+    "       4             0.0             1.0             0.0\n       5             0.0             0.0             1.0\n"
+    "       6           1.e+0             0.0             1.0\n       7             1.0             1.0             1.0\n"
+    "8,0.0,1.0,1.0\n*INCLUDE\nsp_fe_dyna_nodes.k\n*ELEMENT_SOLID\n"
+    "      11       1       1       2       3       4       5       6       7       8\n"
+    // the right cube as two prisms, n5 = n6 and n7 = n8: triangles (n1 n2 n5) and (n4 n3 n7) are
+    // 2 9 10 / 6 11 12 and 2 10 3 / 6 12 7 (the second in the two-line form)
+    "      12       2       2       9      11       6      10      10      12      12\n"
+    "*ELEMENT_SOLID\n      13       2\n       2      10      12       6       3       3       7       7\n"
+    "*ELEMENT_BEAM\n      20       1       1       2\n*END\n*NODE\n      99             9.0             9.0             9.0\n";
+  Mesh m;
+  const IO::Input_summary s = read("sp_fe_two_cubes.k", deck, m);
+  std::remove("sp_fe_dyna_nodes.k");
+  CHECK(s.from_volume);
+  CHECK(s.number_of_volume_elements == 3);
+  CHECK(s.fe_model->element_shapes == std::vector<IO::Element_shape>{IO::Element_shape::HEXAHEDRON, IO::Element_shape::PRISM,
+                                                                      IO::Element_shape::PRISM});
+  CHECK(s.fe_model->element_groups == std::vector<long long>{1, 2, 2});
+  CHECK(s.fe_model->group_names.at(2) == "right cube");
+  CHECK(s.fe_model->ignored_element_types == std::vector<std::string>{"ELEMENT_BEAM"});
+  CHECK(s.number_of_points == 12); // node 99 is after *END
+  CHECK(enclosed_volume(s) == Approx(2.0));
+  CHECK(s.number_of_polygons == 5 + 4 + 3); // the left cube's 5 outer quads; the prisms' 4 triangles, 3 outer quads
+
+  // a tetrahedron written as a hexahedron, and a pyramid
+  const IO::Input_summary t = read("sp_fe_tet.key",
+    "*KEYWORD\n*NODE\n1,0,0,0\n2,1,0,0\n3,0,1,0\n4,0,0,1\n5,1,1,0\n*ELEMENT_SOLID\n1,1,1,2,3,4,4,4,4,4\n"
+    "*ELEMENT_SOLID\n2,1,2,5,3,3,4,4,4,4\n*END\n", m);
+  CHECK(t.fe_model->element_shapes == std::vector<IO::Element_shape>{IO::Element_shape::TETRAHEDRON, IO::Element_shape::TETRAHEDRON});
+  const IO::Input_summary p = read("sp_fe_pyramid.dyn",
+    "*KEYWORD\n*NODE\n1,0,0,0\n2,1,0,0\n3,1,1,0\n4,0,1,0\n5,.5,.5,1\n*ELEMENT_SOLID\n1,1,1,2,3,4,5,5,5,5\n*END\n", m);
+  CHECK(p.fe_model->element_shapes == std::vector<IO::Element_shape>{IO::Element_shape::PYRAMID});
+  CHECK(enclosed_volume(p) == Approx(1. / 3.));
+
+  // shells: a quad, a triangle as n3 = n4, one with a blank n4, the _THICKNESS option's extra line
+  const IO::Input_summary shells = read("sp_fe_shells.k",
+    "*KEYWORD\n*NODE\n1,0,0,0\n2,1,0,0\n3,1,1,0\n4,0,1,0\n5,2,0,0\n6,2,1,0\n*ELEMENT_SHELL\n"
+    "       7       3       1       2       3       4\n       8       3       2       5       3       3\n"
+    "*ELEMENT_SHELL_THICKNESS\n9,4,5,6,3\n     0.1     0.1     0.1     0.1\n*END\n", m);
+  CHECK(shells.number_of_quads == 1);
+  CHECK(shells.number_of_triangles == 2);
+  CHECK(shells.polygon_element_ids == std::vector<long long>{7, 8, 9});
+  CHECK(shells.fe_model->element_groups == std::vector<long long>{3, 3, 4});
+}
+
+TEST_CASE("Nastran and LS-DYNA bad input: each case gets a clear error", "[fe][bad-input]")
+{
+  const std::string grids = "BEGIN BULK\nGRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nGRID,3,,0.,1.,0.\n";
+  read_fails("sp_fe_bad.bdf", grids + "CTRIA3,1,1,1,2\nENDDATA\n", "has 2 grids, 3 needed");
+  read_fails("sp_fe_bad.bdf", grids + "CTRIA3,1,1,1,2,7\nENDDATA\n", "uses grid 7, which is not defined");
+  read_fails("sp_fe_bad.bdf", grids + "CTRIA3,1,1,1,2,3\nCTRIA3,1,1,3,2,1\nENDDATA\n", "element 1 is defined twice");
+  read_fails("sp_fe_bad.bdf", grids + "GRID,2,,1.,1.,0.\nENDDATA\n", "grid 2 is defined twice");
+  read_fails("sp_fe_bad.bdf", "GRID,1,5,0.,0.,0.\n", "coordinate system 5");
+  read_fails("sp_fe_bad.bdf", "GRID,1,,0.,x,0.\n", "malformed coordinate");
+  read_fails("sp_fe_bad.bdf", "GRID,1,,0.,nan,0.\n", "non-finite");
+  read_fails("sp_fe_bad.bdf", "GRID,a,,0.,0.,0.\n", "malformed or missing grid id");
+  read_fails("sp_fe_bad.bdf", "INCLUDE 'sp_fe_missing.bdf'\n", "sp_fe_missing.bdf");
+  read_fails("sp_fe_bad.bdf", "+,1,2\n", "a continuation line before any card");
+  read_fails("sp_fe_bad.bdf", "PSHELL,1,1,1.\n", "no surface or volume elements");
+  const std::string nodes = "*KEYWORD\n*NODE\n1,0,0,0\n2,1,0,0\n3,0,1,0\n4,0,0,1\n";
+  read_fails("sp_fe_bad.k", nodes + "*ELEMENT_SHELL\n1,1,1,2\n", "at least 3 nodes");
+  read_fails("sp_fe_bad.k", nodes + "*ELEMENT_SHELL\n1,1,1,2,9\n", "uses node 9, which is not defined");
+  read_fails("sp_fe_bad.k", nodes + "*ELEMENT_SHELL\n1,1,1,2,3\n1,1,3,2,4\n", "element 1 is defined twice");
+  read_fails("sp_fe_bad.k", nodes + "*NODE\n2,5,5,5\n", "node 2 is defined twice");
+  read_fails("sp_fe_bad.k", nodes + "*ELEMENT_SOLID\n1,1,1,2,3,3,4,1,4,2\n", "no tetrahedron, pyramid or prism");
+  read_fails("sp_fe_bad.k", nodes + "*ELEMENT_SOLID\n1,1,1,2,3\n", "fewer than 4 nodes");
+  read_fails("sp_fe_bad.k", nodes + "*ELEMENT_SHELL_OFFSET\n1,1,1,2,3\n", "OFFSET is not supported");
+  read_fails("sp_fe_bad.k", "*KEYWORD\n*NODE\n1,0,zero,0\n", "malformed coordinate");
+  read_fails("sp_fe_bad.k", "*KEYWORD\n*INCLUDE\nsp_fe_missing.k\n", "sp_fe_missing.k");
+  read_fails("sp_fe_bad.k", "1,0,0,0\n", "not an LS-DYNA keyword file");
+  read_fails("sp_fe_bad.k", "*KEYWORD\n*END\n", "not an LS-DYNA keyword file");
+  read_fails("sp_fe_bad.bdf", "INCLUDE '/dev/zero'\n", "is not a regular file");
+  read_fails("sp_fe_bad.k", "*KEYWORD\n*INCLUDE\n/dev/zero\n", "is not a regular file");
+  // an INCLUDE of itself ends, with a message
+  read_fails("sp_fe_self.bdf", "INCLUDE 'sp_fe_self.bdf'\n", "nested more than 16 deep");
+}
+
+TEST_CASE("writers: .bdf and .k keep the ids and give one property, part or set per patch", "[fe][nastran][lsdyna]")
+{
+  Mesh m;
+  const IO::Input_summary solid = read("sp_fe_rt.msh", two_hex_msh22, m);
+  std::vector<long> labels(solid.number_of_polygons);
+  for(std::size_t f = 0; f < labels.size(); ++f) labels[f] = long(f % 3);
+  for(const char* name : {"sp_fe_rt_out.bdf", "sp_fe_rt_out.k"})
+  {
+    INFO(name);
+    IO::write_partitioned_mesh(name, solid, labels);
+    const std::string text = text_of(name);
+    Mesh back;
+    const IO::Input_summary r = IO::read_polygon_mesh_in_order(name, back);
+    CHECK(r.from_volume);
+    CHECK(r.polygons == solid.polygons);
+    CHECK(r.point_ids == solid.point_ids);
+    CHECK(r.polygon_element_ids == solid.polygon_element_ids);
+    const bool nastran = std::string(name).find(".bdf") != std::string::npos;
+    std::size_t sets = 0;
+    for(std::size_t at = 0; (at = text.find(nastran ? "\nSET1" : "\n*SET_SEGMENT", at)) != std::string::npos; ++at) ++sets;
+    CHECK(sets == 3);
+    std::remove(name);
+  }
+  // shells: the patch is the property (Nastran) or the part (LS-DYNA)
+  const IO::Input_summary shells = read("sp_fe_shells.k",
+    "*KEYWORD\n*PART\nplate\n         7\n*NODE\n1,0,0,0\n2,1,0,0\n3,1,1,0\n4,0,1,0\n5,2,0,0\n6,2,1,0\n*ELEMENT_SHELL\n"
+    "11,7,1,2,3,4\n12,7,2,5,3,3\n13,7,5,6,3,3\n*END\n", m);
+  const std::vector<long> shell_labels{0, 1, 1};
+  for(const char* name : {"sp_fe_shells_out.bdf", "sp_fe_shells_out.k"})
+  {
+    INFO(name);
+    IO::write_partitioned_mesh(name, shells, shell_labels);
+    Mesh back;
+    const IO::Input_summary r = IO::read_polygon_mesh_in_order(name, back);
+    CHECK(r.polygons == shells.polygons);
+    CHECK(r.polygon_element_ids == std::vector<long long>{11, 12, 13});
+    CHECK(r.fe_model->element_groups == std::vector<long long>{1, 2, 2}); // patch + 1
+    const std::string text = text_of(name);
+    if(std::string(name).find(".k") != std::string::npos)
+    {
+      CHECK(text.find("*SET_SHELL_LIST") != std::string::npos); // the original part 7 as a set
+      CHECK(text.find("original part 7 (plate)") != std::string::npos);
+      CHECK(r.fe_model->group_names.at(2) == "patch_1");
+    }
+    else
+      CHECK(text.find("\nPSHELL         2") != std::string::npos);
+    std::remove(name);
+  }
 }

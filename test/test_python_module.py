@@ -10,6 +10,9 @@
 4. The GIL is released: another thread runs while partition() computes.
 5. Where Gmsh's Python API is present: the bundled .brep meshed in memory, Gmsh's nodes and
    triangles passed straight to partition(), the patch count equal to the CLI's on that mesh.
+6. Where meshio is present: to_meshio() gives a meshio.Mesh with the patches as cell data,
+   which meshio writes as .xdmf and reads back; from_meshio() of a hexahedral block gives its
+   boundary with the map back to the cells; the plate through meshio partitions as read_mesh's.
 Exit 77 (skipped) when the module was not built (no pybind11) or numpy is absent.
 """
 import os
@@ -207,6 +210,42 @@ else:
     cli = cli_labels(msh, "plate_surface")
     check(len(np.unique(gmsh_labels)) == len(np.unique(cli)),
           "Gmsh's arrays: %d patches, the CLI on Gmsh's .msh: %d" % (len(np.unique(gmsh_labels)), len(np.unique(cli))))
+
+# ---- 6. meshio ----------------------------------------------------------------------------
+try:
+    import meshio
+except ImportError:
+    meshio = None
+if meshio is None:
+    print("\n*** SKIPPED part 6: python3-meshio is not installed; from_meshio and to_meshio are not checked ***\n")
+else:
+    m = sp.to_meshio(points, faces, labels)
+    check(isinstance(m, meshio.Mesh) and m.cells[0].type == "triangle" and len(m.cells[0].data) == len(faces),
+          "to_meshio: one block of %d triangles" % len(faces))
+    check(np.array_equal(m.cell_data["patch"][0], labels), "to_meshio: the patches as cell data 'patch'")
+    xdmf = os.path.join(work, "plate_patches.xdmf")
+    meshio.write(xdmf, m, data_format="XML")
+    back = meshio.read(xdmf)
+    p2, f2, cells, point_index = sp.from_meshio(back)
+    check(len(f2) == len(faces) and np.array_equal(cells[:, 0], np.zeros(len(faces))) and np.array_equal(cells[:, 1], np.arange(len(faces)))
+          and np.all(cells[:, 2] == -1), "from_meshio on the .xdmf: the triangles, each mapped to its cell")
+    check(np.array_equal(sp.partition(p2, f2), labels), "the plate through meshio's .xdmf partitions as read_mesh's")
+    check(np.array_equal(back.cell_data["patch"][0], labels), "meshio reads the patches back from the .xdmf")
+    # a block of 2 x 1 x 1 hexahedra and a line that is skipped
+    grid = np.array([[x, y, z] for z in (0, 1) for y in (0, 1) for x in (0, 1, 2)], float)
+    n = lambda x, y, z: x + 3 * y + 6 * z
+    hexes = [[n(i, 0, 0), n(i + 1, 0, 0), n(i + 1, 1, 0), n(i, 1, 0), n(i, 0, 1), n(i + 1, 0, 1), n(i + 1, 1, 1), n(i, 1, 1)]
+             for i in (0, 1)]
+    block = meshio.Mesh(grid, [("line", np.array([[0, 1]])), ("hexahedron", np.array(hexes))])
+    bp, bf, bc, bi = sp.from_meshio(block)
+    check(len(bf) == 10 and np.all(bc[:, 0] == 1) and set(bc[:, 1]) == {0, 1} and set(bc[:, 2]) <= set(range(6)),
+          "from_meshio of two hexahedra: 10 boundary quads, each with its cell block, cell and local face")
+    check(np.allclose(bp, grid[bi]), "from_meshio: point_index maps the surface's points to mesh.points")
+    try:
+        sp.from_meshio(meshio.Mesh(grid, [("triangle", np.array([[0, 1, 99]]))]))
+        check(False, "from_meshio: a bad point index raises ValueError")
+    except ValueError as e:
+        check("point index 99" in str(e), "from_meshio: a bad point index raises ValueError (%s)" % e)
 
 if failures:
     print("\n%d check(s) failed" % len(failures))

@@ -172,4 +172,32 @@ else
   echo "*** progress line not checked: script(1) is absent ***"
 fi
 
+# many files at once: each with the same options, a bad one reported, the others written
+mkdir -p "$work/many"
+"$tool" partition "$in" -o "$work/many/plate.bdf" --g2 off --quiet
+"$tool" partition "$in" -o "$work/many/plate.k" --g2 off --quiet
+cp "$work/many/plate.k" "$work/many/plate_dyna.k"
+echo "not a mesh" > "$work/many/broken.msh"
+cp "$work/many/plate.bdf" "$work/many/plate.bdf.before"
+check "many files: one bad gives status 1" 1 "$tool" partition "$work/many/plate.bdf" "$work/many/broken.msh" "$work/many/plate_dyna.k" \
+  "$in" --out-dir "$work/many/out" -j 2 --out-format vtu
+for f in plate.vtu plate_dyna.vtu plate_holes.vtu; do
+  [ -s "$work/many/out/$f" ] || { echo "FAIL many files: $f not written"; fail=1; }
+done
+grep -q "broken.msh" "$work/err" || { echo "FAIL many files: no error line for the bad file"; cat "$work/err"; fail=1; }
+grep -q "1 of 4 files failed" "$work/err" || { echo "FAIL many files: no count of the failures"; fail=1; }
+[ "$(grep -c 'patches' "$work/out")" = 3 ] || { echo "FAIL many files: not 3 summary lines"; cat "$work/out"; fail=1; }
+check "many files: names that collide are a usage error" 2 "$tool" partition "$work/many/plate.bdf" "$work/many/plate.k" \
+  --out-dir "$work/many/out" --out-format vtu
+check "many files: each in its own format" 0 "$tool" partition "$work/many/plate.bdf" "$work/many/plate.k" "$in" \
+  --out-dir "$work/many/own" --quiet
+for f in plate.bdf plate.k plate_holes.off; do
+  [ -s "$work/many/own/$f" ] || { echo "FAIL many files: $f not written"; fail=1; }
+done
+check "many files: the input is never the output" 1 "$tool" partition "$work/many/plate.bdf" "$in" --out-dir "$work/many"
+cmp -s "$work/many/plate.bdf" "$work/many/plate.bdf.before" || { echo "FAIL many files: the input was modified"; fail=1; }
+grep -q "is the input itself" "$work/err" || { echo "FAIL many files: no message for the input as output"; fail=1; }
+check "several inputs need --out-dir" 2 "$tool" partition "$in" "$in"
+check "-j needs --out-dir" 2 "$tool" partition "$in" -j 2
+
 exit $fail

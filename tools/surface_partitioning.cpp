@@ -1,6 +1,7 @@
 // surface_partitioning: the command-line tool over the Surface_partitioning headers.
 //
 //   surface_partitioning partition INPUT [-o OUTPUT] [--labels FILE] [--report FILE]
+//   surface_partitioning partition INPUT... --out-dir DIR [--out-format EXT] [-j N]   (many files)
 //                        [--g1-angle DEG] [--planar] [--planar-angle DEG] [--g2 auto|single|off]
 //                        [--curvature TYPE] [--bins N] [--markers P:x1,x2,...] [--estimator E] [--quiet]
 //   surface_partitioning curvature INPUT -o FILE [--estimator quadric|quartic|jet2|jet4] [--g1-angle DEG]
@@ -25,15 +26,18 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <map>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace SP = CGAL::Surface_partitioning;
@@ -63,12 +67,16 @@ std::string usage_text()
   const std::string type_list = alternatives(types);
   return "usage:\n"
          "  surface_partitioning partition INPUT [-o OUTPUT" + alternatives(outputs) + "] [--labels FILE] [--report FILE.json]\n"
+         "  surface_partitioning partition INPUT... --out-dir DIR [--out-format EXT] [-j N]\n"
          "                       [--g1-angle DEG] [--planar] [--planar-angle DEG] [--g2 auto|single|off]\n"
          "                       [--curvature " + type_list + "] [--bins N] [--markers P:x1,x2,...]\n"
          "                       [--estimator quadric|quartic|jet2|jet4] [--quiet]\n"
          "  surface_partitioning curvature INPUT -o FILE [--estimator quadric|quartic|jet2|jet4] [--g1-angle DEG]\n"
          "  surface_partitioning serve INPUT [--port N (8080; 0: any)] [--host H (127.0.0.1)] [--web-dir DIR] [partition options]\n"
          "  surface_partitioning histogram INPUT --patch P [--curvature TYPE] [--bins N] [--g1-angle DEG] -o FILE.json|FILE.svg\n"
+         "Many inputs: each is partitioned with the same options, N files at a time (-j, default 1), into\n"
+         "DIR/NAME.EXT (EXT: --out-format, else the input's own extension when it is written, else .vtu);\n"
+         "a bad file gives its error line, the others are still written, and the exit status is 1.\n"
          "Patch ids P of --markers and --patch are G1 patch ids. Formats (INPUT: in; OUTPUT: out; the\n"
          "boundary of volume elements is the surface of a finite element mesh):\n" +
          SP::IO::format_table_text();
@@ -100,6 +108,9 @@ std::size_t parse_count(const std::string& opt, const std::string& s)
 struct Options
 {
   std::string command, input, output, labels, report;
+  std::vector<std::string> more_inputs; // `partition INPUT... --out-dir DIR`
+  std::string out_dir, out_format;
+  std::size_t jobs = 1;
   SP::Partition_options pipeline; // the partition options, as the library reads them
   bool quiet = false;
   long patch = -1;
@@ -124,6 +135,13 @@ Options parse(int argc, char** argv)
       return argv[++i];
     };
     if(a == "-o") o.output = value();
+    else if(a == "--out-dir" && o.command == "partition") o.out_dir = value();
+    else if(a == "--out-format" && o.command == "partition") o.out_format = value();
+    else if(a == "-j" && o.command == "partition")
+    {
+      o.jobs = parse_count(a, value());
+      if(o.jobs == 0) throw Usage_error("-j must be at least 1");
+    }
     else if(a == "--labels" && o.command == "partition") o.labels = value();
     else if(a == "--report" && o.command == "partition") o.report = value();
     else if(a == "--g1-angle") o.pipeline.g1_angle = parse_number(a, value());
@@ -168,9 +186,20 @@ Options parse(int argc, char** argv)
     else if(a == "--web-dir" && o.command == "serve") o.web_dir = value();
     else if(!a.empty() && a[0] == '-') throw Usage_error("unknown option '" + a + "' for " + o.command);
     else if(o.input.empty()) o.input = a;
+    else if(o.command == "partition") o.more_inputs.push_back(a);
     else throw Usage_error("unexpected argument '" + a + "'");
   }
   if(o.input.empty()) throw Usage_error("missing INPUT");
+  if(!o.more_inputs.empty() && o.out_dir.empty()) throw Usage_error("several inputs need --out-dir DIR");
+  if(!o.out_dir.empty() && (!o.output.empty() || !o.labels.empty() || !o.report.empty()))
+    throw Usage_error("--out-dir names the outputs itself: no -o, --labels or --report with it");
+  if(o.out_dir.empty() && (!o.out_format.empty() || o.jobs != 1)) throw Usage_error("--out-format and -j go with --out-dir");
+  if(!o.out_format.empty())
+  {
+    if(o.out_format[0] != '.') o.out_format = "." + o.out_format;
+    const SP::IO::Mesh_format* f = SP::IO::find_mesh_format(o.out_format);
+    if(f == nullptr || !f->writable()) throw Usage_error("--out-format: " + o.out_format + " is not written (" + SP::IO::format_extensions(true) + ")");
+  }
   if((o.command == "curvature" || o.command == "histogram") && o.output.empty()) throw Usage_error("-o FILE is required");
   if(o.command == "histogram" && o.patch < 0) throw Usage_error("--patch P is required");
   if(o.pipeline.bins < 3) throw Usage_error("--bins must be at least 3");
@@ -329,12 +358,11 @@ SP::IO::Partition_fields vtu_fields(const SP::IO::Input_summary& in, const Mesh&
 
 // Every command reads in local order (a shuffled file is renumbered), so that the G1 ids of
 // `histogram --patch` and `--markers` agree; outputs are mapped back to input order.
-int run_partition(const Options& o)
+// One input: partitions it, writes what the options ask for, and returns the summary lines.
+std::string partition_file(const Options& o, Stage_clock::Display display)
 {
   Stage_clock clock;
-  clock.display = o.quiet ? Stage_clock::Display::NONE
-                  : ::isatty(STDERR_FILENO) ? Stage_clock::Display::PROGRESS_LINE
-                                            : Stage_clock::Display::SLOW_STAGES;
+  clock.display = display;
   clock.start("read");
   Mesh mesh;
   SP::IO::Input_summary in = SP::IO::read_polygon_mesh_in_local_order(o.input, mesh);
@@ -365,15 +393,93 @@ int run_partition(const Options& o)
     const tool::Report_context context{o.input, o.pipeline.curvature_given, o.pipeline.curvature, clock.stages};
     SP::IO::write_atomically(o.report, [&](std::ostream& out) { SP::IO::write_partition_report(out, context, in, partitioner); });
   }
-  if(!o.quiet)
+  std::ostringstream summary;
+  summary << o.input << ": " << in.number_of_polygons << " faces, " << partitioner.number_of_g1_patches() << " G1 patches, "
+          << np << " patches\n";
+  if(in.number_of_dropped_faces || partitioner.statistics().number_of_degenerate_faces)
+    summary << "  degenerate faces: " << in.number_of_dropped_faces + partitioner.statistics().number_of_degenerate_faces << "\n";
+  if(in.number_of_ignored_elements && in.fe_model && !in.fe_model->ignored_element_types.empty())
   {
-    std::cout << o.input << ": " << in.number_of_polygons << " faces, " << partitioner.number_of_g1_patches()
-              << " G1 patches, " << np << " patches\n";
-    if(in.number_of_dropped_faces || partitioner.statistics().number_of_degenerate_faces)
-      std::cout << "  degenerate faces: " << in.number_of_dropped_faces + partitioner.statistics().number_of_degenerate_faces << "\n";
+    summary << "  skipped " << in.number_of_ignored_elements << " elements of the types";
+    for(const std::string& t : in.fe_model->ignored_element_types) summary << " " << t;
+    summary << "\n";
   }
+  return summary.str();
+}
+
+int run_partition(const Options& o)
+{
+  const std::string summary = partition_file(o, o.quiet ? Stage_clock::Display::NONE
+                                                : ::isatty(STDERR_FILENO) ? Stage_clock::Display::PROGRESS_LINE
+                                                                          : Stage_clock::Display::SLOW_STAGES);
+  if(!o.quiet) std::cout << summary;
   return 0;
 }
+
+// `partition INPUT... --out-dir DIR`: every input with the same options, `-j` at a time. A
+// file that fails prints its error and the others go on; the status is 1 if any failed.
+int run_partition_files(const Options& o)
+{
+  std::vector<std::string> inputs{o.input};
+  inputs.insert(inputs.end(), o.more_inputs.begin(), o.more_inputs.end());
+  std::error_code error;
+  std::filesystem::create_directories(o.out_dir, error);
+  if(!std::filesystem::is_directory(o.out_dir)) throw SP::Invalid_input(o.out_dir + ": not a directory, and cannot be made one");
+  std::vector<std::string> outputs;
+  std::map<std::string, std::string> input_of_output;
+  for(const std::string& input : inputs)
+  {
+    std::string extension = o.out_format.empty() ? SP::IO::file_extension(input) : o.out_format;
+    const SP::IO::Mesh_format* f = SP::IO::find_mesh_format(extension);
+    if(f == nullptr || !f->writable()) extension = ".vtu";
+    const std::filesystem::path out = std::filesystem::path(o.out_dir) / (std::filesystem::path(input).stem().string() + extension);
+    const auto taken = input_of_output.emplace(out.lexically_normal().string(), input);
+    if(!taken.second) throw Usage_error(taken.first->second + " and " + input + " would both be written to " + out.string());
+    outputs.push_back(out.string());
+  }
+  const bool terminal = !o.quiet && ::isatty(STDERR_FILENO);
+  std::mutex print;
+  std::atomic<std::size_t> next{0};
+  std::size_t done = 0, failed = 0;
+  auto work = [&]() {
+    for(std::size_t i; (i = next++) < inputs.size();)
+    {
+      Options one = o;
+      one.input = inputs[i];
+      one.output = outputs[i];
+      std::string summary, problem;
+      try
+      {
+        // never the input itself: the user's file is not modified
+        if(std::filesystem::exists(one.output) && std::filesystem::equivalent(one.input, one.output, error))
+          throw SP::Invalid_input(one.output + ": is the input itself; choose another --out-dir or --out-format");
+        summary = partition_file(one, Stage_clock::Display::NONE);
+      }
+      catch(const std::bad_alloc&) { problem = one.input + ": out of memory"; }
+      catch(const std::exception& e) { problem = e.what(); }
+      std::lock_guard<std::mutex> lock(print);
+      ++done;
+      if(terminal) std::cerr << "\r\x1b[K";
+      if(!problem.empty())
+      {
+        ++failed;
+        std::cerr << "surface_partitioning: " << problem << "\n";
+      }
+      else if(!o.quiet) std::cout << summary << std::flush;
+      if(terminal)
+        std::cerr << "surface_partitioning: " << done << " of " << inputs.size() << " files" << (failed ? ", " : "")
+                  << (failed ? std::to_string(failed) + " failed" : std::string()) << std::flush;
+    }
+  };
+  std::vector<std::thread> workers;
+  for(std::size_t t = 1; t < (std::min)(o.jobs, inputs.size()); ++t) workers.emplace_back(work);
+  work();
+  for(std::thread& w : workers) w.join();
+  if(terminal) std::cerr << "\n";
+  if(failed) std::cerr << "surface_partitioning: " << failed << " of " << inputs.size() << " files failed\n";
+  return failed ? 1 : 0;
+}
+
 
 int run_curvature(const Options& o)
 {
@@ -461,7 +567,7 @@ int main(int argc, char** argv)
   }
   try
   {
-    if(o.command == "partition") return run_partition(o);
+    if(o.command == "partition") return o.out_dir.empty() ? run_partition(o) : run_partition_files(o);
     if(o.command == "serve") return run_serve(o);
     if(o.command == "curvature") return run_curvature(o);
     return run_histogram(o);

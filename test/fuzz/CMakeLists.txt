@@ -1,6 +1,6 @@
 # libFuzzer targets (clang only): cmake -DCMAKE_CXX_COMPILER=clang++ -DSP_BUILD_FUZZERS=ON
 # One target per reader of ours, and one for the whole partition pipeline on fuzzed OFF meshes.
-foreach(format msh vtk vtu inp off)
+foreach(format msh vtk vtu inp bdf k off)
   add_executable(fuzz_read_${format} fuzz_reader.cpp)
   target_compile_definitions(fuzz_read_${format} PRIVATE SP_FUZZ_EXTENSION="${format}")
   list(APPEND sp_fuzzers fuzz_read_${format})

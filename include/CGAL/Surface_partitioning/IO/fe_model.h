@@ -17,6 +17,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -85,7 +86,7 @@ inline std::size_t corner_count(Element_shape s)
  */
 struct FE_model
 {
-  std::string format;                            ///< "msh", "vtk", "vtu" or "inp"
+  std::string format;                            ///< "msh", "vtk", "vtu", "inp", "bdf" or "k"
   std::vector<std::array<double, 3>> nodes;      ///< node coordinates
   std::vector<long long> node_ids;               ///< the file's id of each node
   std::vector<Element_shape> element_shapes;     ///< shape of each element
@@ -93,6 +94,10 @@ struct FE_model
   std::vector<std::size_t> element_start{0};     ///< element `e` has corners `element_nodes[element_start[e] .. element_start[e+1])`
   std::vector<std::size_t> element_nodes;        ///< node indices (into `nodes`)
   std::size_t number_of_ignored_elements = 0;    ///< points, lines and unsupported types that were skipped
+  std::vector<std::string> ignored_element_types; ///< the names of the element types skipped (Nastran, LS-DYNA), sorted
+  /// the property id (Nastran PID) or part (LS-DYNA PID) of each element; empty for formats without them
+  std::vector<long long> element_groups;
+  std::map<long long, std::string> group_names;  ///< the title of each LS-DYNA part read
 
   /// the number of elements kept
   std::size_t number_of_elements() const { return element_shapes.size(); }

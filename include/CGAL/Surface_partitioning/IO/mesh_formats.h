@@ -14,6 +14,8 @@
 #include <CGAL/Surface_partitioning/IO/fe_model.h>
 #include <CGAL/Surface_partitioning/IO/gmsh_msh.h>
 #include <CGAL/Surface_partitioning/IO/input_summary.h>
+#include <CGAL/Surface_partitioning/IO/lsdyna_k.h>
+#include <CGAL/Surface_partitioning/IO/nastran_bdf.h>
 #include <CGAL/Surface_partitioning/IO/partition_writers.h>
 #include <CGAL/Surface_partitioning/IO/vtk.h>
 
@@ -78,6 +80,18 @@ inline const std::vector<Mesh_format>& mesh_formats()
      "unstructured grid cells; out: cell arrays patch, g1_patch and curvature fields"},
     {".inp", "Abaqus / CalculiX", Surface_reader::FE_MODEL, &read_abaqus_inp, &internal::write_partition_inp, false,
      "nodes, elements and their ids; out: per patch a *SURFACE or *ELSET and an *NSET PATCH_<id>"},
+    {".bdf", "Nastran bulk data", Surface_reader::FE_MODEL, &read_nastran_bdf, &internal::write_partition_bdf, false,
+     "GRID, shells and solids, their ids; out: per patch a PSHELL (shells) or a SET1 of elements (solids)"},
+    {".nas", "Nastran bulk data", Surface_reader::FE_MODEL, &read_nastran_bdf, &internal::write_partition_bdf, false,
+     "as .bdf"},
+    {".fem", "Nastran bulk data", Surface_reader::FE_MODEL, &read_nastran_bdf, &internal::write_partition_bdf, false,
+     "as .bdf"},
+    {".dat", "Nastran bulk data", Surface_reader::FE_MODEL, &read_nastran_bdf, &internal::write_partition_bdf, false,
+     "as .bdf"},
+    {".k", "LS-DYNA keyword", Surface_reader::FE_MODEL, &read_lsdyna_k, &internal::write_partition_k, false,
+     "*NODE, *ELEMENT_SHELL, *ELEMENT_SOLID, their ids; out: per patch a *PART (shells) or a *SET_SEGMENT (solids)"},
+    {".key", "LS-DYNA keyword", Surface_reader::FE_MODEL, &read_lsdyna_k, &internal::write_partition_k, false, "as .k"},
+    {".dyn", "LS-DYNA keyword", Surface_reader::FE_MODEL, &read_lsdyna_k, &internal::write_partition_k, false, "as .k"},
   };
   return formats;
 }

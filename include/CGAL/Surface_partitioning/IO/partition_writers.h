@@ -14,6 +14,8 @@
 #include <CGAL/Surface_partitioning/IO/fe_model.h>
 #include <CGAL/Surface_partitioning/IO/gmsh_msh.h>
 #include <CGAL/Surface_partitioning/IO/input_summary.h>
+#include <CGAL/Surface_partitioning/IO/lsdyna_k.h>
+#include <CGAL/Surface_partitioning/IO/nastran_bdf.h>
 #include <CGAL/Surface_partitioning/IO/vtk.h>
 #include <CGAL/Surface_partitioning/IO/write_atomically.h>
 
@@ -24,6 +26,7 @@
 #include <fstream>
 #include <ostream>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -198,6 +201,58 @@ inline void write_partition_inp(std::ostream& out, const Input_summary& in, cons
     mesh_to_write = &surface_model;
   }
   write_abaqus_patches(out, mesh_to_write, in.point_ids, k.faces, k.element_ids, k.local_faces, k.patch);
+}
+
+// Nastran: a solid model as read, with one SET1 per patch; any surface as CTRIA3 / CQUAD4
+// shells with one PSHELL per patch (the ids of a shell model kept).
+inline void write_partition_bdf(std::ostream& out, const Input_summary& in, const std::vector<long>& labels,
+                                const Partition_fields& fields)
+{
+  const Kept_faces k(in, labels, fields);
+  if(in.from_volume && in.fe_model)
+  {
+    write_nastran_patches(out, *in.fe_model, true, k.element_ids, k.patch);
+    return;
+  }
+  FE_model surface_model;
+  surface_model.nodes = in.points;
+  surface_model.node_ids = in.point_ids;
+  for(std::size_t f = 0; f < k.faces.size(); ++f)
+    surface_model.add_element(k.faces[f].size() == 3 ? Element_shape::TRIANGLE : Element_shape::QUADRILATERAL,
+                              k.element_ids[f], k.faces[f]);
+  write_nastran_patches(out, surface_model, false, k.element_ids, k.patch);
+}
+
+// LS-DYNA: a solid model as read, with one *SET_SEGMENT per patch; any surface as shells with
+// one *PART per patch (the ids of a shell model kept, its parts as *SET_SHELL_LIST).
+inline void write_partition_k(std::ostream& out, const Input_summary& in, const std::vector<long>& labels,
+                              const Partition_fields& fields)
+{
+  const Kept_faces k(in, labels, fields);
+  std::vector<std::vector<long long>> face_nodes(k.faces.size());
+  for(std::size_t f = 0; f < k.faces.size(); ++f)
+    for(std::size_t v : k.faces[f]) face_nodes[f].push_back(in.point_ids[v]);
+  if(in.from_volume && in.fe_model)
+  {
+    write_lsdyna_patches(out, *in.fe_model, true, face_nodes, k.patch);
+    return;
+  }
+  FE_model surface_model;
+  surface_model.nodes = in.points;
+  surface_model.node_ids = in.point_ids;
+  for(std::size_t f = 0; f < k.faces.size(); ++f)
+    surface_model.add_element(k.faces[f].size() == 3 ? Element_shape::TRIANGLE : Element_shape::QUADRILATERAL,
+                              k.element_ids[f], k.faces[f]);
+  if(in.fe_model && in.fe_model->element_groups.size() == in.fe_model->number_of_elements())
+  {
+    // the original part of each kept shell, by its element id
+    std::unordered_map<long long, long long> part_of;
+    for(std::size_t e = 0; e < in.fe_model->number_of_elements(); ++e)
+      part_of[in.fe_model->element_ids[e]] = in.fe_model->element_groups[e];
+    for(long long id : k.element_ids) surface_model.element_groups.push_back(part_of.count(id) ? part_of[id] : 1);
+    surface_model.group_names = in.fe_model->group_names;
+  }
+  write_lsdyna_patches(out, surface_model, false, face_nodes, k.patch);
 }
 
 

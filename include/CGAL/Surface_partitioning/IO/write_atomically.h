@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <mutex>
 #include <ostream>
 #include <string>
 #include <unistd.h>
@@ -32,6 +33,14 @@ inline std::vector<std::string>& pending_temporary_files()
   return files;
 }
 
+// Guards pending_temporary_files() for files written from several threads (the tool's
+// `partition --out-dir -j N`).
+inline std::mutex& pending_temporary_files_mutex()
+{
+  static std::mutex m;
+  return m;
+}
+
 } // namespace internal
 /// \endcond
 
@@ -47,8 +56,12 @@ inline void write_atomically(const std::string& path, const std::function<void(s
                              bool binary = false)
 {
   const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  internal::pending_temporary_files().push_back(tmp);
+  {
+    std::lock_guard<std::mutex> lock(internal::pending_temporary_files_mutex());
+    internal::pending_temporary_files().push_back(tmp);
+  }
   auto forget = [&]() {
+    std::lock_guard<std::mutex> lock(internal::pending_temporary_files_mutex());
     auto& v = internal::pending_temporary_files();
     v.erase(std::remove(v.begin(), v.end(), tmp), v.end());
   };

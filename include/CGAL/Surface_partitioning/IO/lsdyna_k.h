@@ -13,11 +13,13 @@
 #include <CGAL/Surface_partitioning/IO/internal/file_scanner.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cstdlib>
 #include <map>
 #include <ostream>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace CGAL {
@@ -27,64 +29,71 @@ namespace IO {
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-// The fields of a data line: comma-separated when it has a comma, else fixed columns of the
-// given widths (the last width repeats).
-inline std::vector<std::string> keyword_fields(const std::string& line, const std::vector<std::size_t>& widths)
+inline std::string_view trimmed_field(std::string_view s)
 {
-  std::vector<std::string> f;
-  auto trim = [](const std::string& s) {
-    const std::size_t b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
-    return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
-  };
-  if(line.find(',') != std::string::npos)
+  while(!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while(!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  return s;
+}
+
+// The fields of a data line, as views into it: comma-separated when it has a comma, else
+// fixed columns of the given widths (the last width repeats).
+inline void keyword_fields(std::string_view line, const std::vector<std::size_t>& widths, std::vector<std::string_view>& f)
+{
+  f.clear();
+  if(line.find(',') != std::string_view::npos)
   {
-    std::string cur;
-    for(char c : line)
-      if(c == ',') { f.push_back(trim(cur)); cur.clear(); }
-      else cur += c;
-    f.push_back(trim(cur));
-    return f;
+    for(std::size_t from = 0;;)
+    {
+      const std::size_t comma = line.find(',', from);
+      f.push_back(trimmed_field(line.substr(from, comma == std::string_view::npos ? std::string_view::npos : comma - from)));
+      if(comma == std::string_view::npos) return;
+      from = comma + 1;
+    }
   }
-  std::size_t at = 0;
-  for(std::size_t k = 0; at < line.size(); ++k)
+  for(std::size_t k = 0, at = 0; at < line.size(); ++k)
   {
     const std::size_t w = widths[(std::min)(k, widths.size() - 1)];
-    f.push_back(trim(line.substr(at, w)));
+    f.push_back(trimmed_field(line.substr(at, w)));
     at += w;
   }
-  return f;
 }
 
 // Reads a keyword file and the files it *INCLUDEs (relative to it), calling
-// `on_line(keyword, block, line, file, line_number)` for every data line of every keyword;
-// `block` counts the keyword lines read so far, so that two blocks of one keyword differ.
+// `on_line(keyword, block, line, file, line_number)` for every data line of every keyword
+// (`line` views the mapped file); `block` counts the keyword lines read so far, so that two
+// blocks of one keyword differ.
 template <typename On_line>
 void read_keyword_lines(const std::string& path, On_line&& on_line, bool& ended, std::size_t& block, int depth = 0,
                         const std::string& included_from = std::string())
 {
   if(depth > 16) throw Invalid_input(path + ": *INCLUDE nested more than 16 deep (a loop?)");
-  const std::string text = depth == 0 ? read_whole_file(path) : read_included_file(path, included_from);
-  File_scanner in(path, text);
+  if(depth > 0) check_included_file(path, included_from);
+  const File_bytes bytes(path); // mapped: no copy of the file
+  const std::string_view all(bytes.data(), bytes.size());
   std::string keyword;
   std::size_t line_number = 0;
-  while(!in.at_end() && !ended)
+  for(std::size_t at = 0; at < all.size() && !ended;)
   {
-    const std::string line = in.line();
+    std::size_t end = all.find('\n', at);
+    if(end == std::string_view::npos) end = all.size();
+    std::string_view line = all.substr(at, end - at);
+    at = end + 1;
     ++line_number;
+    while(!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.remove_suffix(1);
     if(line.empty() || line[0] == '$') continue;
     if(line[0] == '*')
     {
-      keyword = upper_case(line.substr(1, line.find_first_of(" \t,", 1) == std::string::npos ? std::string::npos
-                                                                                             : line.find_first_of(" \t,", 1) - 1));
+      const std::size_t stop = line.find_first_of(" \t,", 1);
+      keyword = upper_case(std::string(line.substr(1, stop == std::string_view::npos ? std::string_view::npos : stop - 1)));
       if(keyword == "END") { ended = depth == 0; return; } // an included file's *END ends that file
       ++block;
       continue;
     }
     if(keyword == "INCLUDE")
     {
-      const std::size_t b = line.find_first_not_of(" \t");
-      if(b == std::string::npos) continue;
-      const std::string name = line.substr(b);
+      const std::string name(trimmed_field(line));
+      if(name.empty()) continue;
       const std::size_t slash = path.find_last_of('/');
       // one file per line; the included file's keywords end with it
       read_keyword_lines(name[0] == '/' || slash == std::string::npos ? name : path.substr(0, slash + 1) + name, on_line,
@@ -128,21 +137,21 @@ inline FE_model read_lsdyna_k(const std::string& path)
   bool solid_waits_for_nodes = false;
   long long waiting_id = 0, waiting_part = 0;
   bool ended = false;
-  const std::vector<std::size_t> node_widths{8, 16, 16, 16, 8, 8}, element_widths{8};
-  auto on_line = [&](const std::string& keyword, std::size_t in_block, const std::string& line, const std::string& file,
+  const std::vector<std::size_t> node_widths{8, 16, 16, 16, 8, 8}, element_widths{8}, part_widths{10};
+  std::vector<std::string_view> f;
+  auto on_line = [&](const std::string& keyword, std::size_t in_block, std::string_view line, const std::string& file,
                      std::size_t number) {
     auto fail = [&](const std::string& what) {
       throw Invalid_input(file + ": line " + std::to_string(number) + ": *" + keyword + ": " + what);
     };
-    auto integer = [&](const std::string& s, const char* what) {
-      char* e = nullptr;
-      const long long v = std::strtoll(s.c_str(), &e, 10);
-      if(s.empty() || *e != '\0') fail(std::string("malformed or missing ") + what + " '" + s.substr(0, 20) + "'");
+    auto integer = [&](std::string_view s, const char* what) {
+      long long v = 0;
+      const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+      if(s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size())
+        fail(std::string("malformed or missing ") + what + " '" + std::string(s.substr(0, 20)) + "'");
       return v;
     };
-    auto node_or_zero = [&](const std::vector<std::string>& f, std::size_t k) {
-      return k < f.size() && !f[k].empty() ? integer(f[k], "node id") : 0;
-    };
+    auto node_or_zero = [&](std::size_t k) { return k < f.size() && !f[k].empty() ? integer(f[k], "node id") : 0; };
     if(keyword.empty()) fail("data before the first keyword: not an LS-DYNA keyword file");
     if(in_block != block_now) // the first data line of a keyword
     {
@@ -154,16 +163,18 @@ inline FE_model read_lsdyna_k(const std::string& path)
     ++lines_in_keyword;
     if(keyword == "NODE")
     {
-      const std::vector<std::string> f = internal::keyword_fields(line, node_widths);
-      const long long id = integer(f.empty() ? std::string() : f[0], "node id");
+      internal::keyword_fields(line, node_widths, f);
+      const long long id = integer(f.empty() ? std::string_view() : f[0], "node id");
       std::array<double, 3> x{0., 0., 0.};
       for(std::size_t k = 0; k < 3; ++k)
       {
         if(k + 1 >= f.size() || f[k + 1].empty()) continue; // a blank coordinate is 0
-        char* e = nullptr;
-        x[k] = std::strtod(f[k + 1].c_str(), &e);
-        if(*e != '\0') fail("node " + std::to_string(id) + ": malformed coordinate '" + f[k + 1].substr(0, 20) + "'");
-        if(!std::isfinite(x[k])) fail("node " + std::to_string(id) + ": non-finite coordinate '" + f[k + 1] + "'");
+        std::string_view s = f[k + 1];
+        if(s[0] == '+') s.remove_prefix(1);
+        const auto r = std::from_chars(s.data(), s.data() + s.size(), x[k]);
+        if(s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size())
+          fail("node " + std::to_string(id) + ": malformed coordinate '" + std::string(f[k + 1].substr(0, 20)) + "'");
+        if(!std::isfinite(x[k])) fail("node " + std::to_string(id) + ": non-finite coordinate '" + std::string(f[k + 1]) + "'");
       }
       m.node_ids.push_back(id);
       m.nodes.push_back(x);
@@ -171,11 +182,11 @@ inline FE_model read_lsdyna_k(const std::string& path)
     else if(keyword == "PART")
     {
       if(lines_in_keyword % 2 == 1) // the title line comes first, then pid, secid, mid, ...
-        title = line.substr(0, line.find_last_not_of(" \t") + 1);
+        title = std::string(internal::trimmed_field(line));
       else
       {
-        const std::vector<std::string> f = internal::keyword_fields(line, {10});
-        m.group_names[integer(f.empty() ? std::string() : f[0], "part id")] = title;
+        internal::keyword_fields(line, part_widths, f);
+        m.group_names[integer(f.empty() ? std::string_view() : f[0], "part id")] = title;
       }
     }
     else if(keyword.compare(0, 13, "ELEMENT_SHELL") == 0)
@@ -185,10 +196,10 @@ inline FE_model read_lsdyna_k(const std::string& path)
       if(extra == 99) fail("the option " + option.substr(1) + " is not supported (read as *ELEMENT_SHELL without it)");
       if(extra_lines_left > 0) { --extra_lines_left; return; }
       extra_lines_left = extra;
-      const std::vector<std::string> f = internal::keyword_fields(line, element_widths);
+      internal::keyword_fields(line, element_widths, f);
       if(f.size() < 5) fail("a shell needs an id, a part and at least 3 nodes");
       const long long id = integer(f[0], "element id"), part = integer(f[1], "part id");
-      long long n[4] = {integer(f[2], "node id"), integer(f[3], "node id"), integer(f[4], "node id"), node_or_zero(f, 5)};
+      long long n[4] = {integer(f[2], "node id"), integer(f[3], "node id"), integer(f[4], "node id"), node_or_zero(5)};
       const bool triangle = n[3] == 0 || n[3] == n[2];
       pending.push_back({triangle ? Element_shape::TRIANGLE : Element_shape::QUADRILATERAL, id, pending_nodes.size()});
       pending_nodes.insert(pending_nodes.end(), n, n + (triangle ? 3 : 4));
@@ -196,17 +207,17 @@ inline FE_model read_lsdyna_k(const std::string& path)
     }
     else if(keyword == "ELEMENT_SOLID")
     {
-      const std::vector<std::string> f = internal::keyword_fields(line, element_widths);
+      internal::keyword_fields(line, element_widths, f);
       std::vector<long long> n;
       long long id = 0, part = 0;
       std::size_t nonempty = 0;
-      for(const std::string& s : f) nonempty += !s.empty();
+      for(std::string_view s : f) nonempty += !s.empty();
       if(solid_waits_for_nodes)
       {
         id = waiting_id;
         part = waiting_part;
         solid_waits_for_nodes = false;
-        for(std::size_t k = 0; k < f.size() && k < 8; ++k) n.push_back(node_or_zero(f, k));
+        for(std::size_t k = 0; k < f.size() && k < 8; ++k) n.push_back(node_or_zero(k));
       }
       else
       {
@@ -220,7 +231,7 @@ inline FE_model read_lsdyna_k(const std::string& path)
           waiting_part = part;
           return;
         }
-        for(std::size_t k = 2; k < f.size() && k < 10; ++k) n.push_back(node_or_zero(f, k));
+        for(std::size_t k = 2; k < f.size() && k < 10; ++k) n.push_back(node_or_zero(k));
       }
       while(!n.empty() && n.back() == 0) n.pop_back();
       for(long long v : n)

@@ -52,14 +52,13 @@ inline std::string read_whole_file(const std::string& path)
   return text;
 }
 
-// A file that another one includes (Nastran INCLUDE, LS-DYNA *INCLUDE): a regular file only,
+// A file that another one includes (Nastran INCLUDE, LS-DYNA *INCLUDE) must be a regular file,
 // so that an include of a device or a pipe (/dev/zero) cannot read forever.
-inline std::string read_included_file(const std::string& path, const std::string& included_from)
+inline void check_included_file(const std::string& path, const std::string& included_from)
 {
   struct stat st;
   if(::stat(path.c_str(), &st) != 0) throw Invalid_input(included_from + ": the included file " + path + " cannot be opened");
   if(!S_ISREG(st.st_mode)) throw Invalid_input(included_from + ": the included file " + path + " is not a regular file");
-  return read_whole_file(path);
 }
 
 // The bytes of a file: mapped read-only when possible (no copy, no fresh pages: 0.04 s for the

@@ -197,6 +197,12 @@ done
 check "many files: the input is never the output" 1 "$tool" partition "$work/many/plate.bdf" "$in" --out-dir "$work/many"
 cmp -s "$work/many/plate.bdf" "$work/many/plate.bdf.before" || { echo "FAIL many files: the input was modified"; fail=1; }
 grep -q "is the input itself" "$work/err" || { echo "FAIL many files: no message for the input as output"; fail=1; }
+# one file: -o, --labels or --report naming the input is refused, and the input is unchanged
+cp "$in" "$work/own_input.off"
+for option in -o --labels --report; do
+  check "$option naming the input is refused" 1 "$tool" partition "$work/own_input.off" $option "$work/own_input.off" --quiet
+  cmp -s "$in" "$work/own_input.off" || { echo "FAIL $option naming the input modified it"; fail=1; }
+done
 check "several inputs need --out-dir" 2 "$tool" partition "$in" "$in"
 check "-j needs --out-dir" 2 "$tool" partition "$in" -j 2
 

@@ -361,6 +361,13 @@ SP::IO::Partition_fields vtu_fields(const SP::IO::Input_summary& in, const Mesh&
 // One input: partitions it, writes what the options ask for, and returns the summary lines.
 std::string partition_file(const Options& o, Stage_clock::Display display)
 {
+  // never the input itself: the user's file is not modified
+  for(const std::string* output : {&o.output, &o.labels, &o.report})
+  {
+    std::error_code error;
+    if(!output->empty() && std::filesystem::exists(*output) && std::filesystem::equivalent(o.input, *output, error))
+      throw SP::Invalid_input(*output + ": is the input itself; the input is never written (choose another output)");
+  }
   Stage_clock clock;
   clock.display = display;
   clock.start("read");
@@ -450,9 +457,6 @@ int run_partition_files(const Options& o)
       std::string summary, problem;
       try
       {
-        // never the input itself: the user's file is not modified
-        if(std::filesystem::exists(one.output) && std::filesystem::equivalent(one.input, one.output, error))
-          throw SP::Invalid_input(one.output + ": is the input itself; choose another --out-dir or --out-format");
         summary = partition_file(one, Stage_clock::Display::NONE);
       }
       catch(const std::bad_alloc&) { problem = one.input + ": out of memory"; }

@@ -524,6 +524,12 @@ inline Own_fit own_fit_of(const Mesh_state& st, const G2_settings& s, const std:
   return own;
 }
 
+// The larger of patches x and y (x on a tie).
+inline Index larger_patch(const Patch_set& patches, Index x, Index y)
+{
+  return patches.faces[x].size() >= patches.faces[y].size() ? x : y;
+}
+
 // Whether the union of p and q is judged by the primitive of its larger part alone: that part
 // has at least `own_fit_ratio` times the faces of the other, whose nodes hardly move its fit.
 inline bool judged_by_larger_part(const G2_settings& s, const Patch_set& patches, Index p, Index q)
@@ -544,8 +550,7 @@ inline double merge_residual(const Mesh_state& st, const G2_settings& s, const P
 {
   const double none = std::numeric_limits<double>::infinity();
   const double minimum_cosine = std::cos(s.automatic.merge_normal_angle * CGAL_PI / 180.);
-  const bool p_larger = patches.faces[p].size() >= patches.faces[q].size();
-  const Index larger = p_larger ? p : q, smaller = p_larger ? q : p;
+  const Index larger = larger_patch(patches, p, q), smaller = larger == p ? q : p;
   Fitted_primitive primitive;
   int side = 0;
   double residual = none;
@@ -569,6 +574,62 @@ inline double merge_residual(const Mesh_state& st, const G2_settings& s, const P
   return creases_are_chord_kinks(st, s, patches, patches.faces[smaller], larger, primitive, side) ? residual : none;
 }
 
+// A pair's measure in the merge, and the patch by whose own fit it was judged
+// (judged_by_larger_part), or NO_FACE for a fit of the union.
+struct Merge_judgement
+{
+  double residual;
+  Index judge;
+};
+
+// The merge's step: q joins p, and the pairs, own fits and judgements follow. The larger
+// part's own fit is kept until the patch has grown by a share of 1 / own_fit_ratio since it
+// was made; while it is, the larger part's judgements of the neighbours that the smaller part
+// did not touch stay as they were.
+inline void join_patches(const G2_settings& s, Index p, Index q, Patch_set& patches,
+                         std::vector<std::pair<Index, Index>>& pairs, std::vector<Own_fit>& own,
+                         std::map<std::pair<Index, Index>, Merge_judgement>& judged)
+{
+  const Index larger = larger_patch(patches, p, q), smaller = larger == p ? q : p;
+  Own_fit kept = own[larger];
+  if(double(patches.faces[p].size() + patches.faces[q].size()) >
+     double(kept.faces) * (1. + 1. / double(s.automatic.own_fit_ratio)))
+    kept = Own_fit();
+  own[p] = kept;
+  own[q] = Own_fit();
+  std::vector<Index> neighbours_of_smaller;
+  for(const auto& xy : pairs)
+    if(xy.first == smaller || xy.second == smaller) neighbours_of_smaller.push_back(xy.first == smaller ? xy.second : xy.first);
+  std::sort(neighbours_of_smaller.begin(), neighbours_of_smaller.end());
+  std::vector<Index> both;
+  std::merge(patches.faces[p].begin(), patches.faces[p].end(), patches.faces[q].begin(), patches.faces[q].end(),
+             std::back_inserter(both));
+  for(Index f : patches.faces[q]) patches.labels[f] = p;
+  patches.faces[p].swap(both);
+  patches.faces[q] = std::vector<Index>();
+  std::vector<std::pair<Index, Index>> renamed;
+  for(const auto& xy : pairs)
+  {
+    const Index x = xy.first == q ? p : xy.first, y = xy.second == q ? p : xy.second;
+    if(x != y) renamed.emplace_back((std::min)(x, y), (std::max)(x, y));
+  }
+  std::sort(renamed.begin(), renamed.end());
+  renamed.erase(std::unique(renamed.begin(), renamed.end()), renamed.end());
+  pairs.swap(renamed);
+  std::vector<std::pair<std::pair<Index, Index>, Merge_judgement>> still_valid;
+  for(auto it = judged.begin(); it != judged.end();)
+  {
+    const Index x = it->first.first, y = it->first.second;
+    if(x != p && y != p && x != q && y != q) { ++it; continue; }
+    const Index other = (x == p || x == q) ? y : x;
+    if(kept.faces != 0 && it->second.judge == larger && other != smaller &&
+       !std::binary_search(neighbours_of_smaller.begin(), neighbours_of_smaller.end(), other))
+      still_valid.push_back({{(std::min)(p, other), (std::max)(p, other)}, Merge_judgement{it->second.residual, p}});
+    it = judged.erase(it);
+  }
+  for(const auto& kv : still_valid) judged.insert(kv);
+}
+
 // Beyond the paper (issue 14 item 4, the merge half; the manual, "Automatic mode"): an
 // engineer wants one patch per surface, so neighbours in one G1 patch whose union lies on
 // one primitive (plane, sphere, cylinder, cone, torus) become one patch, the best-fitting
@@ -583,14 +644,7 @@ inline void merge_patches_on_one_primitive(const Mesh_state& st, const G2_settin
   std::vector<std::pair<Index, Index>> pairs = neighbouring_patches(st, s, patches, first_domain);
   if(pairs.empty()) return;
 
-  // A pair's measure, and the patch by whose own fit it was judged (judged_by_larger_part), or
-  // NO_FACE for a fit of the union.
-  struct Judgement
-  {
-    double residual;
-    Index judge;
-  };
-  std::map<std::pair<Index, Index>, Judgement> judged;
+  std::map<std::pair<Index, Index>, Merge_judgement> judged;
   // A patch that absorbs k neighbours one by one refits its pairs each time, O(k^2) fits of
   // unions: those fits are bounded by a multiple of the first pairs, so that no input makes the
   // merge slow; once they are spent, only pairs judged by a part's own fit, or judged already,
@@ -605,7 +659,6 @@ inline void merge_patches_on_one_primitive(const Mesh_state& st, const G2_settin
     if(seen.size() != st.arrays.number_of_vertices) seen.assign(st.arrays.number_of_vertices, 0);
     return seen;
   };
-  auto larger_of = [&](Index x, Index y) { return patches.faces[x].size() >= patches.faces[y].size() ? x : y; };
   std::vector<Own_fit> own(patches.size());
   std::vector<Index> to_own;
   std::vector<std::pair<Index, Index>> to_judge;
@@ -626,8 +679,8 @@ inline void merge_patches_on_one_primitive(const Mesh_state& st, const G2_settin
     // first the own fits that these pairs need, then the pairs
     to_own.clear();
     for(const auto& pq : to_judge)
-      if(judged_by_larger_part(s, patches, pq.first, pq.second) && own[larger_of(pq.first, pq.second)].faces == 0)
-        to_own.push_back(larger_of(pq.first, pq.second));
+      if(judged_by_larger_part(s, patches, pq.first, pq.second) && own[larger_patch(patches, pq.first, pq.second)].faces == 0)
+        to_own.push_back(larger_patch(patches, pq.first, pq.second));
     std::sort(to_own.begin(), to_own.end());
     to_own.erase(std::unique(to_own.begin(), to_own.end()), to_own.end());
     for_each_task_with_scratch<CGAL::Parallel_if_available_tag>(to_own.size(), [&](std::size_t i, std::vector<char>& seen) {
@@ -640,7 +693,7 @@ inline void merge_patches_on_one_primitive(const Mesh_state& st, const G2_settin
     for(std::size_t i = 0; i < to_judge.size(); ++i)
     {
       const Index x = to_judge[i].first, y = to_judge[i].second;
-      judged.emplace(to_judge[i], Judgement{residual[i], judged_by_larger_part(s, patches, x, y) ? larger_of(x, y) : NO_FACE});
+      judged.emplace(to_judge[i], Merge_judgement{residual[i], judged_by_larger_part(s, patches, x, y) ? larger_patch(patches, x, y) : NO_FACE});
     }
     std::pair<Index, Index> best{NO_FACE, NO_FACE};
     double best_residual = std::numeric_limits<double>::infinity();
@@ -656,48 +709,7 @@ inline void merge_patches_on_one_primitive(const Mesh_state& st, const G2_settin
       }
     }
     if(best.first == NO_FACE) break;
-    // q joins p. The larger part's own fit is kept until the patch has grown by a share of
-    // 1 / own_fit_ratio since it was made; while it is, the larger part's judgements of the
-    // neighbours that the smaller part did not touch stay as they were.
-    const Index p = best.first, q = best.second;
-    const Index larger = larger_of(p, q), smaller = larger == p ? q : p;
-    Own_fit kept = own[larger];
-    if(double(patches.faces[p].size() + patches.faces[q].size()) >
-       double(kept.faces) * (1. + 1. / double(s.automatic.own_fit_ratio)))
-      kept = Own_fit();
-    own[p] = kept;
-    own[q] = Own_fit();
-    std::vector<Index> neighbours_of_smaller;
-    for(const auto& xy : pairs)
-      if(xy.first == smaller || xy.second == smaller) neighbours_of_smaller.push_back(xy.first == smaller ? xy.second : xy.first);
-    std::sort(neighbours_of_smaller.begin(), neighbours_of_smaller.end());
-    std::vector<Index> both;
-    std::merge(patches.faces[p].begin(), patches.faces[p].end(), patches.faces[q].begin(), patches.faces[q].end(),
-               std::back_inserter(both));
-    for(Index f : patches.faces[q]) patches.labels[f] = p;
-    patches.faces[p].swap(both);
-    patches.faces[q] = std::vector<Index>();
-    std::vector<std::pair<Index, Index>> renamed;
-    for(const auto& xy : pairs)
-    {
-      const Index x = xy.first == q ? p : xy.first, y = xy.second == q ? p : xy.second;
-      if(x != y) renamed.emplace_back((std::min)(x, y), (std::max)(x, y));
-    }
-    std::sort(renamed.begin(), renamed.end());
-    renamed.erase(std::unique(renamed.begin(), renamed.end()), renamed.end());
-    pairs.swap(renamed);
-    std::vector<std::pair<std::pair<Index, Index>, Judgement>> still_valid;
-    for(auto it = judged.begin(); it != judged.end();)
-    {
-      const Index x = it->first.first, y = it->first.second;
-      if(x != p && y != p && x != q && y != q) { ++it; continue; }
-      const Index other = (x == p || x == q) ? y : x;
-      if(kept.faces != 0 && it->second.judge == larger && other != smaller &&
-         !std::binary_search(neighbours_of_smaller.begin(), neighbours_of_smaller.end(), other))
-        still_valid.push_back({{(std::min)(p, other), (std::max)(p, other)}, Judgement{it->second.residual, p}});
-      it = judged.erase(it);
-    }
-    for(const auto& kv : still_valid) judged.insert(kv);
+    join_patches(s, best.first, best.second, patches, pairs, own, judged);
   }
 }
 

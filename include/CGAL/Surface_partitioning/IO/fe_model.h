@@ -181,6 +181,50 @@ private:
   std::unordered_map<long long, std::size_t> m_hash;
 };
 
+// Elements given by node ids, kept until every node is read (Nastran and LS-DYNA may list
+// elements before nodes), then added to the model with their ids checked.
+class Elements_by_node_id
+{
+public:
+  void add(Element_shape shape, long long id, const long long* nodes)
+  {
+    m_elements.push_back({shape, id, m_nodes.size()});
+    m_nodes.insert(m_nodes.end(), nodes, nodes + corner_count(shape));
+  }
+  bool empty() const { return m_elements.empty(); }
+  // Adds the elements to `m`, whose nodes are all read; `node` names a node in messages
+  // ("grid", "node"). A node or element id given twice, or an undefined node, is an error.
+  void add_to(FE_model& m, const std::string& path, const std::string& node) const
+  {
+    const Node_lookup lookup(m.node_ids);
+    if(lookup.duplicate() >= 0) throw Invalid_input(path + ": " + node + " " + std::to_string(lookup.duplicate()) + " is defined twice");
+    std::vector<long long> ids;
+    for(const Element& e : m_elements) ids.push_back(e.id);
+    std::sort(ids.begin(), ids.end());
+    const auto twice = std::adjacent_find(ids.begin(), ids.end());
+    if(twice != ids.end()) throw Invalid_input(path + ": element " + std::to_string(*twice) + " is defined twice");
+    std::vector<std::size_t> corners;
+    for(const Element& e : m_elements)
+    {
+      corners.clear();
+      for(std::size_t j = 0; j < corner_count(e.shape); ++j)
+      {
+        const long long n = lookup.find(m_nodes[e.first + j]);
+        if(n < 0)
+          throw Invalid_input(path + ": element " + std::to_string(e.id) + " uses " + node + " " +
+                              std::to_string(m_nodes[e.first + j]) + ", which is not defined");
+        corners.push_back(std::size_t(n));
+      }
+      m.add_element(e.shape, e.id, corners);
+    }
+  }
+
+private:
+  struct Element { Element_shape shape; long long id; std::size_t first; };
+  std::vector<Element> m_elements;
+  std::vector<long long> m_nodes;
+};
+
 // Readers call this once all nodes are read: a non-finite coordinate is an error naming the node.
 inline void check_finite_nodes(const std::string& path, const FE_model& m)
 {

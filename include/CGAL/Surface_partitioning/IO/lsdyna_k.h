@@ -105,6 +105,211 @@ void read_keyword_lines(const std::string& path, On_line&& on_line, bool& ended,
   }
 }
 
+// The model of a keyword file, one data line at a time (read_keyword_lines' `on_line`),
+// one method per keyword.
+class Keyword_model_reader
+{
+public:
+  void operator()(const std::string& keyword, std::size_t block, std::string_view line, const std::string& file,
+                  std::size_t number)
+  {
+    m_keyword = &keyword;
+    m_file = &file;
+    m_number = number;
+    if(keyword.empty()) fail("data before the first keyword: not an LS-DYNA keyword file");
+    if(block != m_block) // the first data line of a keyword
+    {
+      m_block = block;
+      m_lines_in_keyword = 0;
+      m_extra_lines_left = 0;
+      m_solid_waits_for_nodes = false;
+    }
+    ++m_lines_in_keyword;
+    if(keyword == "NODE") node(line);
+    else if(keyword == "PART") part(line);
+    else if(keyword.compare(0, 13, "ELEMENT_SHELL") == 0) shell(line, keyword.substr(13));
+    else if(keyword == "ELEMENT_SOLID") solid(line);
+    else if(keyword.compare(0, 8, "ELEMENT_") == 0)
+    {
+      ++model.number_of_ignored_elements; // one per data line: an estimate for multi-line elements
+      m_ignored_types.insert(keyword);
+    }
+  }
+
+  // the model, once every line is read
+  FE_model finish(const std::string& path)
+  {
+    if(model.node_ids.empty() && m_elements.empty())
+      throw Invalid_input(path + ": no *NODE and no element: not an LS-DYNA keyword file");
+    model.ignored_element_types.assign(m_ignored_types.begin(), m_ignored_types.end());
+    m_elements.add_to(model, path, "node");
+    return std::move(model);
+  }
+
+  FE_model model;
+
+private:
+  [[noreturn]] void fail(const std::string& what) const
+  {
+    throw Invalid_input(*m_file + ": line " + std::to_string(m_number) + ": *" + *m_keyword + ": " + what);
+  }
+  long long integer(std::string_view s, const char* what) const
+  {
+    long long v = 0;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+    if(s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size())
+      fail(std::string("malformed or missing ") + what + " '" + std::string(s.substr(0, 20)) + "'");
+    return v;
+  }
+  static const std::vector<std::size_t>& element_widths()
+  {
+    static const std::vector<std::size_t> widths{8};
+    return widths;
+  }
+  long long node_or_zero(std::size_t k) const { return k < m_f.size() && !m_f[k].empty() ? integer(m_f[k], "node id") : 0; }
+
+  // nid (8 columns), x, y, z (16 each)
+  void node(std::string_view line)
+  {
+    static const std::vector<std::size_t> widths{8, 16, 16, 16, 8, 8};
+    keyword_fields(line, widths, m_f);
+    const long long id = integer(m_f.empty() ? std::string_view() : m_f[0], "node id");
+    std::array<double, 3> x{0., 0., 0.};
+    for(std::size_t k = 0; k < 3; ++k)
+    {
+      if(k + 1 >= m_f.size() || m_f[k + 1].empty()) continue; // a blank coordinate is 0
+      std::string_view s = m_f[k + 1];
+      if(s[0] == '+') s.remove_prefix(1);
+      const auto r = std::from_chars(s.data(), s.data() + s.size(), x[k]);
+      if(s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size())
+        fail("node " + std::to_string(id) + ": malformed coordinate '" + std::string(m_f[k + 1].substr(0, 20)) + "'");
+      if(!std::isfinite(x[k])) fail("node " + std::to_string(id) + ": non-finite coordinate '" + std::string(m_f[k + 1]) + "'");
+    }
+    model.node_ids.push_back(id);
+    model.nodes.push_back(x);
+  }
+
+  // the title line comes first, then pid, secid, mid, ... (10 columns each)
+  void part(std::string_view line)
+  {
+    if(m_lines_in_keyword % 2 == 1)
+    {
+      m_title = std::string(trimmed_field(line));
+      return;
+    }
+    static const std::vector<std::size_t> widths{10};
+    keyword_fields(line, widths, m_f);
+    model.group_names[integer(m_f.empty() ? std::string_view() : m_f[0], "part id")] = m_title;
+  }
+
+  // eid pid n1 n2 n3 n4 (8 columns each); the options THICKNESS, BETA and MCID add one line
+  void shell(std::string_view line, const std::string& option)
+  {
+    const std::size_t extra = option.empty() ? 0 : (option == "_THICKNESS" || option == "_BETA" || option == "_MCID") ? 1 : 99;
+    if(extra == 99) fail("the option " + option.substr(1) + " is not supported (read as *ELEMENT_SHELL without it)");
+    if(m_extra_lines_left > 0) { --m_extra_lines_left; return; }
+    m_extra_lines_left = extra;
+    keyword_fields(line, element_widths(), m_f);
+    if(m_f.size() < 5) fail("a shell needs an id, a part and at least 3 nodes");
+    const long long id = integer(m_f[0], "element id"), part = integer(m_f[1], "part id");
+    const long long n[4] = {integer(m_f[2], "node id"), integer(m_f[3], "node id"), integer(m_f[4], "node id"), node_or_zero(5)};
+    const bool triangle = n[3] == 0 || n[3] == n[2];
+    m_elements.add(triangle ? Element_shape::TRIANGLE : Element_shape::QUADRILATERAL, id, n);
+    model.element_groups.push_back(part);
+  }
+
+  // eid pid n1 ... n8 (8 columns each), or eid pid on a line of their own and the nodes on
+  // the next one
+  void solid(std::string_view line)
+  {
+    keyword_fields(line, element_widths(), m_f);
+    std::vector<long long> n;
+    long long id = 0, part = 0;
+    std::size_t nonempty = 0;
+    for(std::string_view s : m_f) nonempty += !s.empty();
+    if(m_solid_waits_for_nodes)
+    {
+      id = m_waiting_id;
+      part = m_waiting_part;
+      m_solid_waits_for_nodes = false;
+      for(std::size_t k = 0; k < m_f.size() && k < 8; ++k) n.push_back(node_or_zero(k));
+    }
+    else
+    {
+      if(m_f.size() < 2) fail("a solid needs an id and a part");
+      id = integer(m_f[0], "element id");
+      part = integer(m_f[1], "part id");
+      if(nonempty == 2) // the two-line form: the nodes follow
+      {
+        m_solid_waits_for_nodes = true;
+        m_waiting_id = id;
+        m_waiting_part = part;
+        return;
+      }
+      for(std::size_t k = 2; k < m_f.size() && k < 10; ++k) n.push_back(node_or_zero(k));
+    }
+    while(!n.empty() && n.back() == 0) n.pop_back();
+    for(long long v : n)
+      if(v == 0) fail("solid " + std::to_string(id) + " has a blank node among its nodes");
+    if(n.size() < 4) fail("solid " + std::to_string(id) + " has fewer than 4 nodes");
+    n.resize(8, n.back()); // n1 n2 n3 n4 given alone: a tetrahedron
+    Element_shape shape = Element_shape::HEXAHEDRON;
+    const std::vector<long long> corners = solid_corners(id, n, shape);
+    m_elements.add(shape, id, corners.data());
+    model.element_groups.push_back(part);
+  }
+
+  // The shape and corners that LS-DYNA means by the 8 nodes of a solid with repeated nodes.
+  std::vector<long long> solid_corners(long long id, const std::vector<long long>& n, Element_shape& shape) const
+  {
+    std::vector<long long> distinct = n;
+    std::sort(distinct.begin(), distinct.end());
+    const std::size_t k = std::size_t(std::unique(distinct.begin(), distinct.end()) - distinct.begin());
+    // the bottom face n1-n4 without its repeated nodes, and whether the top is one point
+    std::vector<long long> bottom;
+    for(std::size_t i = 0; i < 4; ++i)
+      if(bottom.empty() || n[i] != bottom.back()) bottom.push_back(n[i]);
+    if(bottom.size() > 1 && bottom.back() == bottom.front()) bottom.pop_back();
+    const bool top_is_point = n[4] == n[5] && n[5] == n[6] && n[6] == n[7];
+    shape = Element_shape::HEXAHEDRON;
+    std::vector<long long> corners;
+    if(k == 8) corners = n;
+    else if(top_is_point && k == 4 && bottom.size() == 4 && n[4] == n[3])
+    {
+      shape = Element_shape::TETRAHEDRON; // n1 n2 n3 n4 n4 n4 n4 n4
+      corners.assign(n.begin(), n.begin() + 4);
+    }
+    else if(top_is_point && k == 4 && bottom.size() == 3)
+    {
+      shape = Element_shape::TETRAHEDRON; // n1 n2 n3 n3 n4 n4 n4 n4
+      corners = {bottom[0], bottom[1], bottom[2], n[4]};
+    }
+    else if(top_is_point && k == 5 && bottom.size() == 4)
+    {
+      shape = Element_shape::PYRAMID;
+      corners.assign(n.begin(), n.begin() + 5);
+    }
+    else if(k == 6 && n[5] == n[4] && n[7] == n[6] && bottom.size() == 4)
+    {
+      shape = Element_shape::PRISM; // triangles n1 n2 n5 and n4 n3 n7
+      corners = {n[0], n[1], n[4], n[3], n[2], n[6]};
+    }
+    else
+      fail("solid " + std::to_string(id) + " repeats nodes in a way that is no tetrahedron, pyramid or prism");
+    return corners;
+  }
+
+  const std::string* m_keyword = nullptr;
+  const std::string* m_file = nullptr;
+  std::size_t m_number = 0, m_block = 0, m_lines_in_keyword = 0, m_extra_lines_left = 0;
+  std::vector<std::string_view> m_f;
+  std::string m_title;
+  bool m_solid_waits_for_nodes = false;
+  long long m_waiting_id = 0, m_waiting_part = 0;
+  std::set<std::string> m_ignored_types;
+  Elements_by_node_id m_elements;
+};
+
 } // namespace internal
 /// \endcond
 
@@ -126,188 +331,12 @@ void read_keyword_lines(const std::string& path, On_line&& on_line, bool& ended,
  */
 inline FE_model read_lsdyna_k(const std::string& path)
 {
-  FE_model m;
-  m.format = "k";
-  struct Pending { Element_shape shape; long long id; std::size_t first; };
-  std::vector<Pending> pending;
-  std::vector<long long> pending_nodes;
-  std::set<std::string> ignored_types;
-  std::size_t block_now = 0, lines_in_keyword = 0, extra_lines_left = 0, block = 0;
-  std::string title;
-  bool solid_waits_for_nodes = false;
-  long long waiting_id = 0, waiting_part = 0;
+  internal::Keyword_model_reader reader;
+  reader.model.format = "k";
   bool ended = false;
-  const std::vector<std::size_t> node_widths{8, 16, 16, 16, 8, 8}, element_widths{8}, part_widths{10};
-  std::vector<std::string_view> f;
-  auto on_line = [&](const std::string& keyword, std::size_t in_block, std::string_view line, const std::string& file,
-                     std::size_t number) {
-    auto fail = [&](const std::string& what) {
-      throw Invalid_input(file + ": line " + std::to_string(number) + ": *" + keyword + ": " + what);
-    };
-    auto integer = [&](std::string_view s, const char* what) {
-      long long v = 0;
-      const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-      if(s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size())
-        fail(std::string("malformed or missing ") + what + " '" + std::string(s.substr(0, 20)) + "'");
-      return v;
-    };
-    auto node_or_zero = [&](std::size_t k) { return k < f.size() && !f[k].empty() ? integer(f[k], "node id") : 0; };
-    if(keyword.empty()) fail("data before the first keyword: not an LS-DYNA keyword file");
-    if(in_block != block_now) // the first data line of a keyword
-    {
-      block_now = in_block;
-      lines_in_keyword = 0;
-      extra_lines_left = 0;
-      solid_waits_for_nodes = false;
-    }
-    ++lines_in_keyword;
-    if(keyword == "NODE")
-    {
-      internal::keyword_fields(line, node_widths, f);
-      const long long id = integer(f.empty() ? std::string_view() : f[0], "node id");
-      std::array<double, 3> x{0., 0., 0.};
-      for(std::size_t k = 0; k < 3; ++k)
-      {
-        if(k + 1 >= f.size() || f[k + 1].empty()) continue; // a blank coordinate is 0
-        std::string_view s = f[k + 1];
-        if(s[0] == '+') s.remove_prefix(1);
-        const auto r = std::from_chars(s.data(), s.data() + s.size(), x[k]);
-        if(s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size())
-          fail("node " + std::to_string(id) + ": malformed coordinate '" + std::string(f[k + 1].substr(0, 20)) + "'");
-        if(!std::isfinite(x[k])) fail("node " + std::to_string(id) + ": non-finite coordinate '" + std::string(f[k + 1]) + "'");
-      }
-      m.node_ids.push_back(id);
-      m.nodes.push_back(x);
-    }
-    else if(keyword == "PART")
-    {
-      if(lines_in_keyword % 2 == 1) // the title line comes first, then pid, secid, mid, ...
-        title = std::string(internal::trimmed_field(line));
-      else
-      {
-        internal::keyword_fields(line, part_widths, f);
-        m.group_names[integer(f.empty() ? std::string_view() : f[0], "part id")] = title;
-      }
-    }
-    else if(keyword.compare(0, 13, "ELEMENT_SHELL") == 0)
-    {
-      const std::string option = keyword.substr(13);
-      const std::size_t extra = option.empty() ? 0 : (option == "_THICKNESS" || option == "_BETA" || option == "_MCID") ? 1 : 99;
-      if(extra == 99) fail("the option " + option.substr(1) + " is not supported (read as *ELEMENT_SHELL without it)");
-      if(extra_lines_left > 0) { --extra_lines_left; return; }
-      extra_lines_left = extra;
-      internal::keyword_fields(line, element_widths, f);
-      if(f.size() < 5) fail("a shell needs an id, a part and at least 3 nodes");
-      const long long id = integer(f[0], "element id"), part = integer(f[1], "part id");
-      long long n[4] = {integer(f[2], "node id"), integer(f[3], "node id"), integer(f[4], "node id"), node_or_zero(5)};
-      const bool triangle = n[3] == 0 || n[3] == n[2];
-      pending.push_back({triangle ? Element_shape::TRIANGLE : Element_shape::QUADRILATERAL, id, pending_nodes.size()});
-      pending_nodes.insert(pending_nodes.end(), n, n + (triangle ? 3 : 4));
-      m.element_groups.push_back(part);
-    }
-    else if(keyword == "ELEMENT_SOLID")
-    {
-      internal::keyword_fields(line, element_widths, f);
-      std::vector<long long> n;
-      long long id = 0, part = 0;
-      std::size_t nonempty = 0;
-      for(std::string_view s : f) nonempty += !s.empty();
-      if(solid_waits_for_nodes)
-      {
-        id = waiting_id;
-        part = waiting_part;
-        solid_waits_for_nodes = false;
-        for(std::size_t k = 0; k < f.size() && k < 8; ++k) n.push_back(node_or_zero(k));
-      }
-      else
-      {
-        if(f.size() < 2) fail("a solid needs an id and a part");
-        id = integer(f[0], "element id");
-        part = integer(f[1], "part id");
-        if(nonempty == 2) // the two-line form: the nodes follow
-        {
-          solid_waits_for_nodes = true;
-          waiting_id = id;
-          waiting_part = part;
-          return;
-        }
-        for(std::size_t k = 2; k < f.size() && k < 10; ++k) n.push_back(node_or_zero(k));
-      }
-      while(!n.empty() && n.back() == 0) n.pop_back();
-      for(long long v : n)
-        if(v == 0) fail("solid " + std::to_string(id) + " has a blank node among its nodes");
-      if(n.size() < 4) fail("solid " + std::to_string(id) + " has fewer than 4 nodes");
-      n.resize(8, n.back()); // n1 n2 n3 n4 given alone: a tetrahedron
-      std::vector<long long> distinct = n;
-      std::sort(distinct.begin(), distinct.end());
-      const std::size_t k = std::size_t(std::unique(distinct.begin(), distinct.end()) - distinct.begin());
-      // the bottom face n1-n4 without its repeated nodes, and whether the top is one point
-      std::vector<long long> bottom;
-      for(std::size_t i = 0; i < 4; ++i)
-        if(bottom.empty() || n[i] != bottom.back()) bottom.push_back(n[i]);
-      if(bottom.size() > 1 && bottom.back() == bottom.front()) bottom.pop_back();
-      const bool top_is_point = n[4] == n[5] && n[5] == n[6] && n[6] == n[7];
-      Element_shape shape = Element_shape::HEXAHEDRON;
-      std::vector<long long> corners;
-      if(k == 8) corners = n;
-      else if(top_is_point && k == 4 && bottom.size() == 4 && n[4] == n[3])
-      {
-        shape = Element_shape::TETRAHEDRON; // n1 n2 n3 n4 n4 n4 n4 n4
-        corners.assign(n.begin(), n.begin() + 4);
-      }
-      else if(top_is_point && k == 4 && bottom.size() == 3)
-      {
-        shape = Element_shape::TETRAHEDRON; // n1 n2 n3 n3 n4 n4 n4 n4
-        corners = {bottom[0], bottom[1], bottom[2], n[4]};
-      }
-      else if(top_is_point && k == 5 && bottom.size() == 4)
-      {
-        shape = Element_shape::PYRAMID;
-        corners.assign(n.begin(), n.begin() + 5);
-      }
-      else if(k == 6 && n[5] == n[4] && n[7] == n[6] && bottom.size() == 4)
-      {
-        shape = Element_shape::PRISM; // triangles n1 n2 n5 and n4 n3 n7
-        corners = {n[0], n[1], n[4], n[3], n[2], n[6]};
-      }
-      else
-        fail("solid " + std::to_string(id) + " repeats nodes in a way that is no tetrahedron, pyramid or prism");
-      pending.push_back({shape, id, pending_nodes.size()});
-      pending_nodes.insert(pending_nodes.end(), corners.begin(), corners.end());
-      m.element_groups.push_back(part);
-    }
-    else if(keyword.compare(0, 8, "ELEMENT_") == 0)
-    {
-      ++m.number_of_ignored_elements; // one per data line: an estimate for multi-line elements
-      ignored_types.insert(keyword);
-    }
-  };
-  internal::read_keyword_lines(path, on_line, ended, block);
-  if(m.node_ids.empty() && pending.empty())
-    throw Invalid_input(path + ": no *NODE and no element: not an LS-DYNA keyword file");
-  m.ignored_element_types.assign(ignored_types.begin(), ignored_types.end());
-  const internal::Node_lookup lookup(m.node_ids);
-  if(lookup.duplicate() >= 0) throw Invalid_input(path + ": node " + std::to_string(lookup.duplicate()) + " is defined twice");
-  std::vector<long long> ids;
-  for(const Pending& p : pending) ids.push_back(p.id);
-  std::sort(ids.begin(), ids.end());
-  const auto twice = std::adjacent_find(ids.begin(), ids.end());
-  if(twice != ids.end()) throw Invalid_input(path + ": element " + std::to_string(*twice) + " is defined twice");
-  std::vector<std::size_t> corners;
-  for(const Pending& p : pending)
-  {
-    corners.clear();
-    for(std::size_t j = 0; j < corner_count(p.shape); ++j)
-    {
-      const long long n = lookup.find(pending_nodes[p.first + j]);
-      if(n < 0)
-        throw Invalid_input(path + ": element " + std::to_string(p.id) + " uses node " +
-                            std::to_string(pending_nodes[p.first + j]) + ", which is not defined");
-      corners.push_back(std::size_t(n));
-    }
-    m.add_element(p.shape, p.id, corners);
-  }
-  return m;
+  std::size_t block = 0;
+  internal::read_keyword_lines(path, reader, ended, block);
+  return reader.finish(path);
 }
 
 /*!

@@ -241,9 +241,7 @@ inline FE_model read_nastran_bdf(const std::string& path)
 {
   FE_model m;
   m.format = "bdf";
-  struct Pending { Element_shape shape; long long id; std::size_t first; };
-  std::vector<Pending> pending;
-  std::vector<long long> pending_grids;
+  internal::Elements_by_node_id elements;
   std::set<std::string> ignored_types;
   auto on_card = [&](const internal::Nastran_card& c) {
     auto fail = [&](const std::string& what) {
@@ -285,8 +283,9 @@ inline FE_model read_nastran_bdf(const std::string& path)
       if(grids < e->required_grids)
         fail("element " + std::to_string(id) + " has " + std::to_string(grids) + " grids, " + std::to_string(e->required_grids) +
              " needed (a truncated card?)");
-      pending.push_back({e->shape, id, pending_grids.size()});
-      for(std::size_t j = 0; j < corner_count(e->shape); ++j) pending_grids.push_back(integer(2 + j, "grid id"));
+      long long corners[8];
+      for(std::size_t j = 0; j < corner_count(e->shape); ++j) corners[j] = integer(2 + j, "grid id");
+      elements.add(e->shape, id, corners);
       m.element_groups.push_back(pid);
     }
     else if(internal::is_other_nastran_element(c.name))
@@ -298,27 +297,7 @@ inline FE_model read_nastran_bdf(const std::string& path)
   internal::Nastran_deck<decltype(on_card)> deck(on_card);
   deck.read(path);
   m.ignored_element_types.assign(ignored_types.begin(), ignored_types.end());
-  const internal::Node_lookup lookup(m.node_ids);
-  if(lookup.duplicate() >= 0) throw Invalid_input(path + ": grid " + std::to_string(lookup.duplicate()) + " is defined twice");
-  std::vector<long long> ids;
-  for(const Pending& p : pending) ids.push_back(p.id);
-  std::sort(ids.begin(), ids.end());
-  const auto twice = std::adjacent_find(ids.begin(), ids.end());
-  if(twice != ids.end()) throw Invalid_input(path + ": element " + std::to_string(*twice) + " is defined twice");
-  std::vector<std::size_t> corners;
-  for(const Pending& p : pending)
-  {
-    corners.clear();
-    for(std::size_t j = 0; j < corner_count(p.shape); ++j)
-    {
-      const long long n = lookup.find(pending_grids[p.first + j]);
-      if(n < 0)
-        throw Invalid_input(path + ": element " + std::to_string(p.id) + " uses grid " + std::to_string(pending_grids[p.first + j]) +
-                            ", which is not defined");
-      corners.push_back(std::size_t(n));
-    }
-    m.add_element(p.shape, p.id, corners);
-  }
+  elements.add_to(m, path, "grid");
   return m;
 }
 

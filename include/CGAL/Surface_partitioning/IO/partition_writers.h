@@ -203,6 +203,19 @@ inline void write_partition_inp(std::ostream& out, const Input_summary& in, cons
   write_abaqus_patches(out, mesh_to_write, in.point_ids, k.faces, k.element_ids, k.local_faces, k.patch);
 }
 
+// The kept faces as a model of shells (triangles and quads; a larger polygon is refused by
+// the writers), with the input's node and element ids.
+inline FE_model surface_as_shells(const Input_summary& in, const Kept_faces& k)
+{
+  FE_model shells;
+  shells.nodes = in.points;
+  shells.node_ids = in.point_ids;
+  for(std::size_t f = 0; f < k.faces.size(); ++f)
+    shells.add_element(k.faces[f].size() == 3 ? Element_shape::TRIANGLE : Element_shape::QUADRILATERAL, k.element_ids[f],
+                       k.faces[f]);
+  return shells;
+}
+
 // Nastran: a solid model as read, with one SET1 per patch; any surface as CTRIA3 / CQUAD4
 // shells with one PSHELL per patch (the ids of a shell model kept).
 inline void write_partition_bdf(std::ostream& out, const Input_summary& in, const std::vector<long>& labels,
@@ -214,13 +227,7 @@ inline void write_partition_bdf(std::ostream& out, const Input_summary& in, cons
     write_nastran_patches(out, *in.fe_model, true, k.element_ids, k.patch);
     return;
   }
-  FE_model surface_model;
-  surface_model.nodes = in.points;
-  surface_model.node_ids = in.point_ids;
-  for(std::size_t f = 0; f < k.faces.size(); ++f)
-    surface_model.add_element(k.faces[f].size() == 3 ? Element_shape::TRIANGLE : Element_shape::QUADRILATERAL,
-                              k.element_ids[f], k.faces[f]);
-  write_nastran_patches(out, surface_model, false, k.element_ids, k.patch);
+  write_nastran_patches(out, surface_as_shells(in, k), false, k.element_ids, k.patch);
 }
 
 // LS-DYNA: a solid model as read, with one *SET_SEGMENT per patch; any surface as shells with
@@ -237,12 +244,7 @@ inline void write_partition_k(std::ostream& out, const Input_summary& in, const 
     write_lsdyna_patches(out, *in.fe_model, true, face_nodes, k.patch);
     return;
   }
-  FE_model surface_model;
-  surface_model.nodes = in.points;
-  surface_model.node_ids = in.point_ids;
-  for(std::size_t f = 0; f < k.faces.size(); ++f)
-    surface_model.add_element(k.faces[f].size() == 3 ? Element_shape::TRIANGLE : Element_shape::QUADRILATERAL,
-                              k.element_ids[f], k.faces[f]);
+  FE_model surface_model = surface_as_shells(in, k);
   if(in.fe_model && in.fe_model->element_groups.size() == in.fe_model->number_of_elements())
   {
     // the original part of each kept shell, by its element id

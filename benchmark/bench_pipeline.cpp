@@ -2,12 +2,16 @@
 // the same meshes: CGAL::IO::read_polygon_mesh, PMP::sharp_edges_segmentation, and
 // CGAL::Monge_via_jet_fitting (degree 2 and 4) on the same neighbourhoods as ours.
 //
-//   build/bin/bench_pipeline [--quick] [--large PATH.off(.gz)] [--large-only] [--threads N]
+//   build/bin/bench_pipeline [--quick] [--large PATH.off(.gz)] [--tessellated PATH.off(.gz)]
+//                            [--large-only] [--threads N]
 //
 // --large: the large mesh (default: the 2M-face part of ../shared/data, skipped when absent),
 // an OFF file or a gzipped one (decompressed into a private temporary file, removed at exit);
-// it is read once before the first row, so that a bad file fails at once. --large-only: that
-// mesh's rows only.
+// it is read once before the first row, so that a bad file fails at once. --tessellated: a
+// CAD "export STL" of about as many faces (default: build/bench_data/fused_primitives_stl_2M.off,
+// the same part's B-rep tessellated by scripts/make_tessellated_bench_mesh.sh; skipped when
+// absent), checked the same way: its time per face is to be compared with the gmsh mesh's.
+// --large-only: the rows of those two meshes only.
 //
 // Prints, per mesh and stage: the best wall time over repetitions (best_time()), items per second, the
 // process's peak resident memory after the stage, and the ratio to the peer. Run it as
@@ -260,10 +264,11 @@ int run(int argc, char** argv)
   // unmapped and faulted in again by the next stage (huge pages need GLIBC_TUNABLES at start).
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
-  bool quick = false, large_only = false, large_given = false;
+  bool quick = false, large_only = false, large_given = false, tessellated_given = false;
   const std::string self = argv[0];
   const std::string tool = self.substr(0, self.find_last_of('/') + 1) + "surface_partitioning";
   std::string large = "../shared/data/cad/fused_primitives/fused_primitives_large_tri.off.gz";
+  std::string tessellated = "build/bench_data/fused_primitives_stl_2M.off";
   int threads = 0;
   for(int i = 1; i < argc; ++i)
   {
@@ -274,20 +279,26 @@ int run(int argc, char** argv)
     };
     if(a == "--quick") quick = true;
     else if(a == "--large") { large = value(); large_given = true; }
+    else if(a == "--tessellated") { tessellated = value(); tessellated_given = true; }
     else if(a == "--large-only") large_only = true;
     else if(a == "--threads") threads = std::atoi(value().c_str());
     else throw Usage_error("unknown option '" + a + "'");
   }
-  if(large_only && !large_given) throw Usage_error("--large-only needs --large PATH");
+  if(large_only && !large_given && !tessellated_given) throw Usage_error("--large-only needs --large or --tessellated PATH");
   // Meshes: irregular tori from ~20k to 2M faces (4M without --quick), then the large mesh,
   // which is checked first.
   std::string large_path;
-  if(large_given || (!quick && sp_bench::file_exists(large))) large_path = checked_large_mesh(large);
+  if(large_given || (!quick && !large_only && sp_bench::file_exists(large))) large_path = checked_large_mesh(large);
+  std::string tessellated_path;
+  if(tessellated_given || (!quick && !large_only && sp_bench::file_exists(tessellated)))
+    tessellated_path = checked_large_mesh(tessellated);
   std::vector<Case> cases;
   const std::vector<int> sizes =
     large_only ? std::vector<int>{} : quick ? std::vector<int>{100, 316} : std::vector<int>{100, 316, 1000, 1414};
   for(int n : sizes) cases.push_back({"torus_" + std::to_string(2 * n * n / 1000) + "k", torus_file(n)});
   if(!large_path.empty()) cases.push_back({large_given ? "large" : "fused_primitives_2M", large_path});
+  if(!tessellated_path.empty())
+    cases.push_back({tessellated_given ? "tessellated" : "fused_primitives_stl_2M", tessellated_path});
 
 #ifdef CGAL_LINKED_WITH_TBB
   std::unique_ptr<tbb::global_control> limit;

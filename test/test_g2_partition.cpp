@@ -781,7 +781,8 @@ TEST_CASE("G2 bad input", "[g2][bad-input]")
   auto fp = flat.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
   CHECK(SP::hybrid_partition(flat, fp) == 1);
   CHECK(SP::hybrid_partition(flat, fp, SP::parameters::g2_mode(SP::G2_mode::SINGLE)) == 1);
-  // NaN records (a lone triangle beside a patch) are excluded from histograms and counted
+  // a lone triangle beside a patch is a plane of its own: three flat records (they were NaN
+  // before the normal-curvature fit, issue 31)
   Soup two = plane_soup(1., 10);
   const std::size_t b = two.points.size();
   two.points.push_back(Point(5, 5, 5));
@@ -791,10 +792,24 @@ TEST_CASE("G2 bad input", "[g2][bad-input]")
   Mesh lone = to_mesh(two);
   SP::Hybrid_partitioner hp(lone);
   CHECK(hp.number_of_patches() == 2);
-  CHECK(hp.curvatures().number_of_invalid_records() == 3);
+  CHECK(hp.curvatures().number_of_invalid_records() == 0);
   const SP::Curvature_histogram h = hp.histogram(1, SP::Curvature_type::MEAN);
-  CHECK(h.number_of_excluded == 3);
-  CHECK(h.number_of_values == 0);
+  CHECK(h.number_of_excluded == 0);
+  CHECK(h.number_of_values == 3);
+  // NaN records (a needle beside a patch: one neighbour direction per node) are excluded from
+  // histograms and counted
+  Soup with_needle = plane_soup(1., 10);
+  const std::size_t nb = with_needle.points.size();
+  with_needle.points.push_back(Point(5, 5, 5));
+  with_needle.points.push_back(Point(6, 5, 5));
+  with_needle.points.push_back(Point(7, 5, 5));
+  with_needle.faces.push_back({nb, nb + 1, nb + 2});
+  Mesh needle = to_mesh(with_needle);
+  SP::Hybrid_partitioner hn(needle);
+  CHECK(hn.curvatures().number_of_invalid_records() == 3);
+  const SP::Curvature_histogram hneedle = hn.histogram(hn.number_of_patches() - 1, SP::Curvature_type::MEAN);
+  CHECK(hneedle.number_of_excluded == 3);
+  CHECK(hneedle.number_of_values == 0);
   // markers: outside the range is allowed (no split); unsorted or NaN is rejected
   CHECK(hp.preview(0, SP::Curvature_type::MEAN, {100.}).number_of_sub_patches == 1);
   CHECK_THROWS_WITH(hp.preview(0, SP::Curvature_type::MEAN, {0.2, 0.1}), Catch::Contains("increasing"));

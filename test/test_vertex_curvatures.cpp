@@ -305,6 +305,79 @@ TEST_CASE("a coarse fillet is no crease: its rows turn as much as the edge", "[c
   CHECK(c.records().size() == num_vertices(m)); // the 45-degree edge in the middle splits no vertex
 }
 
+// CAD "export STL" tessellations (issue 31): a cylinder face is one strip of triangles as long as
+// the face between its two circles, fans close poles and apexes, a plane is a few slivers. The
+// angular steps are those of the tessellated data: 0.5 rad (coarse) and 0.2 rad (fine).
+TEST_CASE("CAD tessellations: sliver strips at aspect ratios up to 10^4, fans and two-triangle planes",
+          "[curvature][tessellation]")
+{
+  auto cylinder = [](const Point&) { return Exact_curvature{1., 0.}; };
+  for(int around : {12, 32}) // 0.52 and 0.20 rad per segment
+  {
+    const double chord = 2. * std::sin(CGAL_PI / around);
+    for(int rows : {1, 2, 3})
+    {
+      std::vector<double> rms;
+      for(double aspect : {1., 10., 100., 1000., 10000.}) // row height over chord
+      {
+        INFO("around " << around << " rows " << rows << " aspect " << aspect);
+        const Errors e = measure(cylinder_soup(1., aspect * chord * rows, around, rows), cylinder, Curvature_estimator::QUADRIC);
+        CHECK(e.invalid == 0); // the unscaled normal equations failed from aspect 1000 on
+        CHECK(e.ordered);
+        rms.push_back(e.rms);
+        // One row: two circles of nodes, on which a height function cannot tell u^2 from u (it was
+        // 40-70 % off). The normal-curvature fit is exact on circles up to the normal's error
+        // (measured 1.1 % at aspect 1 and 30 degrees, under 1e-3 from aspect 10).
+        if(rows == 1) CHECK(e.max < (aspect <= 10. ? 2e-2 : 1e-3));
+      }
+      if(rows == 1) continue;
+      // Several rows: the paper's quadric, whose error is that of a parabola through chords of a
+      // circle (measured RMS 0.12-0.15 at 30 degrees over two rings, 0.018-0.021 at 11 degrees),
+      // at every aspect ratio (it reached 0.12 at 11 degrees and aspect 2500 before the equations
+      // were scaled per monomial).
+      for(double r : rms) CHECK(r < (around == 12 ? 0.16 : 0.025));
+    }
+  }
+
+  // A plane of two triangles, and a sliver plane between two rows of unevenly spaced nodes
+  // (aspect ratios up to 300): exactly flat, and no record is invalid.
+  auto flat = [](const Point&) { return Exact_curvature{0., 0.}; };
+  const Errors two = measure(plane_soup(1., 1), flat, Curvature_estimator::QUADRIC);
+  CHECK(two.invalid == 0);
+  CHECK(two.max == 0.);
+  Soup strip;
+  for(int i = 0; i <= 40; ++i) strip.points.emplace_back(2.5 * i, 0., 0.);
+  for(int i = 0; i <= 13; ++i) strip.points.emplace_back(100. * i / 13., 0.1, 0.);
+  for(std::size_t low = 0, high = 41; low < 40 || high < 54;) // advancing along both rows
+    if(high == 54 || (low < 40 && strip.points[low + 1].x() <= strip.points[high + 1 < 54 ? high + 1 : high].x()))
+    { strip.faces.push_back({low, low + 1, high}); ++low; }
+    else { strip.faces.push_back({low, high + 1, high}); ++high; }
+  const Errors sliver_plane = measure(strip, flat, Curvature_estimator::QUADRIC);
+  CHECK(sliver_plane.invalid == 0); // 23 of 55 were
+  CHECK(sliver_plane.max < 1e-12);
+
+  // A cone between its apex and a border in one row of 12 spokes (20 degrees between spokes):
+  // a fan is no crease. The spokes have no edge around them that touches neither end, which
+  // read as a flat background and made every spoke a shallow crease, splitting every rim node.
+  Profile cone;
+  cone.add_line(1., 0., 0., 1., 1);
+  const Mesh fan = to_mesh(revolution_soup(cone, 12));
+  auto one = get(CGAL::dynamic_face_property_t<int>(), fan);
+  for(auto f : fan.faces()) put(one, f, 0);
+  const SP::Patch_curvatures c = SP::estimate_patch_vertex_curvatures(fan, one);
+  CHECK(c.records().size() == num_vertices(fan));
+  CHECK(c.number_of_invalid_records() == 0);
+
+  // A UV sphere with pole fans at 0.2 rad: every record valid, within the quadric's chord bias
+  // (measured RMS 0.014, max 0.038).
+  Profile meridian;
+  meridian.add_arc(0., 0., 1., -0.5 * CGAL_PI, 0.5 * CGAL_PI, 16);
+  const Errors sphere = measure(revolution_soup(meridian, 32), unit_sphere, Curvature_estimator::QUADRIC);
+  CHECK(sphere.invalid == 0);
+  CHECK(sphere.rms < 0.025);
+  CHECK(sphere.max < 0.06);
+}
+
 TEST_CASE("bad input gives flagged records, never a crash or a silent NaN", "[curvature][bad-input]")
 {
   auto records = [](const Soup& s) {
@@ -318,14 +391,27 @@ TEST_CASE("bad input gives flagged records, never a crash or a silent NaN", "[cu
       if(r.valid || !std::isnan(r.k1)) return false;
     return true;
   };
+  auto all_finite_or_flagged = [](const SP::Patch_curvatures& c) {
+    for(const SP::Curvature_record& r : c.records())
+      if(r.valid ? !(std::isfinite(r.k1) && std::isfinite(r.k2)) : !std::isnan(r.k1)) return false;
+    return true;
+  };
+  // one triangle: flat, with two neighbours per node (a plane of its own, as a CAD export gives)
   Soup tri;
   tri.points = {Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0)};
   tri.faces = {{0, 1, 2}};
-  CHECK(all_flagged(records(tri)));
+  const SP::Patch_curvatures ct = records(tri);
+  for(const SP::Curvature_record& r : ct.records()) CHECK((r.valid && r.k1 == 0. && r.k2 == 0.));
+  // two triangles folded: the fold's nodes see three directions, which fix a shape operator
   Soup two = tri;
   two.points.push_back(Point(1, 1, 0.2));
   two.faces.push_back({1, 3, 2});
-  CHECK(all_flagged(records(two)));
+  CHECK(all_finite_or_flagged(records(two)));
+  // a node alone with one neighbour direction (a degenerate triangle) is flagged
+  Soup needle;
+  needle.points = {Point(0, 0, 0), Point(1, 0, 0), Point(2, 0, 0)};
+  needle.faces = {{0, 1, 2}};
+  CHECK(all_flagged(records(needle)));
   Soup line; // collinear points: a degenerate strip
   for(int i = 0; i < 8; ++i) line.points.emplace_back(i, 0, 0);
   for(int i = 0; i + 2 < 8; ++i) line.faces.push_back({std::size_t(i), std::size_t(i + 1), std::size_t(i + 2)});

@@ -259,26 +259,35 @@ inline double edge_angle_degrees(const Face_graph_arrays& a, const std::vector<V
 }
 
 // The largest normal angle, in degrees, of the edges around the edge at corner c of face f:
-// the edges of the faces at its two end points that touch neither end point. (One acos per
-// call: the loop keeps the smallest cosine.)
+// the edges of the faces at its two end points that touch neither end point. A one-row fan
+// (a cone between its apex and a border) has no such edge: then the other edges at the two end
+// points count, its neighbouring spokes, which turn as much. (One acos per call: the loop keeps
+// the smallest cosine.)
 inline double surrounding_edge_angle(const Face_graph_arrays& a, const std::vector<Vec3>& normals, Index f,
                                      std::size_t c)
 {
   const Index u = a.corner_vertex[c], w = a.corner_vertex[next_corner(a, f, c)];
   double smallest_cosine = 1.;
-  for(Index end : {u, w})
-    for(std::size_t i = a.vertex_start[end]; i < a.vertex_start[end + 1]; ++i)
-    {
-      const Index h = a.vertex_faces[i];
-      if(is_degenerate(normals[h])) continue;
-      for(std::size_t d = a.face_start[h]; d < a.face_start[h + 1]; ++d)
+  bool found = false;
+  for(bool touching_an_end : {false, true})
+  {
+    for(Index end : {u, w})
+      for(std::size_t i = a.vertex_start[end]; i < a.vertex_start[end + 1]; ++i)
       {
-        const Index x = a.corner_vertex[d], y = a.corner_vertex[next_corner(a, h, d)];
-        const Index g = a.corner_neighbor[d];
-        if(x == u || x == w || y == u || y == w || g == NO_FACE || is_degenerate(normals[g])) continue;
-        smallest_cosine = (std::min)(smallest_cosine, dot(normals[h], normals[g]));
+        const Index h = a.vertex_faces[i];
+        if(is_degenerate(normals[h])) continue;
+        for(std::size_t d = a.face_start[h]; d < a.face_start[h + 1]; ++d)
+        {
+          const Index x = a.corner_vertex[d], y = a.corner_vertex[next_corner(a, h, d)];
+          const Index g = a.corner_neighbor[d];
+          const bool touches = x == u || x == w || y == u || y == w, is_the_edge = (x == u || x == w) && (y == u || y == w);
+          if((touching_an_end ? is_the_edge : touches) || g == NO_FACE || is_degenerate(normals[g])) continue;
+          smallest_cosine = (std::min)(smallest_cosine, dot(normals[h], normals[g]));
+          found = true;
+        }
       }
-    }
+    if(found) break;
+  }
   return std::acos((std::max)(-1., smallest_cosine)) * 180. / CGAL_PI;
 }
 
@@ -440,20 +449,75 @@ inline Estimator_settings estimator_settings(Curvature_estimator e, std::size_t 
   return s;
 }
 
+// The normal of a record's faces weighted by their areas (the PCA frame's orientation).
+inline Vec3 area_weighted_normal(const Record_sectors& sectors, const std::vector<Vec3>& face_normals,
+                                 const std::vector<double>& face_areas, std::uint32_t record)
+{
+  Vec3 n{0., 0., 0.};
+  for(std::size_t i = sectors.face_start[record]; i < sectors.face_start[record + 1]; ++i)
+    n = add(n, scale(face_normals[sectors.faces[i]], face_areas[sectors.faces[i]]));
+  return n;
+}
+
+// The normal of a record's faces weighted by their angles at v (Thurmer and Wuthrich): unlike
+// areas, it does not lean towards the long slivers of a fan or a strip.
+inline Vec3 angle_weighted_normal(const Face_graph_arrays& a, const Record_sectors& sectors,
+                                  const std::vector<Vec3>& face_normals, Index v, std::uint32_t record)
+{
+  Vec3 n{0., 0., 0.};
+  for(std::size_t i = sectors.face_start[record]; i < sectors.face_start[record + 1]; ++i)
+  {
+    const Index f = sectors.faces[i];
+    if(is_degenerate(face_normals[f])) continue;
+    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+    {
+      if(a.corner_vertex[c] != v) continue;
+      const Vec3 p = a.point(v);
+      const Vec3 to_next = normalized(sub(a.point(a.corner_vertex[next_corner(a, f, c)]), p));
+      const Vec3 to_previous = normalized(sub(a.point(a.corner_vertex[previous_corner(a, f, c)]), p));
+      const double angle = std::acos((std::max)(-1., (std::min)(1., dot(to_next, to_previous))));
+      if(std::isfinite(angle)) n = add(n, scale(face_normals[f], angle));
+    }
+  }
+  return n;
+}
+
+// Below this smallest pivot in the PCA frame, the quadric's monomials are checked once more
+// about the angle-weighted normal (quadric_poorly_posed_about()): 6 % of the fits on a coarse
+// gmsh mesh and 60 % on a coarse tessellation (measured on rand_0002).
+constexpr double recheck_pivot = 0.1;
+
+// The paper's quadric where it is well posed; where it is poorly posed (the rows of a sliver
+// strip) or lacks points (a two-triangle plane), the normal curvatures about the
+// angle-weighted normal (manual, "Sliver neighbourhoods").
+inline Fit_status fit_quadric_or_normal_curvatures(const Face_graph_arrays& a, const Record_sectors& sectors,
+                                                   const std::vector<Vec3>& face_normals, Index v, std::uint32_t record,
+                                                   const std::vector<Vec3>& points, const Vec3& mean_normal,
+                                                   bool exhausted, Curvature_record& rec)
+{
+  double pivot = 0.;
+  const Fit_status quadric = fit_polynomial<2>(points, mean_normal, rec, &pivot);
+  const bool no_quadric = quadric == Fit_status::POORLY_POSED || (quadric != Fit_status::OK && exhausted);
+  if(!no_quadric && !(quadric == Fit_status::OK && pivot < recheck_pivot)) return quadric;
+  const Vec3 normal = angle_weighted_normal(a, sectors, face_normals, v, record);
+  if(!no_quadric && !quadric_poorly_posed_about(points, normal)) return quadric;
+  Curvature_record normal_fit;
+  const Fit_status st = fit_normal_curvatures(points, normal, normal_fit);
+  if(st == Fit_status::OK) rec = normal_fit;
+  return st == Fit_status::OK || no_quadric ? st : quadric;
+}
+
 // One record: grow the neighbourhood, fit, and grow again while the fit is ill-conditioned.
+// `last_resort`: no other estimate follows (the whole-patch fallback of a sector does), so a
+// neighbourhood with too few points for the quadric gets the normal-curvature fit.
 inline void estimate_record(const Face_graph_arrays& a, const Record_sectors& sectors,
                             const std::vector<std::uint32_t>& corner_record, const std::vector<Vec3>& face_normals,
                             const std::vector<double>& face_areas, Index v, std::uint32_t record,
                             const Estimator_settings& settings, Neighborhood_scratch& s, Curvature_record& rec,
-                            const Patch_curvatures* whole_patch = nullptr)
+                            bool last_resort, const Patch_curvatures* whole_patch = nullptr)
 {
   rec = Curvature_record();
-  Vec3 mean_normal{0., 0., 0.};
-  for(std::size_t i = sectors.face_start[record]; i < sectors.face_start[record + 1]; ++i)
-  {
-    const Index f = sectors.faces[i];
-    mean_normal = add(mean_normal, scale(face_normals[f], face_areas[f]));
-  }
+  const Vec3 mean_normal = area_weighted_normal(sectors, face_normals, face_areas, record);
   if(!(norm(mean_normal) > 0.)) return; // only degenerate faces in this sector
 
   std::size_t wanted = settings.min_neighbors;
@@ -463,11 +527,15 @@ inline void estimate_record(const Face_graph_arrays& a, const Record_sectors& se
     const int used =
       grow_sector_neighborhood(a, sectors, corner_record, v, record, rings, settings.max_rings, wanted, s, whole_patch);
     const bool exhausted = s.ring.empty() || used >= settings.max_rings; // no more points to offer
-    if(exhausted && count_distinct_from_first(s.points) < 5) break; // fewer than 6 distinct points: invalid
+    const bool few_points_allowed = last_resort && settings.estimator == Curvature_estimator::QUADRIC;
+    if(exhausted && count_distinct_from_first(s.points) < (few_points_allowed ? 2 : 5)) break; // too few: invalid
     Fit_status st = Fit_status::TOO_FEW_POINTS;
     switch(settings.estimator)
     {
-      case Curvature_estimator::QUADRIC: st = fit_polynomial<2>(s.points, mean_normal, rec); break;
+      case Curvature_estimator::QUADRIC:
+        st = fit_quadric_or_normal_curvatures(a, sectors, face_normals, v, record, s.points, mean_normal,
+                                              exhausted && last_resort, rec);
+        break;
       case Curvature_estimator::QUARTIC:
         st = fit_polynomial<4>(s.points, mean_normal, rec);
         // A patch too small for degree 4 still gets the quadric (documented).
@@ -514,13 +582,14 @@ void estimate_curvatures_on_arrays(const Face_graph_arrays& a, const std::vector
                                                                                              Neighborhood_scratch& scratch) {
     for(std::size_t i = b; i < e; ++i)
     {
+      const bool one_sector = out.m_start[record_vertex[i] + 1] - out.m_start[record_vertex[i]] == 1;
       estimate_record(a, sectors, corner_record, face_normals, face_areas, record_vertex[i],
-                      static_cast<std::uint32_t>(i), settings, scratch, out.m_records[i]);
+                      static_cast<std::uint32_t>(i), settings, scratch, out.m_records[i], one_sector);
       // A sector cut off by a crease too short to matter (a sliver of an irregular mesh) may
       // offer too few points: its record then comes from the whole patch, as without creases.
-      if(!out.m_records[i].valid && out.m_start[record_vertex[i] + 1] - out.m_start[record_vertex[i]] > 1)
+      if(!out.m_records[i].valid && !one_sector)
         estimate_record(a, sectors, corner_record, face_normals, face_areas, record_vertex[i],
-                        static_cast<std::uint32_t>(i), settings, scratch, out.m_records[i], &out);
+                        static_cast<std::uint32_t>(i), settings, scratch, out.m_records[i], true, &out);
     }
   });
 }
@@ -589,10 +658,13 @@ void build_state_from_patches(const PolygonMesh& pmesh, FacePatchIdMap face_patc
  *
  * The neighbourhood of vertex `v` in patch `P` starts with the vertices of the faces of `P`
  * incident to `v` (the 1-ring; the 2-ring for the degree-4 estimators), and grows ring by
- * ring, never leaving `P` and never crossing a sharp edge, while it has too few points or the fit is ill-conditioned. A
- * vertex whose patch offers fewer than 6 distinct points gets an invalid record
- * (`Curvature_record::valid == false`, NaN curvatures). The quartic estimator falls back
- * to the quadric on patches too small for degree 4.
+ * ring, never leaving `P` and never crossing a sharp edge, while it has too few points or the fit is ill-conditioned.
+ * Where the quadric is poorly posed (the two rows of nodes of a sliver strip) or its patch offers
+ * fewer than 6 distinct points, the default estimator takes the normal-curvature fit about the
+ * angle-weighted normal (manual, "Sliver neighbourhoods"); a vertex with fewer than two distinct
+ * neighbour directions gets an invalid record (`Curvature_record::valid == false`, NaN
+ * curvatures). The other estimators need 6 distinct points; the quartic estimator falls back to
+ * the quadric on patches too small for degree 4.
  *
  * \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
  *         `CGAL::Parallel_if_available_tag` (the default); results are identical

@@ -132,38 +132,57 @@ struct Polynomial_basis<4>
   }
 };
 
-enum class Fit_status { OK, TOO_FEW_POINTS, ILL_CONDITIONED };
+// POORLY_POSED: solvable, but some combination of the monomials is nearly determined by the
+// others on these points (two rows of a sliver strip: u^2 = h u on both), so the curvature
+// along it is a guess (see fit_normal_curvatures()).
+enum class Fit_status { OK, TOO_FEW_POINTS, ILL_CONDITIONED, POORLY_POSED };
+
+// Below this smallest scaled pivot (solve_normal_equations()) a fit is poorly posed: a monomial
+// lies within about 0.2 degrees of the span of the others, so noise in it is amplified ~300
+// times. Measured on ../shared/data: 1e-5 and 1e-4 scored alike on the tessellations (1e-3 lost
+// 0.02 of Rand index on coarse ones), and the gmsh meshes have no fit this poor.
+constexpr double poorly_posed_pivot = 1e-5;
 
 // Solves the normal equations (lower triangle of `AtA` filled); false when they are too
-// ill-conditioned. Normal equations square the condition number: an reciprocal condition
+// ill-conditioned. They are first scaled to a unit diagonal (Jacobi), so that neither test
+// depends on the scale of a monomial: on a sliver strip 10^4 times longer than wide, v^2 is
+// 10^-16 of u^2 before scaling (the unscaled tests grew such neighbourhoods to 5 rings, 20 %
+// off on a cylinder). Normal equations square the condition number: a reciprocal condition
 // number of 1e-13 here is about 3e-7 on the design matrix. A Cholesky factorisation whose
-// smallest pivot is not small against the largest diagonal entry is accepted at once;
-// otherwise the pivoting LDLT and its condition estimate decide (measured: the quick path
-// takes nearly every fit, and the pair costs half of LDLT + rcond() on every fit).
+// smallest pivot is not small is accepted at once; otherwise the pivoting LDLT and its
+// condition estimate decide (measured: the quick path takes nearly every fit, and the pair
+// costs half of LDLT + rcond() on every fit). `smallest_pivot` gets the scaled Cholesky
+// factorisation's smallest pivot: 1 for orthogonal monomials, 0 when one is a combination of
+// the others on these points (0 when Cholesky fails).
 template <int n>
 bool solve_normal_equations(const Eigen::Matrix<double, n, n>& AtA, const Eigen::Matrix<double, n, 1>& Atw,
-                            Eigen::Matrix<double, n, 1>& coef)
+                            Eigen::Matrix<double, n, 1>& coef, double& smallest_pivot)
 {
-  const Eigen::LLT<Eigen::Matrix<double, n, n>, Eigen::Lower> llt(AtA);
+  smallest_pivot = 0.;
+  if(!(AtA.diagonal().minCoeff() > 0.)) return false; // a monomial that vanishes on every point
+  const Eigen::Matrix<double, n, 1> d = AtA.diagonal().cwiseSqrt().cwiseInverse();
+  Eigen::Matrix<double, n, n> B = d.asDiagonal() * AtA * d.asDiagonal(); // the lower triangle is what counts
+  const Eigen::Matrix<double, n, 1> rhs = d.cwiseProduct(Atw);
+  const Eigen::LLT<Eigen::Matrix<double, n, n>, Eigen::Lower> llt(B);
   if(llt.info() == Eigen::Success)
   {
-    const auto L = llt.matrixLLT().diagonal();
-    const double smallest_pivot = L.cwiseAbs2().minCoeff(), largest_entry = AtA.diagonal().maxCoeff();
-    if(smallest_pivot > 1e-6 * largest_entry)
+    smallest_pivot = llt.matrixLLT().diagonal().cwiseAbs2().minCoeff();
+    if(smallest_pivot > 1e-6)
     {
-      coef = llt.solve(Atw);
+      coef = d.cwiseProduct(llt.solve(rhs));
       return coef.allFinite();
     }
   }
-  const Eigen::LDLT<Eigen::Matrix<double, n, n>, Eigen::Lower> ldlt(AtA);
+  const Eigen::LDLT<Eigen::Matrix<double, n, n>, Eigen::Lower> ldlt(B);
   if(ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-13)) return false;
-  coef = ldlt.solve(Atw);
+  coef = d.cwiseProduct(ldlt.solve(rhs));
   return coef.allFinite();
 }
 
 // Fits a polynomial of the given degree to `pts` (pts[0] is the vertex) and fills `rec`.
 template <int Degree>
-Fit_status fit_polynomial(const std::vector<Vec3>& pts, const Vec3& mean_normal, Curvature_record& rec)
+Fit_status fit_polynomial(const std::vector<Vec3>& pts, const Vec3& mean_normal, Curvature_record& rec,
+                          double* smallest_pivot_out = nullptr)
 {
   typedef Polynomial_basis<Degree> Basis;
   enum { n = Basis::size };
@@ -200,8 +219,92 @@ Fit_status fit_polynomial(const std::vector<Vec3>& pts, const Vec3& mean_normal,
     }
   }
   Eigen::Matrix<double, n, 1> coef;
-  if(!solve_normal_equations(AtA, Atw, coef)) return Fit_status::ILL_CONDITIONED;
+  double smallest_pivot = 0.;
+  if(!solve_normal_equations(AtA, Atw, coef, smallest_pivot)) return Fit_status::ILL_CONDITIONED;
+  if(smallest_pivot_out) *smallest_pivot_out = smallest_pivot;
+  if(smallest_pivot < poorly_posed_pivot) return Fit_status::POORLY_POSED;
   curvature_from_graph(coef[0], coef[1], coef[2], coef[3], coef[4], inv_s, frame, rec);
+  return Fit_status::OK;
+}
+
+// Whether the quadric's monomials are poorly posed on `pts` in the tangent plane of `normal`.
+// Two rows of nodes (a strip between two circles) project onto it as two parallel lines, on
+// which u^2 = h u exactly; in a PCA frame tilted by the one-sided rows the lines bend a little,
+// which hides the degeneracy from the pivot there (0.06 on a one-row cylinder of square
+// cells, whose quadric was 27 % off) but not from the fit.
+inline bool quadric_poorly_posed_about(const std::vector<Vec3>& pts, const Vec3& normal)
+{
+  const Vec3 z = normalized(normal);
+  if(!std::isfinite(z[0] + z[1] + z[2])) return false;
+  Vec3 x = std::abs(z[0]) < 0.9 ? Vec3{1., 0., 0.} : Vec3{0., 1., 0.};
+  x = normalized(sub(x, scale(z, dot(x, z))));
+  const Vec3 y = cross(z, x);
+  Eigen::Matrix<double, 5, 5> AtA = Eigen::Matrix<double, 5, 5>::Zero();
+  double m[5];
+  for(std::size_t i = 1; i < pts.size(); ++i)
+  {
+    const Vec3 d = sub(pts[i], pts[0]);
+    Polynomial_basis<2>::row(dot(d, x), dot(d, y), m);
+    for(int r = 0; r < 5; ++r)
+      for(int c = 0; c <= r; ++c) AtA(r, c) += m[r] * m[c];
+  }
+  Eigen::Matrix<double, 5, 1> unused_coef, zero = Eigen::Matrix<double, 5, 1>::Zero();
+  double smallest_pivot = 0.;
+  solve_normal_equations(AtA, zero, unused_coef, smallest_pivot);
+  return smallest_pivot < poorly_posed_pivot;
+}
+
+// The normal-curvature fit, for neighbourhoods on which the quadric is poorly posed (the rows
+// of a sliver strip). The circle through neighbour q_i tangent to the plane of `normal` at the
+// vertex p has curvature kappa_i = -2 (q_i - p).n / |q_i - p|^2, which is exact for points on a
+// circle or a sphere; Euler's formula kappa(t) = t^T S t then gives the shape operator S from
+// the tangent directions t_i by least squares (three unknowns). No spread across two directions
+// is needed, only three tangent directions: it holds on two rows of points, where a height function
+// cannot tell u^2 from u. A neighbourhood in the tangent plane is flat (exactly 0) even with two.
+inline Fit_status fit_normal_curvatures(const std::vector<Vec3>& pts, const Vec3& normal, Curvature_record& rec)
+{
+  const Vec3 z = normalized(normal);
+  if(!std::isfinite(z[0] + z[1] + z[2])) return Fit_status::ILL_CONDITIONED;
+  Vec3 x = std::abs(z[0]) < 0.9 ? Vec3{1., 0., 0.} : Vec3{0., 1., 0.};
+  x = normalized(sub(x, scale(z, dot(x, z))));
+  const Vec3 y = cross(z, x);
+  Eigen::Matrix3d AtA = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d Atk = Eigen::Vector3d::Zero();
+  double largest_kappa = 0., largest_inverse_distance = 0.;
+  std::size_t directions = 0;
+  for(std::size_t i = 1; i < pts.size(); ++i)
+  {
+    const Vec3 d = sub(pts[i], pts[0]);
+    const double d2 = dot(d, d), h = dot(d, z);
+    const double tu = dot(d, x), tv = dot(d, y), t2 = tu * tu + tv * tv;
+    if(!(t2 > 1e-12 * d2)) continue; // coincident, or straight above the vertex
+    const double kappa = -2. * h / d2, cu = tu * tu / t2, cuv = 2. * tu * tv / t2, cv = tv * tv / t2;
+    const Eigen::Vector3d m(cu, cuv, cv);
+    AtA += m * m.transpose();
+    Atk += kappa * m;
+    largest_kappa = (std::max)(largest_kappa, std::abs(kappa));
+    largest_inverse_distance = (std::max)(largest_inverse_distance, 1. / std::sqrt(d2));
+    ++directions;
+  }
+  if(directions < 2) return Fit_status::TOO_FEW_POINTS;
+  double s11 = 0., s12 = 0., s22 = 0.;
+  if(largest_kappa > 1e-12 * largest_inverse_distance) // not flat
+  {
+    Eigen::Vector3d c;
+    double smallest_pivot = 0.;
+    if(directions < 3 || !solve_normal_equations<3>(AtA, Atk, c, smallest_pivot) || smallest_pivot < poorly_posed_pivot)
+      return Fit_status::ILL_CONDITIONED;
+    s11 = c[0]; s12 = c[1]; s22 = c[2];
+  }
+  const double h = 0.5 * (s11 + s22), q = std::sqrt(0.25 * (s11 - s22) * (s11 - s22) + s12 * s12);
+  rec.k1 = h + q;
+  rec.k2 = h - q;
+  double du = s11 - rec.k2, dv = s12; // the longer column of S - k2 I, as in curvature_from_graph()
+  if(s12 * s12 + (s22 - rec.k2) * (s22 - rec.k2) > du * du + dv * dv) { du = s12; dv = s22 - rec.k2; }
+  const double dl = std::sqrt(du * du + dv * dv);
+  if(dl > 0.) { du /= dl; dv /= dl; }
+  else { du = 1.; dv = 0.; }
+  rec.set_frame(z, add(scale(x, du), scale(y, dv)));
   return Fit_status::OK;
 }
 

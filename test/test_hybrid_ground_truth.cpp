@@ -199,7 +199,8 @@ TEST_CASE("real parts: segment mIoU and patch recall of each family", "[hybrid][
   // coarse, 0.935 medium, recall 0.777 and 0.913; the single pass's recall 0.728 and 0.839.
   // With the merge across chord kinks and clusters of 5 faces (session 17): mIoU 0.875
   // coarse, 0.951 medium, recall 0.864 and 0.929. With clusters of 1 face (session 18):
-  // mIoU 0.881 and 0.959, recall 0.870 and 0.937.
+  // mIoU 0.881 and 0.959, recall 0.870 and 0.937. With the normal-curvature fit on patches of
+  // too few points for the quadric (session 19): coarse mIoU 0.911, recall 0.895.
   // Bounds 0.02-0.03 under them (one part in ten losing a quarter of its patches).
   const std::string dir = std::string(SP_SHARED_DATA_DIR) + "/real_labelled/meshes";
   if(!std::ifstream(dir + "/ps_b123d_m6_countersunk_screw_coarse_tri.off"))
@@ -227,8 +228,8 @@ TEST_CASE("real parts: segment mIoU and patch recall of each family", "[hybrid][
     INFO(density << ": " << n << " meshes, mIoU " << miou / n << ", recall " << recall[0] / n << " (single " << recall[1] / n << ")");
     REQUIRE(n == 19);
     const bool coarse = std::string(density) == "coarse";
-    CHECK(miou / n >= (coarse ? 0.85 : 0.93));
-    CHECK(recall[0] / n >= (coarse ? 0.84 : 0.91));
+    CHECK(miou / n >= (coarse ? 0.88 : 0.93));
+    CHECK(recall[0] / n >= (coarse ? 0.87 : 0.91));
     CHECK(recall[0] >= recall[1]); // the automatic mode finds at least the single pass's patches
   }
 }
@@ -261,7 +262,9 @@ TEST_CASE("CAD tessellations: segment mIoU and patch recall of each family", "[h
   // all of real_labelled; 39 meshes per variant). Measured in session 17
   // (score_against_ground_truth): automatic RI / mIoU / recall 0.958 / 0.865 / 0.846 fine,
   // 0.920 / 0.801 / 0.713 coarse; session 18 (clusters of 1 face): 0.958 / 0.868 / 0.855 and
-  // 0.943 / 0.821 / 0.730. Before it, 0.927 / 0.773 / 0.749 and 0.894 / 0.726 / 0.659:
+  // 0.943 / 0.821 / 0.730; session 19 (the normal-curvature fit where the quadric is poorly
+  // posed on sliver rows): 0.970 / 0.882 / 0.864 and 0.955 / 0.838 / 0.743.
+  // Before session 18, 0.927 / 0.773 / 0.749 and 0.894 / 0.726 / 0.659:
   // a union of too few nodes for a fit (the two triangles of a plane) had residual 0 and
   // merged, faces across the primitive (a disk whose nodes are on its cylinder's rim) were
   // not looked at, and clusters below 20 faces (a fillet of a few rows) merged away. Bounds
@@ -291,9 +294,9 @@ TEST_CASE("CAD tessellations: segment mIoU and patch recall of each family", "[h
                  << miou / n << ", recall " << recall[0] / n << " (single " << recall[1] / n << ")");
     REQUIRE(n == 39);
     const bool fine = std::string(variant) == "stl_fine";
-    CHECK(rand_index[0] / n >= (fine ? 0.94 : 0.92));
-    CHECK(miou / n >= (fine ? 0.84 : 0.79));
-    CHECK(recall[0] / n >= (fine ? 0.83 : 0.70));
+    CHECK(rand_index[0] / n >= (fine ? 0.95 : 0.93));
+    CHECK(miou / n >= (fine ? 0.86 : 0.81));
+    CHECK(recall[0] / n >= (fine ? 0.84 : 0.72));
     CHECK(rand_index[0] >= rand_index[1]); // issue 31: never below the paper's single pass
     CHECK(recall[0] >= recall[1]);
   }

@@ -8,7 +8,8 @@
 #
 # Defaults: ../shared/data/cad/fused_primitives/fused_primitives.brep and
 # build/bench_data/fused_primitives_stl_2M.off, where bench_pipeline looks for it.
-# The deflections (1.2e-6 of the diagonal, 0.02 rad) give 2.0M triangles on that part.
+# The deflections (4e-7 of the diagonal, 0.1 rad) give 1.9M triangles on that part; the
+# mesher takes about 9 minutes and 19 GB on the reference machine (2 cores).
 set -eu
 cd "$(dirname "$0")/.."
 brep=${1:-../shared/data/cad/fused_primitives/fused_primitives.brep}
@@ -28,4 +29,4 @@ if [ ! -x "$tool" ] || [ benchmark/tessellate/tessellate_brep.cpp -nt "$tool" ];
   c++ -O2 -std=c++17 -I$occ benchmark/tessellate/tessellate_brep.cpp -o "$tool" \
     -lTKMesh -lTKTopAlgo -lTKBRep -lTKGeomAlgo -lTKGeomBase -lTKG3d -lTKG2d -lTKMath -lTKernel
 fi
-"$tool" "$brep" "$out" "${LINEAR_SHARE:-1.2e-6}" "${ANGULAR_RAD:-0.02}"
+"$tool" "$brep" "$out" "${LINEAR_SHARE:-4e-7}" "${ANGULAR_RAD:-0.1}"

@@ -217,15 +217,16 @@ bool ends_with(const std::string& s, const std::string& end)
 }
 
 // The large mesh as a plain OFF file, checked by a full read: `large` itself, or a private
-// decompressed copy of a .gz. Throws naming `large` when it is missing or not an OFF mesh.
-std::string checked_large_mesh(const std::string& large)
+// decompressed copy of a .gz. Throws naming `large` when it is missing or not an OFF mesh;
+// `option` is the option that gave it.
+std::string checked_large_mesh(const std::string& large, const std::string& option = "--large")
 {
-  if(!sp_bench::file_exists(large)) throw SP::Invalid_input(large + ": no such file (--large takes PATH.off or PATH.off.gz)");
+  if(!sp_bench::file_exists(large)) throw SP::Invalid_input(large + ": no such file (" + option + " takes PATH.off or PATH.off.gz)");
   std::string path = large;
   if(ends_with(large, ".gz"))
   {
     path = sp_bench::decompressed_copy(large, ".off");
-    if(path.empty()) throw SP::Invalid_input(large + ": not a gzip file (--large takes PATH.off or PATH.off.gz)");
+    if(path.empty()) throw SP::Invalid_input(large + ": not a gzip file (" + option + " takes PATH.off or PATH.off.gz)");
   }
   else if(!ends_with(large, ".off")) throw SP::Invalid_input(large + ": not an .off or .off.gz file");
   try
@@ -291,7 +292,7 @@ int run(int argc, char** argv)
   if(large_given || (!quick && !large_only && sp_bench::file_exists(large))) large_path = checked_large_mesh(large);
   std::string tessellated_path;
   if(tessellated_given || (!quick && !large_only && sp_bench::file_exists(tessellated)))
-    tessellated_path = checked_large_mesh(tessellated);
+    tessellated_path = checked_large_mesh(tessellated, "--tessellated");
   std::vector<Case> cases;
   const std::vector<int> sizes =
     large_only ? std::vector<int>{} : quick ? std::vector<int>{100, 316} : std::vector<int>{100, 316, 1000, 1414};

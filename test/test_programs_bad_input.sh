@@ -2,7 +2,7 @@
 # Issue 33: bench_pipeline --large with a plain .off ran zcat on it, left an empty
 # /tmp/sp_bench_large.off that broke every later run, and aborted nine minutes in. Now:
 #  - the bench's large-mesh path runs on a small .off and on its .off.gz (--large-only);
-#  - a missing, non-OFF or non-gzip --large gives one line and a non-zero exit within seconds,
+#  - a missing, non-OFF or non-gzip --large (or --tessellated) gives one line and a non-zero exit within seconds,
 #    and leaves no file in /tmp;
 #  - every example and benchmark program, given a missing file, ends with a non-zero exit
 #    status and a message naming it, never with an abort (a signal).
@@ -26,26 +26,34 @@ for large in "$work/small.off" "$work/small.off.gz"; do
     echo "FAIL: bench_pipeline --large $large printed no row of the large mesh"; cat "$work/bench.out"; fail=1
   fi
 done
+# the tessellated row (issue 31) takes the same path
+if ! timeout 300 "$bin/bench_pipeline" --tessellated "$work/small.off" --large-only > "$work/bench.out" 2> "$work/bench.err"; then
+  echo "FAIL: bench_pipeline --tessellated small.off --large-only failed:"; cat "$work/bench.err"; fail=1
+elif ! grep -q "^tessellated .*read (ours" "$work/bench.out" || grep -q "^large " "$work/bench.out"; then
+  echo "FAIL: bench_pipeline --tessellated small.off --large-only: not the tessellated rows alone"; cat "$work/bench.out"; fail=1
+fi
 
 # bad --large: one line, non-zero, at once
 cp "$mesh" "$work/small.txt"
 printf 'not a mesh\n' > "$work/bad.off"
 printf 'OFF\n3 1 0\n0 0 0\n' > "$work/truncated.off"
 cp "$work/bad.off" "$work/bad.off.gz" # not gzip
+for option in --large --tessellated; do
 for large in "$missing" "$work/bad.off" "$work/truncated.off" "$work/bad.off.gz" "$work/small.txt"; do
   start=$(date +%s)
-  timeout 60 "$bin/bench_pipeline" --large "$large" > "$work/bench.out" 2> "$work/bench.err"
+  timeout 60 "$bin/bench_pipeline" $option "$large" > "$work/bench.out" 2> "$work/bench.err"
   status=$?
   seconds=$(( $(date +%s) - start ))
   lines=$(wc -l < "$work/bench.err")
-  if ! ends_cleanly $status; then echo "FAIL: bench_pipeline --large $large: exit status $status"; fail=1; fi
-  if [ "$lines" -ne 1 ]; then echo "FAIL: bench_pipeline --large $large: $lines lines on stderr:"; cat "$work/bench.err"; fail=1; fi
-  if ! grep -q "$(basename "$large")" "$work/bench.err"; then echo "FAIL: bench_pipeline --large $large: the message does not name the file"; fail=1; fi
-  if [ "$seconds" -gt 20 ]; then echo "FAIL: bench_pipeline --large $large took $seconds s to fail"; fail=1; fi
-  if [ -s "$work/bench.out" ]; then echo "FAIL: bench_pipeline --large $large printed rows before failing"; fail=1; fi
+  if ! ends_cleanly $status; then echo "FAIL: bench_pipeline $option $large: exit status $status"; fail=1; fi
+  if [ "$lines" -ne 1 ]; then echo "FAIL: bench_pipeline $option $large: $lines lines on stderr:"; cat "$work/bench.err"; fail=1; fi
+  if ! grep -q "$(basename "$large")" "$work/bench.err"; then echo "FAIL: bench_pipeline $option $large: the message does not name the file"; fail=1; fi
+  if [ "$seconds" -gt 20 ]; then echo "FAIL: bench_pipeline $option $large took $seconds s to fail"; fail=1; fi
+  if [ -s "$work/bench.out" ]; then echo "FAIL: bench_pipeline $option $large printed rows before failing"; fail=1; fi
+done
 done
 # nonsense options
-for args in "--large" "--frobnicate" "--large-only"; do
+for args in "--large" "--tessellated" "--frobnicate" "--large-only"; do
   timeout 60 "$bin/bench_pipeline" $args > /dev/null 2> "$work/bench.err"
   status=$?
   ends_cleanly $status || { echo "FAIL: bench_pipeline $args: exit status $status"; fail=1; }

@@ -340,7 +340,7 @@ TEST_CASE("CAD tessellations: sliver strips at aspect ratios up to 10^4, fans an
   }
 
   // A plane of two triangles, and a sliver plane between two rows of unevenly spaced nodes
-  // (aspect ratios up to 300): exactly flat, and no record is invalid.
+  // (0.1 wide, 2.5 and 7.7 long: aspect ratios up to 77): exactly flat, and no record is invalid.
   auto flat = [](const Point&) { return Exact_curvature{0., 0.}; };
   const Errors two = measure(plane_soup(1., 1), flat, Curvature_estimator::QUADRIC);
   CHECK(two.invalid == 0);
@@ -356,7 +356,7 @@ TEST_CASE("CAD tessellations: sliver strips at aspect ratios up to 10^4, fans an
   CHECK(sliver_plane.invalid == 0); // 23 of 55 were
   CHECK(sliver_plane.max < 1e-12);
 
-  // A cone between its apex and a border in one row of 12 spokes (20 degrees between spokes):
+  // A cone between its apex and a border in one row of 12 spokes (21 degrees between faces):
   // a fan is no crease. The spokes have no edge around them that touches neither end, which
   // read as a flat background and made every spoke a shallow crease, splitting every rim node.
   Profile cone;

@@ -781,15 +781,17 @@ TEST_CASE("G2 bad input", "[g2][bad-input]")
   auto fp = flat.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
   CHECK(SP::hybrid_partition(flat, fp) == 1);
   CHECK(SP::hybrid_partition(flat, fp, SP::parameters::g2_mode(SP::G2_mode::SINGLE)) == 1);
+  // a plane patch and, apart from it, one triangle with corners a, b, c
+  auto plane_and_triangle = [](const Point& a, const Point& b, const Point& c) {
+    Soup soup = plane_soup(1., 10);
+    const std::size_t first = soup.points.size();
+    soup.points.insert(soup.points.end(), {a, b, c});
+    soup.faces.push_back({first, first + 1, first + 2});
+    return to_mesh(soup);
+  };
   // a lone triangle beside a patch is a plane of its own: three flat records (they were NaN
   // before the normal-curvature fit, issue 31)
-  Soup two = plane_soup(1., 10);
-  const std::size_t b = two.points.size();
-  two.points.push_back(Point(5, 5, 5));
-  two.points.push_back(Point(6, 5, 5));
-  two.points.push_back(Point(5, 6, 5));
-  two.faces.push_back({b, b + 1, b + 2});
-  Mesh lone = to_mesh(two);
+  Mesh lone = plane_and_triangle(Point(5, 5, 5), Point(6, 5, 5), Point(5, 6, 5));
   SP::Hybrid_partitioner hp(lone);
   CHECK(hp.number_of_patches() == 2);
   CHECK(hp.curvatures().number_of_invalid_records() == 0);
@@ -798,13 +800,7 @@ TEST_CASE("G2 bad input", "[g2][bad-input]")
   CHECK(h.number_of_values == 3);
   // NaN records (a needle beside a patch: one neighbour direction per node) are excluded from
   // histograms and counted
-  Soup with_needle = plane_soup(1., 10);
-  const std::size_t nb = with_needle.points.size();
-  with_needle.points.push_back(Point(5, 5, 5));
-  with_needle.points.push_back(Point(6, 5, 5));
-  with_needle.points.push_back(Point(7, 5, 5));
-  with_needle.faces.push_back({nb, nb + 1, nb + 2});
-  Mesh needle = to_mesh(with_needle);
+  Mesh needle = plane_and_triangle(Point(5, 5, 5), Point(6, 5, 5), Point(7, 5, 5));
   SP::Hybrid_partitioner hn(needle);
   CHECK(hn.curvatures().number_of_invalid_records() == 3);
   const SP::Curvature_histogram hneedle = hn.histogram(hn.number_of_patches() - 1, SP::Curvature_type::MEAN);

@@ -35,6 +35,37 @@ struct Local_frame
   Vec3 x, y, z;
 };
 
+// A frame whose z is `normal`, with any x in its tangent plane; false for a zero or NaN normal.
+inline bool tangent_frame(const Vec3& normal, Local_frame& frame)
+{
+  frame.z = normalized(normal);
+  const Vec3& z = frame.z;
+  const Vec3 axis = std::abs(z[0]) < 0.9 ? Vec3{1., 0., 0.} : Vec3{0., 1., 0.};
+  frame.x = normalized(sub(axis, scale(z, dot(axis, z))));
+  frame.y = cross(z, frame.x);
+  return std::isfinite(frame.x[0] + frame.y[0] + frame.z[0]);
+}
+
+// Principal curvatures k1 >= k2 of the symmetric 2x2 shape operator [s11 s12; s12 s22], and
+// the unit direction (du, dv) of k1 in its basis: the longer of the two columns of S - k2 I
+// (no trigonometry: atan2 and sincos measured 7% of the quadric's time); the first axis on umbilics.
+struct Principal_curvatures
+{
+  double k1, k2, du, dv;
+};
+
+inline Principal_curvatures principal_curvatures(double s11, double s12, double s22)
+{
+  const double h = 0.5 * (s11 + s22), q = std::sqrt(0.25 * (s11 - s22) * (s11 - s22) + s12 * s12);
+  Principal_curvatures pc{h + q, h - q, s11 - (h - q), s12};
+  const double other_du = s12, other_dv = s22 - pc.k2;
+  if(other_du * other_du + other_dv * other_dv > pc.du * pc.du + pc.dv * pc.dv) { pc.du = other_du; pc.dv = other_dv; }
+  const double dl = std::sqrt(pc.du * pc.du + pc.dv * pc.dv);
+  if(dl > 0.) { pc.du /= dl; pc.dv /= dl; }
+  else { pc.du = 1.; pc.dv = 0.; }
+  return pc;
+}
+
 inline bool pca_frame(const std::vector<Vec3>& pts, const Vec3& mean_normal, Local_frame& frame)
 {
   Vec3 c{0., 0., 0.};
@@ -57,11 +88,7 @@ inline bool pca_frame(const std::vector<Vec3>& pts, const Vec3& mean_normal, Loc
   if(dot(z, n) < 0.5 && norm(n) > 0.) z = n;
   Vec3 x{e2[0], e2[1], e2[2]};
   x = sub(x, scale(z, dot(x, z)));
-  if(norm(x) < 1e-6)
-  {
-    x = std::abs(z[0]) < 0.9 ? Vec3{1., 0., 0.} : Vec3{0., 1., 0.};
-    x = sub(x, scale(z, dot(x, z)));
-  }
+  if(norm(x) < 1e-6) return tangent_frame(z, frame);
   frame.x = normalized(x);
   frame.z = normalized(z);
   frame.y = cross(frame.z, frame.x);
@@ -91,19 +118,11 @@ inline void curvature_from_graph(double a, double b, double c, double d, double 
   auto to_world = [&frame](const Eigen::Vector3d& l) {
     return add(add(scale(frame.x, l[0]), scale(frame.y, l[1])), scale(frame.z, l[2]));
   };
-  const double suu = S(0, 0), suv = 0.5 * (S(0, 1) + S(1, 0)), svv = S(1, 1);
-  const double h = 0.5 * (suu + svv), q = std::sqrt(0.25 * (suu - svv) * (suu - svv) + suv * suv);
-  rec.k1 = h + q;
-  rec.k2 = h - q;
-  // direction of k1 in the (t1, t2) basis: the longer of the two columns of S - k2 I
-  // (no trigonometry: atan2 and sincos measured 7% of the quadric's time); t1 on umbilics
-  double du = suu - rec.k2, dv = suv;
-  if(suv * suv + (svv - rec.k2) * (svv - rec.k2) > du * du + dv * dv) { du = suv; dv = svv - rec.k2; }
-  const double dl = std::sqrt(du * du + dv * dv);
-  if(dl > 0.) { du /= dl; dv /= dl; }
-  else { du = 1.; dv = 0.; }
+  const Principal_curvatures pc = principal_curvatures(S(0, 0), 0.5 * (S(0, 1) + S(1, 0)), S(1, 1));
+  rec.k1 = pc.k1;
+  rec.k2 = pc.k2;
   const Vec3 u = to_world(t1), v = to_world(t2);
-  rec.set_frame(to_world(N), add(scale(u, du), scale(v, dv)));
+  rec.set_frame(to_world(N), add(scale(u, pc.du), scale(v, pc.dv)));
 }
 
 template <int Degree>
@@ -131,6 +150,32 @@ struct Polynomial_basis<4>
     m[9] = u2 * u2; m[10] = u2 * u * v; m[11] = u2 * v2; m[12] = u * v2 * v; m[13] = v2 * v2;
   }
 };
+
+// The lower triangle of the normal equations of the height function w(u, v) of `pts` about
+// pts[0] in `frame`, coordinates times `inv_scale`. Accumulated by hand: Eigen's rankUpdate()
+// is a generic call per point (measured 11% of the quadric's time on the torus).
+template <int Degree>
+void accumulate_normal_equations(const std::vector<Vec3>& pts, const Local_frame& frame, double inv_scale,
+                                 Eigen::Matrix<double, Polynomial_basis<Degree>::size, Polynomial_basis<Degree>::size>& AtA,
+                                 Eigen::Matrix<double, Polynomial_basis<Degree>::size, 1>& Atw)
+{
+  typedef Polynomial_basis<Degree> Basis;
+  enum { n = Basis::size };
+  AtA.setZero();
+  Atw.setZero();
+  double m[n];
+  for(std::size_t i = 1; i < pts.size(); ++i)
+  {
+    const Vec3 d = sub(pts[i], pts[0]);
+    const double u = dot(d, frame.x) * inv_scale, v = dot(d, frame.y) * inv_scale, w = dot(d, frame.z) * inv_scale;
+    Basis::row(u, v, m);
+    for(int r = 0; r < n; ++r)
+    {
+      for(int c = 0; c <= r; ++c) AtA(r, c) += m[r] * m[c];
+      Atw[r] += w * m[r];
+    }
+  }
+}
 
 // POORLY_POSED: solvable, but some combination of the monomials is nearly determined by the
 // others on these points (two rows of a sliver strip: u^2 = h u on both), so the curvature
@@ -202,23 +247,9 @@ Fit_status fit_polynomial(const std::vector<Vec3>& pts, const Vec3& mean_normal,
   if(!(s > 0.) || !std::isfinite(s)) return Fit_status::ILL_CONDITIONED;
   const double inv_s = 1. / s;
 
-  // The lower triangle of the normal equations, accumulated by hand: Eigen's rankUpdate()
-  // is a generic call per point (measured 11% of the quadric's time on the torus).
-  Eigen::Matrix<double, n, n> AtA = Eigen::Matrix<double, n, n>::Zero();
-  Eigen::Matrix<double, n, 1> Atw = Eigen::Matrix<double, n, 1>::Zero();
-  double m[n];
-  for(std::size_t i = 1; i < pts.size(); ++i)
-  {
-    const Vec3 d = sub(pts[i], o);
-    const double u = dot(d, frame.x) * inv_s, v = dot(d, frame.y) * inv_s, w = dot(d, frame.z) * inv_s;
-    Basis::row(u, v, m);
-    for(int r = 0; r < n; ++r)
-    {
-      for(int c = 0; c <= r; ++c) AtA(r, c) += m[r] * m[c];
-      Atw[r] += w * m[r];
-    }
-  }
-  Eigen::Matrix<double, n, 1> coef;
+  Eigen::Matrix<double, n, n> AtA;
+  Eigen::Matrix<double, n, 1> Atw, coef;
+  accumulate_normal_equations<Degree>(pts, frame, inv_s, AtA, Atw);
   double smallest_pivot = 0.;
   if(!solve_normal_equations(AtA, Atw, coef, smallest_pivot)) return Fit_status::ILL_CONDITIONED;
   if(smallest_pivot_out) *smallest_pivot_out = smallest_pivot;
@@ -234,23 +265,14 @@ Fit_status fit_polynomial(const std::vector<Vec3>& pts, const Vec3& mean_normal,
 // cells, whose quadric was 27 % off) but not from the fit.
 inline bool quadric_poorly_posed_about(const std::vector<Vec3>& pts, const Vec3& normal)
 {
-  const Vec3 z = normalized(normal);
-  if(!std::isfinite(z[0] + z[1] + z[2])) return false;
-  Vec3 x = std::abs(z[0]) < 0.9 ? Vec3{1., 0., 0.} : Vec3{0., 1., 0.};
-  x = normalized(sub(x, scale(z, dot(x, z))));
-  const Vec3 y = cross(z, x);
-  Eigen::Matrix<double, 5, 5> AtA = Eigen::Matrix<double, 5, 5>::Zero();
-  double m[5];
-  for(std::size_t i = 1; i < pts.size(); ++i)
-  {
-    const Vec3 d = sub(pts[i], pts[0]);
-    Polynomial_basis<2>::row(dot(d, x), dot(d, y), m);
-    for(int r = 0; r < 5; ++r)
-      for(int c = 0; c <= r; ++c) AtA(r, c) += m[r] * m[c];
-  }
-  Eigen::Matrix<double, 5, 1> unused_coef, zero = Eigen::Matrix<double, 5, 1>::Zero();
+  Local_frame frame;
+  if(!tangent_frame(normal, frame)) return false;
+  // unscaled: the Jacobi scaling in solve_normal_equations() makes the pivot scale-free
+  Eigen::Matrix<double, 5, 5> AtA;
+  Eigen::Matrix<double, 5, 1> Atw, unused_coef;
+  accumulate_normal_equations<2>(pts, frame, 1., AtA, Atw);
   double smallest_pivot = 0.;
-  solve_normal_equations(AtA, zero, unused_coef, smallest_pivot);
+  solve_normal_equations(AtA, Atw, unused_coef, smallest_pivot);
   return smallest_pivot < poorly_posed_pivot;
 }
 
@@ -263,11 +285,9 @@ inline bool quadric_poorly_posed_about(const std::vector<Vec3>& pts, const Vec3&
 // cannot tell u^2 from u. A neighbourhood in the tangent plane is flat (exactly 0) even with two.
 inline Fit_status fit_normal_curvatures(const std::vector<Vec3>& pts, const Vec3& normal, Curvature_record& rec)
 {
-  const Vec3 z = normalized(normal);
-  if(!std::isfinite(z[0] + z[1] + z[2])) return Fit_status::ILL_CONDITIONED;
-  Vec3 x = std::abs(z[0]) < 0.9 ? Vec3{1., 0., 0.} : Vec3{0., 1., 0.};
-  x = normalized(sub(x, scale(z, dot(x, z))));
-  const Vec3 y = cross(z, x);
+  Local_frame frame;
+  if(!tangent_frame(normal, frame)) return Fit_status::ILL_CONDITIONED;
+  const Vec3 &x = frame.x, &y = frame.y, &z = frame.z;
   Eigen::Matrix3d AtA = Eigen::Matrix3d::Zero();
   Eigen::Vector3d Atk = Eigen::Vector3d::Zero();
   double largest_kappa = 0., largest_inverse_distance = 0.;
@@ -296,15 +316,10 @@ inline Fit_status fit_normal_curvatures(const std::vector<Vec3>& pts, const Vec3
       return Fit_status::ILL_CONDITIONED;
     s11 = c[0]; s12 = c[1]; s22 = c[2];
   }
-  const double h = 0.5 * (s11 + s22), q = std::sqrt(0.25 * (s11 - s22) * (s11 - s22) + s12 * s12);
-  rec.k1 = h + q;
-  rec.k2 = h - q;
-  double du = s11 - rec.k2, dv = s12; // the longer column of S - k2 I, as in curvature_from_graph()
-  if(s12 * s12 + (s22 - rec.k2) * (s22 - rec.k2) > du * du + dv * dv) { du = s12; dv = s22 - rec.k2; }
-  const double dl = std::sqrt(du * du + dv * dv);
-  if(dl > 0.) { du /= dl; dv /= dl; }
-  else { du = 1.; dv = 0.; }
-  rec.set_frame(z, add(scale(x, du), scale(y, dv)));
+  const Principal_curvatures pc = principal_curvatures(s11, s12, s22);
+  rec.k1 = pc.k1;
+  rec.k2 = pc.k2;
+  rec.set_frame(z, add(scale(x, pc.du), scale(y, pc.dv)));
   return Fit_status::OK;
 }
 

@@ -196,7 +196,8 @@ bool set_automatic_field(SP::G2_automatic_settings& a, const std::string& name, 
     {"primitive_sample_faces", &a.primitive_sample_faces}, {"maximum_misfit_pieces", &a.maximum_misfit_pieces},
     {"misfit_seed_faces", &a.misfit_seed_faces}, {"misfit_seed_candidates", &a.misfit_seed_candidates},
     {"misfit_refits", &a.misfit_refits}, {"own_fit_ratio", &a.own_fit_ratio},
-    {"merge_fits_per_pair", &a.merge_fits_per_pair}, {"merge_fit_allowance", &a.merge_fit_allowance}};
+    {"merge_fits_per_pair", &a.merge_fits_per_pair}, {"merge_fit_allowance", &a.merge_fit_allowance},
+    {"border_face_rounds", &a.border_face_rounds}};
   if(reals.count(name)) *reals.at(name) = value;
   else if(counts.count(name)) *counts.at(name) = std::size_t(value);
   else if(name == "snapping_layers") a.snapping_layers = int(value);

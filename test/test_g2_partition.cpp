@@ -491,6 +491,82 @@ TEST_CASE("fillets two elements wide on a coarse box: the planes come apart", "[
   CHECK(sides.size() == 4);
 }
 
+TEST_CASE("fillet pieces that hold faces of the planes beside them: the faces go back, the pieces merge", "[g2][automatic][primitive]")
+{
+  // On gmsh's meshes of fillets two elements wide (rand_0007: a 538-face fillet came out in 9
+  // pieces), curvature cuts a fillet across into pieces of 10-20 faces, each with a face or two
+  // of the planes beside it; such a piece lies along no one primitive, so the merge cannot
+  // join it to the rest of its fillet. Here that partition is made by hand on a rounded edge
+  // (two planes, a fillet of radius 1 two cells across, as on rand_0007; cells 0.71 wide and
+  // 0.5 long), then the automatic
+  // mode's last steps run on it.
+  Profile p;
+  p.add_line(-6., 0., -1., 0., 7);
+  p.add_arc(-1., 1., 1., -0.5 * CGAL_PI, 0., 2);
+  p.add_line(0., 1., 0., 6., 7);
+  const Mesh m = to_mesh(extrusion_soup(p, 12., 24));
+  SP::internal::Mesh_state st;
+  CGAL::Constant_property_map<Mesh::Face_index, std::size_t> one_g1_patch(0);
+  SP::internal::build_state_from_patches<CGAL::Sequential_tag>(m, one_g1_patch, SP::parameters::default_values(), st);
+  // truth: 0 the floor, 1 the wall, 2 the fillet. Patches: the floor, the wall, and the fillet
+  // in 12 pieces two cells long, each holding the floor's cell (two triangles) beside its first
+  // row and the wall's beside its second: 12 faces, a third of the area off the fillet (on
+  // rand_0007, a piece held 10 faces of the fillet and one of each plane)
+  std::vector<int> truth;
+  for(auto f : m.faces())
+  {
+    const Point q = centroid(m, f);
+    truth.push_back(q.x() < -1. ? 0 : q.y() > 1. ? 1 : 2);
+  }
+  auto cut_fillet = [&]() {
+    SP::internal::Patch_set patches;
+    for(auto f : m.faces())
+    {
+      const Point q = centroid(m, f);
+      const int t = truth[f.idx()];
+      const bool first_row = std::fmod(q.z(), 1.) < 0.5;
+      const bool beside_fillet = (t == 0 && q.x() > -2.42 && first_row) || (t == 1 && q.y() < 2.42 && !first_row);
+      patches.labels.push_back(SP::internal::Index(t == 2 || beside_fillet ? 2 + std::size_t(q.z()) : std::size_t(t)));
+    }
+    patches.rebuild_faces(2 + 12);
+    patches.markers.resize(patches.size());
+    return patches;
+  };
+  auto misplaced = [&](const SP::internal::Patch_set& patches, int t) {
+    std::size_t n = 0;
+    for(auto f : m.faces())
+      if(truth[f.idx()] == t) n += t < 2 ? patches.labels[f.idx()] != SP::internal::Index(t) : patches.labels[f.idx()] < 2;
+    return n;
+  };
+  auto fillet_patches = [&](const SP::internal::Patch_set& patches) {
+    std::set<SP::internal::Index> ids;
+    for(auto f : m.faces())
+      if(truth[f.idx()] == 2) ids.insert(patches.labels[f.idx()]);
+    return ids.size();
+  };
+  SP::G2_settings s;
+  SP::internal::G2_scratch scratch;
+  scratch.resize(st);
+  SP::internal::Patch_set moved = cut_fillet(), unmoved = cut_fillet();
+  REQUIRE(misplaced(moved, 0) == 12 * 4);
+  REQUIRE(misplaced(moved, 1) == 12 * 4);
+  CHECK(SP::internal::move_border_faces_to_their_primitives(st, s, moved, 0, scratch));
+  // The outer cells go back. Most inner cells (next to the tangent lines) lie within the
+  // growth's tolerance of the cleaned pieces' cylinders, and stay.
+  CHECK(misplaced(moved, 0) <= 12);
+  CHECK(misplaced(moved, 1) <= 12);
+  CHECK(misplaced(moved, 2) == 0); // no fillet face joins a plane: near the tangent lines they lie on both
+  SP::internal::merge_patches_on_one_primitive(st, s, moved, 0);
+  SP::internal::merge_patches_on_one_primitive(st, s, unmoved, 0);
+  INFO("fillet patches: " << fillet_patches(moved) << " after the step, " << fillet_patches(unmoved) << " without it");
+  CHECK(fillet_patches(moved) <= 3);
+  CHECK(fillet_patches(unmoved) >= 12);
+  CHECK(misplaced(moved, 2) == 0);
+  // with no rounds, nothing moves
+  s.automatic.border_face_rounds = 0;
+  CHECK_FALSE(SP::internal::move_border_faces_to_their_primitives(st, s, unmoved, 0, scratch));
+}
+
 namespace {
 
 // A revolved cap: a disc of radius 3 at z = 3, a fillet of radius 1 (a quarter torus), a

@@ -8,7 +8,10 @@
 //   1. split every domain recursively: each patch by the first curvature type whose histogram
 //      has markers and whose split passes guards 1-3, then each piece again;
 //   2. merge neighbours whose union lies on one primitive;
-//   3. grow primitives into neighbours that lie on none, then merge again.
+//   3. grow primitives into neighbours that lie on none, then merge again;
+//   4. split the patches that lie on no primitive into the primitives that cover them;
+//   5. move border faces to the neighbour whose primitive they lie on, then merge again;
+//   6. absorb the patches too small to hold a surface.
 // Each rule is a function below, and every number it uses is a field of
 // G2_automatic_settings (g2_settings.h), with the failure it fixes and how it was chosen.
 
@@ -1166,7 +1169,149 @@ inline bool split_misfits(const Mesh_state& st, const G2_settings& s, Patch_set&
   return true;
 }
 
-// Step 5: a patch from `first_domain` on, outside G1 patches with user markers, with fewer
+// Whether face f lies on `fit`'s primitive: its nodes within `tolerance` mean edge lengths of
+// it, and its own normal within the angle of cosine `minimum_cosine` of the mean of the
+// primitive's normals at its nodes. The face's normal, not its nodes' records: on a strip two
+// elements wide every node is on a border, and its records mix both surfaces.
+inline bool face_lies_on(const Mesh_state& st, Index f, const Patch_fit& fit, double tolerance, double minimum_cosine)
+{
+  const Face_graph_arrays& a = st.arrays;
+  const Vec3& n = st.normals[f];
+  const Eigen::Vector3d face_normal(n[0], n[1], n[2]);
+  Eigen::Vector3d mean_normal = Eigen::Vector3d::Zero();
+  for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+  {
+    const Vec3 p = a.point(a.corner_vertex[c]);
+    const Eigen::Vector3d x(p[0], p[1], p[2]);
+    if(!(fit.primitive.distance(x) <= tolerance * fit.mean_edge_length)) return false;
+    const Eigen::Vector3d m = fit.primitive.normal(x);
+    mean_normal += m.dot(face_normal) < 0. ? Eigen::Vector3d(-m) : m; // the primitive's normal has no sign
+  }
+  return mean_normal.norm() > 0. && face_normal.dot(mean_normal.normalized()) >= minimum_cosine;
+}
+
+// Gives the faces of patch p that are apart from one another (after faces left it) new ids.
+inline void split_into_connected_pieces(const Mesh_state& st, Patch_set& patches, Index p, std::vector<Index>& region,
+                                        std::vector<Index>& queue)
+{
+  const Face_graph_arrays& a = st.arrays;
+  const std::vector<Index> faces = patches.faces[p];
+  for(Index f : faces) region[f] = NO_FACE;
+  Index pieces = 0;
+  for(Index seed : faces)
+  {
+    if(region[seed] != NO_FACE) continue;
+    const Index id = pieces == 0 ? p : Index(patches.size());
+    grow_faces(a, region, seed, id, [&](Index, std::size_t, Index g) { return patches.labels[g] == p; }, queue);
+    if(pieces++ == 0) continue;
+    patches.faces.emplace_back();
+    patches.markers.push_back(patches.markers[p]);
+    for(Index f : queue) patches.faces[id].push_back(f);
+  }
+  if(pieces < 2) return;
+  patches.faces[p].clear();
+  for(Index f : faces)
+    if(region[f] == p) patches.faces[p].push_back(f);
+    else patches.labels[f] = region[f];
+  for(std::size_t q = patches.size() - (pieces - 1); q < patches.size(); ++q)
+    std::sort(patches.faces[q].begin(), patches.faces[q].end());
+}
+
+// Step 5 (issue 30 item 2: strips a few elements wide): a face on a patch's border that lies
+// off its patch's primitive (or its patch lies on none) and on a neighbour's joins that
+// neighbour, one border layer per round, for at most `border_face_rounds` rounds. Where a
+// fillet is two elements wide, curvature cuts it across into pieces of 8-20 faces, each with
+// a face or two of the planes beside it; such a piece lies along no one primitive, so its
+// neighbours on the fillet cannot merge with it (`rand_0007`: a 538-face fillet in 9 pieces).
+// "Lies on": the nodes within the growth's tolerance, the face's normal within
+// `merge_normal_angle`; a patch's primitive counts only when the patch lies along it, as the
+// merge's own fits. Returns whether any face moved.
+inline bool move_border_faces_to_their_primitives(const Mesh_state& st, const G2_settings& s, Patch_set& patches,
+                                                  std::size_t first_domain, G2_scratch& scratch)
+{
+  const Face_graph_arrays& a = st.arrays;
+  const double tolerance = s.automatic.primitive_growth_tolerance;
+  const double minimum_cosine = std::cos(s.automatic.merge_normal_angle * CGAL_PI / 180.);
+  auto automatic = [&](Index f) { return patches.labels[f] >= first_domain && s.user_markers.count(st.g1[f]) == 0; };
+  std::vector<Index> region(a.number_of_faces, NO_FACE), queue;
+  bool moved_any = false;
+  for(std::size_t round = 0; round < s.automatic.border_face_rounds; ++round)
+  {
+    // each patch's own primitive, when it lies on it and along it (as the merge's own fits):
+    // a strip of one row lies on a torus through its two circles of nodes, at 90 degrees
+    std::vector<Own_fit> own(patches.size());
+    auto on_primitive = [&](const std::vector<Index>& faces, Own_fit& fit) {
+      if(fit.faces == 0) fit = own_fit_of(st, s, faces, scratch.node_seen);
+      return fit.along && fit.fit.primitive.kind != Fitted_primitive::NONE &&
+             fit.fit.residual_per_edge <= s.automatic.maximum_merge_residual;
+    };
+    auto lies_on_patch = [&](Index f, Index p) {
+      return on_primitive(patches.faces[p], own[p]) && face_lies_on(st, f, own[p].fit, tolerance, minimum_cosine);
+    };
+    std::vector<std::pair<Index, Index>> moves; // (face, the patch it joins)
+    for(Index f = 0; f < a.number_of_faces; ++f)
+    {
+      if(!automatic(f)) continue;
+      const Index p = patches.labels[f];
+      bool asked = false; // when a neighbour in another patch is met
+      for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+      {
+        const Index g = a.corner_neighbor[c];
+        if(g == NO_FACE || !automatic(g) || patches.labels[g] == p || st.g1[g] != st.g1[f] || st.barrier_corner[c]) continue;
+        if(!asked)
+        {
+          asked = true;
+          if(lies_on_patch(f, p)) break;
+        }
+        const Index q = patches.labels[g];
+        if(lies_on_patch(f, q))
+        {
+          moves.emplace_back(f, q);
+          break;
+        }
+      }
+    }
+    // A patch on no primitive gives faces only when what is left of it lies on one, and only
+    // the faces off that one: else it is freeform (a B-spline fillet whose faces next to a
+    // plane lie on that plane too), or a fillet whose faces next to its tangent neighbours lie
+    // on theirs too.
+    std::vector<char> leaving(a.number_of_faces, 0);
+    for(const auto& fq : moves) leaving[fq.first] = 1;
+    std::vector<Own_fit> rest_fit(patches.size());
+    std::vector<char> examined(patches.size(), 0);
+    for(const auto& fq : moves)
+    {
+      const Index p = patches.labels[fq.first];
+      if(examined[p]) continue;
+      examined[p] = 1;
+      if(on_primitive(patches.faces[p], own[p])) continue;
+      std::vector<Index> rest;
+      for(Index f : patches.faces[p])
+        if(!leaving[f]) rest.push_back(f);
+      if(rest.empty()) continue;
+      if(!on_primitive(rest, rest_fit[p])) rest_fit[p].along = false; // gives nothing
+      rest_fit[p].faces = rest.size();
+    }
+    std::vector<Index> left;
+    for(const auto& fq : moves)
+    {
+      const Index p = patches.labels[fq.first];
+      const Own_fit& rest = rest_fit[p];
+      if(rest.faces != 0 && (!rest.along || face_lies_on(st, fq.first, rest.fit, tolerance, minimum_cosine))) continue;
+      left.push_back(p);
+      patches.labels[fq.first] = fq.second;
+    }
+    if(left.empty()) break;
+    patches.rebuild_faces(patches.size());
+    std::sort(left.begin(), left.end());
+    left.erase(std::unique(left.begin(), left.end()), left.end());
+    for(Index p : left) split_into_connected_pieces(st, patches, p, region, queue);
+    moved_any = true;
+  }
+  return moved_any;
+}
+
+// Step 6: a patch from `first_domain` on, outside G1 patches with user markers, with fewer
 // than 6 nodes holds no primitive of its own (fit_patches_primitive needs 6), so it is no
 // surface an engineer could name: it joins the neighbour in its G1 patch with which it shares
 // the longest border (ties: the larger one). With clusters of one face, the faces between two
@@ -1268,7 +1413,10 @@ inline void automatic_g2_partition(const Mesh_state& st, const G2_settings& s,
   // 4. A patch on no primitive splits into the primitives that cover it, unless it is freeform.
   if(s.automatic.split_misfits && split_misfits(st, s, patches, first_domain, scratch))
     merge_patches_on_one_primitive(st, s, patches, first_domain);
-  // 5. What is too small to hold a surface joins a neighbour.
+  // 5. Border faces go to the neighbour whose primitive they lie on, and the merge runs again.
+  if(move_border_faces_to_their_primitives(st, s, patches, first_domain, scratch))
+    merge_patches_on_one_primitive(st, s, patches, first_domain);
+  // 6. What is too small to hold a surface joins a neighbour.
   absorb_patches_without_a_surface(st, s, patches, first_domain);
 }
 

@@ -195,6 +195,15 @@ struct G2_automatic_settings
   /// bound that makes it end on any input; never reached on `../shared/data`
   std::size_t growth_rounds_per_patch = 4;
   std::size_t growth_round_allowance = 16; ///< see `growth_rounds_per_patch`
+  /// after the misfits are split, a face on a patch's border that lies off its patch's
+  /// primitive and on a neighbour's (the growth's tolerance, `merge_normal_angle` for its own
+  /// normal) joins the neighbour, one border layer per round, for at most this many rounds
+  /// (0: never); the merge then runs again. A patch on no primitive gives only the faces off
+  /// the primitive of what it keeps, and only when that lies on one (else it is freeform).
+  /// Where curvature cuts a fillet two elements wide across into pieces that each hold a
+  /// face or two of the planes beside it. 4 rounds: the random coarse recall 0.755 -> 0.772,
+  /// every other family the same or better
+  std::size_t border_face_rounds = 4;
   /// @}
 
   /// \name Misfits: the patches that lie on no primitive (issue 30)

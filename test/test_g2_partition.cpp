@@ -559,12 +559,39 @@ TEST_CASE("fillet pieces that hold faces of the planes beside them: the faces go
   SP::internal::merge_patches_on_one_primitive(st, s, moved, 0);
   SP::internal::merge_patches_on_one_primitive(st, s, unmoved, 0);
   INFO("fillet patches: " << fillet_patches(moved) << " after the step, " << fillet_patches(unmoved) << " without it");
-  CHECK(fillet_patches(moved) <= 3);
+  CHECK(fillet_patches(moved) == 1);
   CHECK(fillet_patches(unmoved) >= 12);
   CHECK(misplaced(moved, 2) == 0);
   // with no rounds, nothing moves
   s.automatic.border_face_rounds = 0;
   CHECK_FALSE(SP::internal::move_border_faces_to_their_primitives(st, s, unmoved, 0, scratch));
+
+  // A patch on no primitive: the whole rounded edge with three cells of each plane beside it.
+  // What it would keep after its border faces leave lies on no primitive either, so only the
+  // faces that lie on a plane to its fit's error leave (not the fillet's first rows, 0.3 edge
+  // lengths off the planes): the outer cells. In the next round what it keeps lies on a
+  // cylinder and the second cells leave; the fillet and its last cell of each plane lie on a
+  // cylinder within the merge's residual (as the pieces above), and stay together.
+  s = SP::G2_settings();
+  SP::internal::Patch_set edge;
+  for(auto f : m.faces())
+  {
+    const Point q = centroid(m, f);
+    const int t = truth[f.idx()];
+    edge.labels.push_back(SP::internal::Index(t == 2 || (t == 0 && q.x() > -3.1) || (t == 1 && q.y() < 3.1) ? 2 : t));
+  }
+  edge.rebuild_faces(3);
+  edge.markers.resize(3);
+  SP::internal::Patch_set kept = edge;
+  REQUIRE(misplaced(edge, 0) == 24 * 6);
+  CHECK(SP::internal::move_border_faces_to_their_primitives(st, s, edge, 0, scratch));
+  CHECK(misplaced(edge, 0) == 24 * 2);
+  CHECK(misplaced(edge, 1) == 24 * 2);
+  CHECK(misplaced(edge, 2) == 0);
+  CHECK(fillet_patches(edge) == 1);
+  // with no share of the tolerances, the patch keeps them all
+  s.automatic.freeform_border_share = 0.;
+  CHECK_FALSE(SP::internal::move_border_faces_to_their_primitives(st, s, kept, 0, scratch));
 }
 
 namespace {
@@ -900,6 +927,10 @@ TEST_CASE("G2 bad input", "[g2][bad-input]")
   nonsense.chord_kink_tolerance = std::numeric_limits<double>::quiet_NaN();
   CHECK_THROWS_WITH(SP::hybrid_partition(lone, lp, SP::parameters::g2_automatic_settings(nonsense)),
                     Catch::Contains("chord_kink_tolerance"));
+  nonsense = SP::G2_automatic_settings();
+  nonsense.freeform_border_share = 1.5;
+  CHECK_THROWS_WITH(SP::hybrid_partition(lone, lp, SP::parameters::g2_automatic_settings(nonsense)),
+                    Catch::Contains("freeform_border_share"));
   nonsense = SP::G2_automatic_settings();
   nonsense.maximum_chord_kink = 200.;
   CHECK_THROWS_WITH(SP::hybrid_partition(lone, lp, SP::parameters::g2_automatic_settings(nonsense)),

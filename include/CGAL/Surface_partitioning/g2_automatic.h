@@ -1271,10 +1271,12 @@ inline bool move_border_faces_to_their_primitives(const Mesh_state& st, const G2
         }
       }
     }
-    // A patch on no primitive gives faces only when what is left of it lies on one, and only
-    // the faces off that one: else it is freeform (a B-spline fillet whose faces next to a
-    // plane lie on that plane too), or a fillet whose faces next to its tangent neighbours lie
-    // on theirs too.
+    // A patch on no primitive gives only the faces off the primitive of what is left of it,
+    // when that lies on one: a fillet's faces next to its tangent neighbours lie on theirs
+    // too. When it lies on none, the patch is freeform (a B-spline fillet whose faces next to
+    // a plane lie near it) or several surfaces, and gives only the faces that lie on the
+    // neighbour's primitive within `freeform_border_share` of the tolerances: a plane's own
+    // faces lie on it to the fit's error, a fillet's first row by h^2 / 2r.
     std::vector<char> leaving(a.number_of_faces, 0);
     for(const auto& fq : moves) leaving[fq.first] = 1;
     std::vector<Own_fit> rest_fit(patches.size());
@@ -1292,12 +1294,16 @@ inline bool move_border_faces_to_their_primitives(const Mesh_state& st, const G2
       if(!on_primitive(rest, rest_fit[p])) rest_fit[p].along = false; // gives nothing
       rest_fit[p].faces = rest.size();
     }
+    const double share = s.automatic.freeform_border_share;
+    const double strict_cosine = std::cos(share * s.automatic.merge_normal_angle * CGAL_PI / 180.);
     std::vector<Index> left;
     for(const auto& fq : moves)
     {
       const Index p = patches.labels[fq.first];
       const Own_fit& rest = rest_fit[p];
-      if(rest.faces != 0 && (!rest.along || face_lies_on(st, fq.first, rest.fit, tolerance, minimum_cosine))) continue;
+      if(rest.faces != 0 && (rest.along ? face_lies_on(st, fq.first, rest.fit, tolerance, minimum_cosine)
+                                        : !(share > 0. && face_lies_on(st, fq.first, own[fq.second].fit, share * tolerance, strict_cosine))))
+        continue;
       left.push_back(p);
       patches.labels[fq.first] = fq.second;
     }

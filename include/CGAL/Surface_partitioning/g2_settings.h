@@ -199,11 +199,15 @@ struct G2_automatic_settings
   /// primitive and on a neighbour's (the growth's tolerance, `merge_normal_angle` for its own
   /// normal) joins the neighbour, one border layer per round, for at most this many rounds
   /// (0: never); the merge then runs again. A patch on no primitive gives only the faces off
-  /// the primitive of what it keeps, and only when that lies on one (else it is freeform).
-  /// Where curvature cuts a fillet two elements wide across into pieces that each hold a
-  /// face or two of the planes beside it. 4 rounds: the random coarse recall 0.755 -> 0.772,
-  /// every other family the same or better
+  /// the primitive of what it keeps when that lies on one, else only the faces within
+  /// `freeform_border_share` of both tolerances of the neighbour's primitive. Where curvature
+  /// cuts a fillet two elements wide across into pieces that each hold a face or two of the
+  /// planes beside it
   std::size_t border_face_rounds = 4;
+  /// see `border_face_rounds`, in [0, 1] (0: such a patch gives none): 0.1, 0.25 and 0.5 gave the STL coarse recall 0.742,
+  /// 0.770 and 0.769, the STL fine 0.870, 0.868 and 0.859; a B-spline fillet's first row lies
+  /// within the whole tolerances of its plane on medium meshes
+  double freeform_border_share = 0.25;
   /// @}
 
   /// \name Misfits: the patches that lie on no primitive (issue 30)
@@ -303,7 +307,8 @@ inline void check_automatic_settings(const G2_automatic_settings& a)
     {"maximum_misfit_pieces", a.maximum_misfit_pieces >= 2}, {"maximum_misfit_leftover", in(a.maximum_misfit_leftover, 0., 1.)},
     {"misfit_seed_faces", a.misfit_seed_faces >= 6}, {"misfit_seed_candidates", a.misfit_seed_candidates >= 1},
     {"misfit_refits", a.misfit_refits >= 1}, {"own_fit_ratio", a.own_fit_ratio >= 2},
-    {"minimum_curvature_jump", in(a.minimum_curvature_jump, 0., 2.)}};
+    {"minimum_curvature_jump", in(a.minimum_curvature_jump, 0., 2.)},
+    {"freeform_border_share", in(a.freeform_border_share, 0., 1.)}};
   for(const auto& c : checks)
     if(!c.ok) throw Invalid_input(std::string("G2_automatic_settings::") + c.name + " is out of its range (see its documentation)");
 }

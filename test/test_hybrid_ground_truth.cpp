@@ -121,9 +121,9 @@ TEST_CASE("random parts: the levels of each family", "[hybrid][data][random]")
   // with the merge across chord kinks and clusters of 5 faces (session 17): coarse RI 0.991,
   // mIoU 0.816, recall 0.719; medium mIoU 0.920, recall 0.888. With clusters of 1 face and the
   // merge's own fits (session 18): coarse mIoU 0.842, recall 0.756; medium 0.937, 0.918. With
-  // border faces moved to their primitives (session 20): coarse 0.860, 0.781; medium 0.939,
+  // border faces moved to their primitives (session 20): coarse 0.872, 0.798; medium 0.940,
   // 0.922. The bounds follow, 0.03 under.
-  Family families[] = {{"coarse", 0.98, 0.83, 7, 0.83, 0.75}, {"medium", 0.985, 0.88, 23, 0.91, 0.89}};
+  Family families[] = {{"coarse", 0.98, 0.83, 7, 0.84, 0.77}, {"medium", 0.985, 0.88, 23, 0.91, 0.89}};
   for(int seed = 0; seed < 40; ++seed)
     for(Family& fam : families)
       for(const char* elem : {"tri", "quad"})
@@ -202,7 +202,7 @@ TEST_CASE("real parts: segment mIoU and patch recall of each family", "[hybrid][
   // coarse, 0.951 medium, recall 0.864 and 0.929. With clusters of 1 face (session 18):
   // mIoU 0.881 and 0.959, recall 0.870 and 0.937. With the normal-curvature fit on patches of
   // too few points for the quadric (session 19): coarse mIoU 0.911, recall 0.895. With border
-  // faces moved to their primitives (session 20): mIoU 0.915 and 0.962, recall 0.896 and 0.948.
+  // faces moved to their primitives (session 20): mIoU 0.917 and 0.964, recall 0.899 and 0.951.
   // Bounds 0.02-0.03 under them (one part in ten losing a quarter of its patches).
   const std::string dir = std::string(SP_SHARED_DATA_DIR) + "/real_labelled/meshes";
   if(!std::ifstream(dir + "/ps_b123d_m6_countersunk_screw_coarse_tri.off"))
@@ -230,8 +230,8 @@ TEST_CASE("real parts: segment mIoU and patch recall of each family", "[hybrid][
     INFO(density << ": " << n << " meshes, mIoU " << miou / n << ", recall " << recall[0] / n << " (single " << recall[1] / n << ")");
     REQUIRE(n == 19);
     const bool coarse = std::string(density) == "coarse";
-    CHECK(miou / n >= (coarse ? 0.88 : 0.94));
-    CHECK(recall[0] / n >= (coarse ? 0.87 : 0.92));
+    CHECK(miou / n >= (coarse ? 0.89 : 0.94));
+    CHECK(recall[0] / n >= (coarse ? 0.87 : 0.93));
     CHECK(recall[0] >= recall[1]); // the automatic mode finds at least the single pass's patches
   }
 }
@@ -266,7 +266,7 @@ TEST_CASE("CAD tessellations: segment mIoU and patch recall of each family", "[h
   // 0.920 / 0.801 / 0.713 coarse; session 18 (clusters of 1 face): 0.958 / 0.868 / 0.855 and
   // 0.943 / 0.821 / 0.730; session 19 (the normal-curvature fit where the quadric is poorly
   // posed on sliver rows): 0.970 / 0.882 / 0.864 and 0.955 / 0.838 / 0.743; session 20
-  // (border faces moved to their primitives): 0.973 / 0.887 / 0.868 and 0.958 / 0.843 / 0.770.
+  // (border faces moved to their primitives): 0.988 / 0.899 / 0.885 and 0.970 / 0.852 / 0.783.
   // Before session 18, 0.927 / 0.773 / 0.749 and 0.894 / 0.726 / 0.659:
   // a union of too few nodes for a fit (the two triangles of a plane) had residual 0 and
   // merged, faces across the primitive (a disk whose nodes are on its cylinder's rim) were
@@ -297,9 +297,9 @@ TEST_CASE("CAD tessellations: segment mIoU and patch recall of each family", "[h
                  << miou / n << ", recall " << recall[0] / n << " (single " << recall[1] / n << ")");
     REQUIRE(n == 39);
     const bool fine = std::string(variant) == "stl_fine";
-    CHECK(rand_index[0] / n >= (fine ? 0.96 : 0.94));
-    CHECK(miou / n >= (fine ? 0.87 : 0.82));
-    CHECK(recall[0] / n >= (fine ? 0.85 : 0.74));
+    CHECK(rand_index[0] / n >= (fine ? 0.97 : 0.95));
+    CHECK(miou / n >= (fine ? 0.87 : 0.83));
+    CHECK(recall[0] / n >= (fine ? 0.86 : 0.76));
     CHECK(rand_index[0] >= rand_index[1]); // issue 31: never below the paper's single pass
     CHECK(recall[0] >= recall[1]);
   }

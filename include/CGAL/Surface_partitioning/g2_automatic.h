@@ -1291,8 +1291,7 @@ inline bool move_border_faces_to_their_primitives(const Mesh_state& st, const G2
       for(Index f : patches.faces[p])
         if(!leaving[f]) rest.push_back(f);
       if(rest.empty()) continue;
-      if(!on_primitive(rest, rest_fit[p])) rest_fit[p].along = false; // gives nothing
-      rest_fit[p].faces = rest.size();
+      if(!on_primitive(rest, rest_fit[p])) rest_fit[p].along = false; // then the strict test
     }
     const double share = s.automatic.freeform_border_share;
     const double strict_cosine = std::cos(share * s.automatic.merge_normal_angle * CGAL_PI / 180.);

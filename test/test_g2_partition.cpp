@@ -498,8 +498,7 @@ TEST_CASE("fillet pieces that hold faces of the planes beside them: the faces go
   // of the planes beside it; such a piece lies along no one primitive, so the merge cannot
   // join it to the rest of its fillet. Here that partition is made by hand on a rounded edge
   // (two planes, a fillet of radius 1 two cells across, as on rand_0007; cells 0.71 wide and
-  // 0.5 long), then the automatic
-  // mode's last steps run on it.
+  // 0.5 long), then the automatic mode's last steps run on it.
   Profile p;
   p.add_line(-6., 0., -1., 0., 7);
   p.add_arc(-1., 1., 1., -0.5 * CGAL_PI, 0., 2);
@@ -509,9 +508,10 @@ TEST_CASE("fillet pieces that hold faces of the planes beside them: the faces go
   CGAL::Constant_property_map<Mesh::Face_index, std::size_t> one_g1_patch(0);
   SP::internal::build_state_from_patches<CGAL::Sequential_tag>(m, one_g1_patch, SP::parameters::default_values(), st);
   // truth: 0 the floor, 1 the wall, 2 the fillet. Patches: the floor, the wall, and the fillet
-  // in 12 pieces two cells long, each holding the floor's cell (two triangles) beside its first
-  // row and the wall's beside its second: 12 faces, a third of the area off the fillet (on
-  // rand_0007, a piece held 10 faces of the fillet and one of each plane)
+  // in 12 pieces two cells long, each holding the floor's two cells (four triangles) beside
+  // its first row and the wall's beside its second: 16 faces, half of the area off the fillet
+  // (on rand_0007, a piece held 10 faces of the fillet and one of each plane; here one cell
+  // of a plane beside a fillet piece still fits a cylinder, see below)
   std::vector<int> truth;
   for(auto f : m.faces())
   {

@@ -270,6 +270,114 @@ TEST_CASE("an open crease in a filleted sheet: floor and wall and fillet come ou
   CHECK(agreement(m, pid, truth) > 0.97);
 }
 
+namespace {
+
+// A rounded box: the box [-a, a]^3 grown by r (6 planes, 12 fillets of radius r, 8 sphere
+// corners; one G1 patch), meshed by mapping an n x n grid on each side of the cube of
+// half-size a + r to it (p goes to q + r (p - q) / |p - q|, q the nearest point of the box).
+Mesh rounded_box(double a, double r, int n)
+{
+  const double A = a + r;
+  Soup s;
+  std::map<std::array<int, 3>, std::size_t> index;
+  auto node = [&](const std::array<int, 3>& ijk) {
+    const auto it = index.find(ijk);
+    if(it != index.end()) return it->second;
+    std::array<double, 3> p, q;
+    double d = 0.;
+    for(int k = 0; k < 3; ++k)
+    {
+      p[k] = -A + 2. * A * ijk[k] / n;
+      q[k] = std::clamp(p[k], -a, a);
+      d += (p[k] - q[k]) * (p[k] - q[k]);
+    }
+    d = std::sqrt(d);
+    s.points.push_back(Point(q[0] + r * (p[0] - q[0]) / d, q[1] + r * (p[1] - q[1]) / d, q[2] + r * (p[2] - q[2]) / d));
+    return index[ijk] = s.points.size() - 1;
+  };
+  for(int axis = 0; axis < 3; ++axis)
+    for(int side = 0; side <= n; side += n)
+    {
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      for(int i = 0; i < n; ++i)
+        for(int j = 0; j < n; ++j)
+        {
+          std::array<std::array<int, 3>, 4> corner;
+          const int di[4] = {0, 1, 1, 0}, dj[4] = {0, 0, 1, 1};
+          for(int k = 0; k < 4; ++k)
+          {
+            corner[k][axis] = side;
+            corner[k][u] = i + di[k];
+            corner[k][v] = j + dj[k];
+          }
+          std::array<std::size_t, 4> f{node(corner[0]), node(corner[1]), node(corner[2]), node(corner[3])};
+          if(side == 0) std::reverse(f.begin(), f.end()); // outward
+          s.faces.push_back({f[0], f[1], f[2]});
+          s.faces.push_back({f[0], f[2], f[3]});
+        }
+    }
+  return to_mesh(s);
+}
+
+} // namespace
+
+TEST_CASE("a rounded box's fillets and corners in one patch: the misfit split keeps them apart", "[g2][automatic][primitive]")
+{
+  // The 12 fillets (radius r = 1) and 8 sphere corners of a rounded box, in one patch as coarse
+  // curvature levels leave them (rand_0018 medium: three fillets and their corner in one
+  // patch). The misfit split covers the patch by primitives; its seams must not join them
+  // again. A fillet meets its corner with a jump of 1/r in the shape operator (principal
+  // curvatures 1/r, 0 against 1/r, 1/r): 0.71 of the corner's curvature. The jump of the
+  // primitives' shape operators against the larger one (the rule before session 21, which
+  // joined pieces below 1.2 of it) joined them all into one patch again.
+  const double a = 3., r = 1.;
+  Mesh m = rounded_box(a, r, 32);
+  auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+  // a face's surface: per axis, whether its centroid is below -a, within [-a, a] or above a;
+  // the planes are 13 +- 1, 13 +- 3 and 13 +- 9
+  auto truth = [&](Mesh::Face_index f) {
+    const Point q = centroid(m, f);
+    int id = 0;
+    for(int k = 0, scale = 1; k < 3; ++k, scale *= 3) id += scale * (q[k] < -a - 1e-9 ? 0 : q[k] > a + 1e-9 ? 2 : 1);
+    return id;
+  };
+  auto is_plane = [](int id) { return id == 12 || id == 14 || id == 10 || id == 16 || id == 4 || id == 22; };
+  SP::internal::Mesh_state st;
+  CGAL::Constant_property_map<Mesh::Face_index, std::size_t> one_g1_patch(0);
+  SP::internal::build_state_from_patches<CGAL::Sequential_tag>(m, one_g1_patch, SP::parameters::default_values(), st);
+  // the planes (patch 0) apart, the curved surfaces in one patch (1), then the misfit split
+  SP::internal::Patch_set patches;
+  for(auto f : m.faces()) patches.labels.push_back(is_plane(truth(f)) ? 0 : 1);
+  patches.rebuild_faces(2);
+  patches.markers.resize(2);
+  SP::G2_settings s;
+  SP::internal::G2_scratch scratch;
+  scratch.resize(st);
+  CHECK(SP::internal::split_misfits(st, s, patches, 0, scratch));
+  const std::size_t n = patches.size();
+  for(auto f : m.faces()) pid[f] = patches.labels[f.idx()];
+  // the area share of faces whose patch's largest surface is their own: 1 when no patch holds
+  // two surfaces
+  std::map<std::size_t, std::map<int, double>> surfaces_of_patch;
+  double total = 0., pure = 0.;
+  for(auto f : m.faces())
+  {
+    const double area = CGAL::Polygon_mesh_processing::face_area(f, m);
+    surfaces_of_patch[pid[f]][truth(f)] += area;
+    total += area;
+  }
+  for(const auto& p : surfaces_of_patch)
+  {
+    double largest = 0.;
+    for(const auto& s : p.second) largest = std::max(largest, s.second);
+    pure += largest;
+  }
+  INFO(n << " patches");
+  CHECK(n >= 21); // 1 + 12 + 8
+  CHECK(pure / total > 0.95);
+  CHECK(agreement(m, pid, truth) > 0.95);
+}
+
 TEST_CASE("a freeform top with a fillet: the top stays whole", "[g2][automatic]")
 {
   // Revolved profile, bottom to top: disk (z = 0) | cylinder | torus fillet of radius 3 |

@@ -122,8 +122,9 @@ TEST_CASE("random parts: the levels of each family", "[hybrid][data][random]")
   // mIoU 0.816, recall 0.719; medium mIoU 0.920, recall 0.888. With clusters of 1 face and the
   // merge's own fits (session 18): coarse mIoU 0.842, recall 0.756; medium 0.937, 0.918. With
   // border faces moved to their primitives (session 20): coarse 0.872, 0.798; medium 0.940,
-  // 0.922. The bounds follow, 0.03 under.
-  Family families[] = {{"coarse", 0.98, 0.83, 7, 0.84, 0.77}, {"medium", 0.985, 0.88, 23, 0.91, 0.89}};
+  // 0.922. With the misfit split's seams judged by measured curvature (session 21): coarse
+  // 0.877, 0.794; medium 0.956, 0.940. The bounds follow, 0.02-0.03 under.
+  Family families[] = {{"coarse", 0.98, 0.83, 7, 0.84, 0.77}, {"medium", 0.985, 0.88, 23, 0.93, 0.92}};
   for(int seed = 0; seed < 40; ++seed)
     for(Family& fam : families)
       for(const char* elem : {"tri", "quad"})

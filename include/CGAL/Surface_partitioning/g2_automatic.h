@@ -28,6 +28,7 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -1074,50 +1075,74 @@ private:
     for(Index f : faces) pieces[m_piece[f] == NO_FACE ? 0 : m_piece[f]].push_back(f); // unreached: the first piece
   }
 
-  // Pieces whose primitives meet with continuous curvature on their seam are one smooth
-  // (freeform) surface: curvature variation alone is no boundary. The curvature jump is the
-  // median over the seam's nodes of the difference of the two shape operators, against the
-  // larger curvature of the two; below `minimum_curvature_jump` of it, the pieces join.
+  // Pieces that meet with continuous curvature on their seam are one smooth (freeform) surface:
+  // curvature variation alone is no boundary. The jump is measured, not taken from the
+  // pieces' primitives: on a freeform face, each primitive fits its piece only roughly, worst
+  // on the seam where its growth stopped (a plane piece and a bump's sphere piece differ by
+  // the bump's whole curvature there), while two exact primitives (a fillet and its corner
+  // torus) meet with their true jump. It is the norm of the difference of the mean measured
+  // shape operators one and two faces either side of the seam, against the largest of the
+  // primitives' median curvature on the seam, the two measured ones, and one over the two
+  // pieces' size (a jump below that bends neither piece visibly); below
+  // `minimum_curvature_jump` of it, the pieces join.
   void join_pieces_of_one_smooth_surface(std::vector<std::vector<Index>>& pieces)
   {
     const Face_graph_arrays& a = m_st.arrays;
     const std::size_t n = pieces.size();
     std::vector<Patch_fit> fit(n);
+    std::vector<Bounding_box> box(n);
     for(std::size_t k = 0; k < n; ++k)
     {
       for(Index f : pieces[k]) m_piece[f] = Index(k);
       fit[k] = m_fits.fit_of(pieces[k]);
+      for(Index f : pieces[k])
+        for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c) box[k].add(a.point(a.corner_vertex[c]));
     }
-    // the seam nodes of each pair of pieces, with the normal of their record
-    std::map<std::pair<Index, Index>, std::vector<std::pair<Index, Vec3>>> seam;
+    // each pair of pieces' seam: its nodes with the normal of their record, its faces either side
+    struct Seam
+    {
+      std::vector<std::pair<Index, Vec3>> nodes;
+      std::vector<Index> first_faces, second_faces;
+    };
+    std::map<std::pair<Index, Index>, Seam> seams;
     for(std::size_t k = 0; k < n; ++k)
       for(Index f : pieces[k])
         for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
         {
           const Index g = a.corner_neighbor[c];
           if(g == NO_FACE || !may_enter(c, g) || m_piece[g] <= Index(k)) continue; // each pair once
+          Seam& seam = seams[{Index(k), m_piece[g]}];
           const Curvature_record& r = m_st.corner(c);
-          if(r.valid) seam[{Index(k), m_piece[g]}].emplace_back(a.corner_vertex[c], r.normal());
+          if(r.valid) seam.nodes.emplace_back(a.corner_vertex[c], r.normal());
+          seam.first_faces.push_back(f);
+          seam.second_faces.push_back(g);
         }
     std::vector<Index> root(n);
     for(std::size_t k = 0; k < n; ++k) root[k] = Index(k);
     auto find = [&](Index x) { while(root[x] != x) x = root[x] = root[root[x]]; return x; };
-    for(const auto& pair_nodes : seam)
+    for(auto& pair_seam : seams)
     {
-      const Index i = pair_nodes.first.first, j = pair_nodes.first.second;
-      if(fit[i].primitive.kind == Fitted_primitive::NONE || fit[j].primitive.kind == Fitted_primitive::NONE) continue;
-      std::vector<double> jump, curvature;
-      for(const auto& node : pair_nodes.second)
+      const Index i = pair_seam.first.first, j = pair_seam.first.second;
+      Seam& seam = pair_seam.second;
+      if(fit[i].primitive.kind == Fitted_primitive::NONE || fit[j].primitive.kind == Fitted_primitive::NONE ||
+         seam.nodes.empty())
+        continue;
+      std::vector<double> curvature;
+      for(const auto& node : seam.nodes)
       {
         const Vec3 p = a.point(node.first);
         const Eigen::Vector3d x(p[0], p[1], p[2]), normal(node.second[0], node.second[1], node.second[2]);
-        const Eigen::Matrix3d si = fit[i].primitive.shape_operator(x, normal), sj = fit[j].primitive.shape_operator(x, normal);
-        jump.push_back((si - sj).norm());
-        curvature.push_back((std::max)(si.norm(), sj.norm()));
+        curvature.push_back((std::max)(fit[i].primitive.shape_operator(x, normal).norm(),
+                                       fit[j].primitive.shape_operator(x, normal).norm()));
       }
-      if(jump.empty()) continue;
-      const double median_jump = quantile_in_place(jump, 0.5), median_curvature = quantile_in_place(curvature, 0.5);
-      if(median_jump <= m_s.automatic.minimum_curvature_jump * median_curvature) root[find(i)] = find(j);
+      const Eigen::Matrix3d measured_i = measured_shape_operator_near(seam.first_faces, i),
+                            measured_j = measured_shape_operator_near(seam.second_faces, j);
+      Bounding_box both = box[i];
+      both.add(box[j].lo);
+      both.add(box[j].hi);
+      const double scale = (std::max)({quantile_in_place(curvature, 0.5), measured_i.norm(), measured_j.norm(),
+                                       1. / both.diagonal()});
+      if((measured_i - measured_j).norm() <= m_s.automatic.minimum_curvature_jump * scale) root[find(i)] = find(j);
     }
     std::vector<std::vector<Index>> joined;
     std::vector<Index> joined_id(n, NO_FACE);
@@ -1130,6 +1155,43 @@ private:
     }
     for(std::vector<Index>& r : joined) std::sort(r.begin(), r.end());
     pieces.swap(joined);
+  }
+
+  // The mean measured shape operator (k1 d1 d1^T + k2 d2 d2^T of the corners' records) over
+  // the faces of piece k one and two faces from `seam_faces`, its faces on a seam; over those
+  // when the piece is narrower. Not the seam's own faces: their nodes' fits straddle the seam.
+  Eigen::Matrix3d measured_shape_operator_near(std::vector<Index>& seam_faces, Index k) const
+  {
+    const Face_graph_arrays& a = m_st.arrays;
+    std::sort(seam_faces.begin(), seam_faces.end());
+    seam_faces.erase(std::unique(seam_faces.begin(), seam_faces.end()), seam_faces.end());
+    std::unordered_set<Index> seen(seam_faces.begin(), seam_faces.end());
+    std::vector<Index> band, ring = seam_faces, next;
+    for(int depth = 1; depth <= 2; ++depth, ring.swap(next))
+    {
+      next.clear();
+      for(Index f : ring)
+        for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+        {
+          const Index g = a.corner_neighbor[c];
+          if(g != NO_FACE && m_piece[g] == k && may_enter(c, g) && seen.insert(g).second) next.push_back(g);
+        }
+      band.insert(band.end(), next.begin(), next.end());
+    }
+    const std::vector<Index>& faces = band.empty() ? seam_faces : band;
+    Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
+    std::size_t records = 0;
+    for(Index f : faces)
+      for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+      {
+        const Curvature_record& r = m_st.corner(c);
+        if(!r.valid) continue;
+        const Curvature_record::Vector d1 = r.max_direction(), d2 = r.min_direction();
+        const Eigen::Vector3d e1(d1[0], d1[1], d1[2]), e2(d2[0], d2[1], d2[2]);
+        sum += r.k1 * e1 * e1.transpose() + r.k2 * e2 * e2.transpose();
+        ++records;
+      }
+    return records == 0 ? sum : Eigen::Matrix3d(sum / double(records));
   }
 
   const Mesh_state& m_st;

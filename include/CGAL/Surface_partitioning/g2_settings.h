@@ -225,14 +225,15 @@ struct G2_automatic_settings
   /// primitive, and stays whole (freeform) otherwise
   bool split_misfits = true;
   double minimum_misfit_residual = 0.05;    ///< see `split_misfits`, >= 0
-  std::size_t maximum_misfit_pieces = 16;   ///< see `split_misfits`, >= 2
+  std::size_t maximum_misfit_pieces = 64;   ///< see `split_misfits`, >= 2
   double maximum_misfit_leftover = 0.1;     ///< see `split_misfits`, in [0, 1]
   std::size_t misfit_seed_faces = 16;       ///< faces of a seed, >= 6
   std::size_t misfit_seed_candidates = 32;  ///< seeds tried per piece, evenly spread, >= 1
   std::size_t misfit_refits = 6;            ///< refits of a growing piece, >= 1
-  /// pieces whose primitives' shape operators differ on their seam by less than this share of
-  /// the larger curvature are one smooth surface and join again, in [0, 2]
-  double minimum_curvature_jump = 1.2;
+  /// pieces whose measured shape operators, one and two faces either side of their seam,
+  /// differ by less than this share of the larger curvature are one smooth surface and join
+  /// again, in [0, 2] (see the manual, "the misfit split")
+  double minimum_curvature_jump = 0.45;
   /// @}
 
 };

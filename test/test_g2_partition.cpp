@@ -659,8 +659,8 @@ TEST_CASE("fillet pieces that hold faces of the planes beside them: the faces go
   REQUIRE(misplaced(moved, 0) == 12 * 4);
   REQUIRE(misplaced(moved, 1) == 12 * 4);
   CHECK(SP::internal::move_border_faces_to_their_primitives(st, s, moved, 0, scratch));
-  // The outer cells go back. Most inner cells (next to the tangent lines) lie within the
-  // growth's tolerance of the cleaned pieces' cylinders, and stay.
+  // The outer cells go back. Inner cells (next to the tangent lines) lie within the growth's
+  // tolerance of the cleaned pieces' cylinders, and may stay.
   CHECK(misplaced(moved, 0) <= 12);
   CHECK(misplaced(moved, 1) <= 12);
   CHECK(misplaced(moved, 2) == 0); // no fillet face joins a plane: near the tangent lines they lie on both
@@ -678,8 +678,9 @@ TEST_CASE("fillet pieces that hold faces of the planes beside them: the faces go
   // What it would keep after its border faces leave lies on no primitive either, so only the
   // faces that lie on a plane to its fit's error leave (not the fillet's first rows, 0.3 edge
   // lengths off the planes): the outer cells. In the next round what it keeps lies on a
-  // cylinder and the second cells leave; the fillet and its last cell of each plane lie on a
-  // cylinder within the merge's residual (as the pieces above), and stay together.
+  // cylinder and the second cells leave. The last cell of each plane lies on that cylinder
+  // within the growth's tolerance (as the pieces above), but only loosely, and on its plane
+  // strictly: it goes back too (session 21; before, 24 * 2 faces of each plane stayed).
   s = SP::G2_settings();
   SP::internal::Patch_set edge;
   for(auto f : m.faces())
@@ -693,13 +694,62 @@ TEST_CASE("fillet pieces that hold faces of the planes beside them: the faces go
   SP::internal::Patch_set kept = edge;
   REQUIRE(misplaced(edge, 0) == 24 * 6);
   CHECK(SP::internal::move_border_faces_to_their_primitives(st, s, edge, 0, scratch));
-  CHECK(misplaced(edge, 0) == 24 * 2);
-  CHECK(misplaced(edge, 1) == 24 * 2);
+  CHECK(misplaced(edge, 0) == 0);
+  CHECK(misplaced(edge, 1) == 0);
   CHECK(misplaced(edge, 2) == 0);
   CHECK(fillet_patches(edge) == 1);
   // with no share of the tolerances, the patch keeps them all
   s.automatic.freeform_border_share = 0.;
   CHECK_FALSE(SP::internal::move_border_faces_to_their_primitives(st, s, kept, 0, scratch));
+}
+
+TEST_CASE("a tessellated fillet's first row in the plane's patch: it goes to the fillet", "[g2][automatic][primitive]")
+{
+  // As CAD "export STL" makes them: a floor and a wall of long slivers (two rows along the
+  // edge, 3 long), and a fillet of radius 1 in four rows of 22.5 degrees. The floor's patch
+  // holds the fillet's first row, whose faces are 11 degrees off the floor and within the
+  // floor patch's tolerance (0.1 of its mean edge, about 2): they lie on the floor loosely,
+  // and on the fillet's cylinder exactly. The first row joins the fillet; nothing else moves.
+  Profile p;
+  p.add_line(-6., 0., -1., 0., 20);
+  p.add_arc(-1., 1., 1., -0.5 * CGAL_PI, 0., 4);
+  p.add_line(0., 1., 0., 6., 20);
+  const Mesh m = to_mesh(extrusion_soup(p, 6., 2));
+  SP::internal::Mesh_state st;
+  CGAL::Constant_property_map<Mesh::Face_index, std::size_t> one_g1_patch(0);
+  SP::internal::build_state_from_patches<CGAL::Sequential_tag>(m, one_g1_patch, SP::parameters::default_values(), st);
+  // truth: 0 the floor, 1 the fillet, 2 the wall; the fillet's first row: its faces below
+  // the height of the first arc node, 1 - cos(22.5 degrees)
+  std::vector<int> truth;
+  std::vector<char> first_row;
+  for(auto f : m.faces())
+  {
+    const Point q = centroid(m, f);
+    truth.push_back(q.x() < -1. - 1e-9 ? 0 : q.y() > 1. + 1e-9 ? 2 : 1);
+    first_row.push_back(truth.back() == 1 && q.y() < 1. - std::cos(CGAL_PI / 8.));
+  }
+  SP::internal::Patch_set patches;
+  for(auto f : m.faces())
+    patches.labels.push_back(SP::internal::Index(first_row[f.idx()] ? 0 : truth[f.idx()]));
+  patches.rebuild_faces(3);
+  patches.markers.resize(3);
+  const SP::internal::Patch_set before = patches;
+  SP::G2_settings s;
+  SP::internal::G2_scratch scratch;
+  scratch.resize(st);
+  CHECK(SP::internal::move_border_faces_to_their_primitives(st, s, patches, 0, scratch));
+  std::size_t wrong = 0, first_row_faces = 0;
+  for(auto f : m.faces())
+  {
+    wrong += patches.labels[f.idx()] != SP::internal::Index(truth[f.idx()]);
+    first_row_faces += first_row[f.idx()];
+  }
+  REQUIRE(first_row_faces == 2 * 2); // one cell of two triangles in each of the two rows
+  CHECK(wrong == 0);
+  // with freeform_border_share = 0 no face lies on a primitive strictly: nothing moves
+  s.automatic.freeform_border_share = 0.;
+  patches = before;
+  CHECK_FALSE(SP::internal::move_border_faces_to_their_primitives(st, s, patches, 0, scratch));
 }
 
 namespace {

@@ -1287,7 +1287,11 @@ inline void split_into_connected_pieces(const Mesh_state& st, Patch_set& patches
 // neighbours on the fillet cannot merge with it (`rand_0007`: a 538-face fillet in 9 pieces).
 // "Lies on": the nodes within the growth's tolerance, the face's normal within
 // `merge_normal_angle`; a patch's primitive counts only when the patch lies along it, as the
-// merge's own fits. Returns whether any face moved.
+// merge's own fits. A face that lies on its own primitive only loosely (not within
+// `freeform_border_share` of both tolerances) joins a neighbour whose primitive it lies on
+// within that share: a tessellated fillet's first row of slivers is 11 degrees off the plane
+// beside it and within the plane patch's tolerance, but on the fillet's cylinder exactly
+// (session 21: STL coarse recall 0.783 -> 0.812). Returns whether any face moved.
 inline bool move_border_faces_to_their_primitives(const Mesh_state& st, const G2_settings& s, Patch_set& patches,
                                                   std::size_t first_domain, G2_scratch& scratch)
 {
@@ -1310,12 +1314,19 @@ inline bool move_border_faces_to_their_primitives(const Mesh_state& st, const G2
     auto lies_on_patch = [&](Index f, Index p) {
       return on_primitive(patches.faces[p], own[p]) && face_lies_on(st, f, own[p].fit, tolerance, minimum_cosine);
     };
+    const double share = s.automatic.freeform_border_share;
+    const double strict_cosine = std::cos(share * s.automatic.merge_normal_angle * CGAL_PI / 180.);
+    auto lies_strictly_on_patch = [&](Index f, Index p) {
+      return share > 0. && on_primitive(patches.faces[p], own[p]) &&
+             face_lies_on(st, f, own[p].fit, share * tolerance, strict_cosine);
+    };
     std::vector<std::pair<Index, Index>> moves; // (face, the patch it joins)
     for(Index f = 0; f < a.number_of_faces; ++f)
     {
       if(!automatic(f)) continue;
       const Index p = patches.labels[f];
       bool asked = false; // when a neighbour in another patch is met
+      bool loosely = false; // f lies on its own primitive, but not within the share
       for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
       {
         const Index g = a.corner_neighbor[c];
@@ -1323,10 +1334,14 @@ inline bool move_border_faces_to_their_primitives(const Mesh_state& st, const G2
         if(!asked)
         {
           asked = true;
-          if(lies_on_patch(f, p)) break;
+          if(lies_on_patch(f, p))
+          {
+            if(lies_strictly_on_patch(f, p)) break;
+            loosely = true;
+          }
         }
         const Index q = patches.labels[g];
-        if(lies_on_patch(f, q))
+        if(loosely ? lies_strictly_on_patch(f, q) : lies_on_patch(f, q))
         {
           moves.emplace_back(f, q);
           break;
@@ -1355,8 +1370,6 @@ inline bool move_border_faces_to_their_primitives(const Mesh_state& st, const G2
       if(rest.empty()) continue;
       if(!on_primitive(rest, rest_fit[p])) rest_fit[p].along = false; // then the strict test
     }
-    const double share = s.automatic.freeform_border_share;
-    const double strict_cosine = std::cos(share * s.automatic.merge_normal_angle * CGAL_PI / 180.);
     std::vector<Index> left;
     for(const auto& fq : moves)
     {

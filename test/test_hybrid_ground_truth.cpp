@@ -123,8 +123,10 @@ TEST_CASE("random parts: the levels of each family", "[hybrid][data][random]")
   // merge's own fits (session 18): coarse mIoU 0.842, recall 0.756; medium 0.937, 0.918. With
   // border faces moved to their primitives (session 20): coarse 0.872, 0.798; medium 0.940,
   // 0.922. With the misfit split's seams judged by measured curvature (session 21): coarse
-  // 0.877, 0.794; medium 0.956, 0.940. The bounds follow, 0.02-0.03 under.
-  Family families[] = {{"coarse", 0.98, 0.83, 7, 0.84, 0.77}, {"medium", 0.985, 0.88, 23, 0.93, 0.92}};
+  // 0.877, 0.794; medium 0.956, 0.940; with border faces that lie on their own primitive
+  // only loosely moved too (session 21): coarse 0.897, 0.832; medium 0.961, 0.945. The bounds
+  // follow, 0.02-0.03 under.
+  Family families[] = {{"coarse", 0.98, 0.83, 7, 0.87, 0.80}, {"medium", 0.985, 0.88, 23, 0.93, 0.92}};
   for(int seed = 0; seed < 40; ++seed)
     for(Family& fam : families)
       for(const char* elem : {"tri", "quad"})
@@ -267,7 +269,8 @@ TEST_CASE("CAD tessellations: segment mIoU and patch recall of each family", "[h
   // 0.920 / 0.801 / 0.713 coarse; session 18 (clusters of 1 face): 0.958 / 0.868 / 0.855 and
   // 0.943 / 0.821 / 0.730; session 19 (the normal-curvature fit where the quadric is poorly
   // posed on sliver rows): 0.970 / 0.882 / 0.864 and 0.955 / 0.838 / 0.743; session 20
-  // (border faces moved to their primitives): 0.988 / 0.899 / 0.885 and 0.970 / 0.852 / 0.783.
+  // (border faces moved to their primitives): 0.988 / 0.899 / 0.885 and 0.970 / 0.852 / 0.783;
+  // session 21: 0.992 / 0.903 / 0.887 and 0.975 / 0.859 / 0.812.
   // Before session 18, 0.927 / 0.773 / 0.749 and 0.894 / 0.726 / 0.659:
   // a union of too few nodes for a fit (the two triangles of a plane) had residual 0 and
   // merged, faces across the primitive (a disk whose nodes are on its cylinder's rim) were
@@ -300,7 +303,7 @@ TEST_CASE("CAD tessellations: segment mIoU and patch recall of each family", "[h
     const bool fine = std::string(variant) == "stl_fine";
     CHECK(rand_index[0] / n >= (fine ? 0.97 : 0.95));
     CHECK(miou / n >= (fine ? 0.87 : 0.83));
-    CHECK(recall[0] / n >= (fine ? 0.86 : 0.76));
+    CHECK(recall[0] / n >= (fine ? 0.86 : 0.79));
     CHECK(rand_index[0] >= rand_index[1]); // issue 31: never below the paper's single pass
     CHECK(recall[0] >= recall[1]);
   }

@@ -198,18 +198,22 @@ struct G2_automatic_settings
   /// after the misfits are split, a face on a patch's border that lies off its patch's
   /// primitive and on a neighbour's (the growth's tolerance, `merge_normal_angle` for its own
   /// normal) joins the neighbour, one border layer per round, for at most this many rounds
-  /// (0: never); the merge then runs again. A patch on no primitive gives only the faces off
-  /// the primitive of what it keeps when that lies on one, else only the faces within
-  /// `freeform_border_share` of both tolerances of the neighbour's primitive. Where curvature
+  /// (0: never); the merge then runs again. A face that lies on its own patch's primitive only
+  /// loosely (not within `freeform_border_share` of both tolerances) joins a neighbour whose
+  /// primitive it lies on within that share: a tessellated fillet's first row beside its
+  /// plane. A patch on no primitive gives only the faces off the primitive of what it keeps
+  /// when that lies on one, else only the faces within `freeform_border_share` of both
+  /// tolerances of the neighbour's primitive. Where curvature
   /// cuts a fillet two elements wide across into pieces that each hold a face or two of the
   /// planes beside it. Rounds 4, 16 and 64 gave the random coarse recall 0.781, 0.794 and
-  /// 0.798, the STL fine 0.868, 0.875 and 0.885 (RI 0.973, 0.979, 0.988); no mesh of
-  /// `../shared/data` moves a face after round 64, which bounds the step on any input
+  /// 0.798, the STL fine 0.868, 0.875 and 0.885 (RI 0.973, 0.979, 0.988). The bound ends
+  /// the step on any input; on `../shared/data` 1000 rounds change one mesh (`rand_0027`
+  /// medium tri, recall 1.0 -> 0.9, since session 21's loose faces)
   std::size_t border_face_rounds = 64;
-  /// see `border_face_rounds`, in [0, 1] (0: such a patch gives none). At 4 rounds, 0.1, 0.25
-  /// and 0.5 gave the STL coarse recall 0.742, 0.770 and 0.769, the STL fine 0.870, 0.868 and
-  /// 0.859; a B-spline fillet's first row lies within the whole tolerances of its plane on
-  /// medium meshes
+  /// see `border_face_rounds`, in [0, 1] (0: such a patch gives none, and no face leaves a
+  /// primitive it lies on). At 4 rounds, 0.1, 0.25 and 0.5 gave the STL coarse recall 0.742,
+  /// 0.770 and 0.769, the STL fine 0.870, 0.868 and 0.859; a B-spline fillet's first row lies
+  /// within the whole tolerances of its plane on medium meshes
   double freeform_border_share = 0.25;
   /// @}
 

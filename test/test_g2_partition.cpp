@@ -373,7 +373,7 @@ TEST_CASE("a rounded box's fillets and corners in one patch: the misfit split ke
     pure += largest;
   }
   INFO(n << " patches");
-  CHECK(n >= 21); // 1 + 12 + 8
+  CHECK(n == 6 + 12 + 8); // the planes' patch lies on no primitive either, and splits too
   CHECK(pure / total > 0.95);
   CHECK(agreement(m, pid, truth) > 0.95);
 }

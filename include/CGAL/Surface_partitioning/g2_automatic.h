@@ -1291,7 +1291,12 @@ inline void split_into_connected_pieces(const Mesh_state& st, Patch_set& patches
 // `freeform_border_share` of both tolerances) joins a neighbour whose primitive it lies on
 // within that share: a tessellated fillet's first row of slivers is 11 degrees off the plane
 // beside it and within the plane patch's tolerance, but on the fillet's cylinder exactly
-// (session 21: STL coarse recall 0.783 -> 0.812). Returns whether any face moved.
+// (session 21: STL coarse recall 0.783 -> 0.812). A patch's own primitive counts when the
+// patch lies on it and along it (as the merge's own fits): a strip of one row lies on a torus
+// through its two circles of nodes, at 90 degrees. It is refitted only when the patch's faces
+// change; the face lists stay increasing, so a kept fit is the one a refit would give
+// (refitting every patch in every round made the step three times slower on CAD
+// tessellations). Returns whether any face moved.
 inline bool move_border_faces_to_their_primitives(const Mesh_state& st, const G2_settings& s, Patch_set& patches,
                                                   std::size_t first_domain, G2_scratch& scratch)
 {
@@ -1300,12 +1305,12 @@ inline bool move_border_faces_to_their_primitives(const Mesh_state& st, const G2
   const double minimum_cosine = std::cos(s.automatic.merge_normal_angle * CGAL_PI / 180.);
   auto automatic = [&](Index f) { return patches.labels[f] >= first_domain && s.user_markers.count(st.g1[f]) == 0; };
   std::vector<Index> region(a.number_of_faces, NO_FACE), queue;
+  std::vector<char> leaving(a.number_of_faces, 0);
+  std::vector<Own_fit> own; // each patch's own primitive (see above), kept across rounds
   bool moved_any = false;
   for(std::size_t round = 0; round < s.automatic.border_face_rounds; ++round)
   {
-    // each patch's own primitive, when it lies on it and along it (as the merge's own fits):
-    // a strip of one row lies on a torus through its two circles of nodes, at 90 degrees
-    std::vector<Own_fit> own(patches.size());
+    own.resize(patches.size());
     auto on_primitive = [&](const std::vector<Index>& faces, Own_fit& fit) {
       if(fit.faces == 0) fit = own_fit_of(st, s, faces, scratch.node_seen);
       return fit.along && fit.fit.primitive.kind != Fitted_primitive::NONE &&
@@ -1325,8 +1330,8 @@ inline bool move_border_faces_to_their_primitives(const Mesh_state& st, const G2
     {
       if(!automatic(f)) continue;
       const Index p = patches.labels[f];
-      bool asked = false; // when a neighbour in another patch is met
-      bool loosely = false; // f lies on its own primitive, but not within the share
+      // asked: a neighbour in another patch was met; loosely: f lies on its own primitive, not within the share
+      bool asked = false, loosely = false;
       for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
       {
         const Index g = a.corner_neighbor[c];
@@ -1354,7 +1359,6 @@ inline bool move_border_faces_to_their_primitives(const Mesh_state& st, const G2
     // a plane lie near it) or several surfaces, and gives only the faces that lie on the
     // neighbour's primitive within `freeform_border_share` of the tolerances: a plane's own
     // faces lie on it to the fit's error, a fillet's first row by h^2 / 2r.
-    std::vector<char> leaving(a.number_of_faces, 0);
     for(const auto& fq : moves) leaving[fq.first] = 1;
     std::vector<Own_fit> rest_fit(patches.size());
     std::vector<char> examined(patches.size(), 0);
@@ -1367,21 +1371,24 @@ inline bool move_border_faces_to_their_primitives(const Mesh_state& st, const G2
       std::vector<Index> rest;
       for(Index f : patches.faces[p])
         if(!leaving[f]) rest.push_back(f);
-      if(rest.empty()) continue;
-      if(!on_primitive(rest, rest_fit[p])) rest_fit[p].along = false; // then the strict test
+      if(!rest.empty() && !on_primitive(rest, rest_fit[p])) rest_fit[p].along = false; // then the strict test
     }
-    std::vector<Index> left;
+    std::vector<Index> left, joined;
     for(const auto& fq : moves)
     {
+      leaving[fq.first] = 0;
       const Index p = patches.labels[fq.first];
       const Own_fit& rest = rest_fit[p];
       if(rest.faces != 0 && (rest.along ? face_lies_on(st, fq.first, rest.fit, tolerance, minimum_cosine)
                                         : !(share > 0. && face_lies_on(st, fq.first, own[fq.second].fit, share * tolerance, strict_cosine))))
         continue;
       left.push_back(p);
+      joined.push_back(fq.second);
       patches.labels[fq.first] = fq.second;
     }
     if(left.empty()) break;
+    for(Index p : left) own[p] = Own_fit();
+    for(Index q : joined) own[q] = Own_fit();
     patches.rebuild_faces(patches.size());
     std::sort(left.begin(), left.end());
     left.erase(std::unique(left.begin(), left.end()), left.end());

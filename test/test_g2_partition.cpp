@@ -60,6 +60,13 @@ Mesh plane_and_cylinder()
   return to_mesh(extrusion_soup(p, 8., 32));
 }
 
+// The G2 stage's state of mesh m taken as one G1 patch, as the automatic mode's steps see it.
+void build_state_of_one_g1_patch(const Mesh& m, SP::internal::Mesh_state& st)
+{
+  CGAL::Constant_property_map<Mesh::Face_index, std::size_t> one_g1_patch(0);
+  SP::internal::build_state_from_patches<CGAL::Sequential_tag>(m, one_g1_patch, SP::parameters::default_values(), st);
+}
+
 } // namespace
 
 TEST_CASE("a box with one rounded edge: plane / fillet / plane", "[g2]")
@@ -343,8 +350,7 @@ TEST_CASE("a rounded box's fillets and corners in one patch: the misfit split ke
   };
   auto is_plane = [](int id) { return id == 12 || id == 14 || id == 10 || id == 16 || id == 4 || id == 22; };
   SP::internal::Mesh_state st;
-  CGAL::Constant_property_map<Mesh::Face_index, std::size_t> one_g1_patch(0);
-  SP::internal::build_state_from_patches<CGAL::Sequential_tag>(m, one_g1_patch, SP::parameters::default_values(), st);
+  build_state_of_one_g1_patch(m, st);
   // the planes (patch 0) apart, the curved surfaces in one patch (1), then the misfit split
   SP::internal::Patch_set patches;
   for(auto f : m.faces()) patches.labels.push_back(is_plane(truth(f)) ? 0 : 1);
@@ -613,8 +619,7 @@ TEST_CASE("fillet pieces that hold faces of the planes beside them: the faces go
   p.add_line(0., 1., 0., 6., 7);
   const Mesh m = to_mesh(extrusion_soup(p, 12., 24));
   SP::internal::Mesh_state st;
-  CGAL::Constant_property_map<Mesh::Face_index, std::size_t> one_g1_patch(0);
-  SP::internal::build_state_from_patches<CGAL::Sequential_tag>(m, one_g1_patch, SP::parameters::default_values(), st);
+  build_state_of_one_g1_patch(m, st);
   // truth: 0 the floor, 1 the wall, 2 the fillet. Patches: the floor, the wall, and the fillet
   // in 12 pieces two cells long, each holding the floor's two cells (four triangles) beside
   // its first row and the wall's beside its second: 16 faces, half of the area off the fillet
@@ -716,8 +721,7 @@ TEST_CASE("a tessellated fillet's first row in the plane's patch: it goes to the
   p.add_line(0., 1., 0., 6., 20);
   const Mesh m = to_mesh(extrusion_soup(p, 6., 2));
   SP::internal::Mesh_state st;
-  CGAL::Constant_property_map<Mesh::Face_index, std::size_t> one_g1_patch(0);
-  SP::internal::build_state_from_patches<CGAL::Sequential_tag>(m, one_g1_patch, SP::parameters::default_values(), st);
+  build_state_of_one_g1_patch(m, st);
   // truth: 0 the floor, 1 the fillet, 2 the wall; the fillet's first row: its faces below
   // the height of the first arc node, 1 - cos(22.5 degrees)
   std::vector<int> truth;
@@ -771,8 +775,7 @@ template <typename InFirst>
 double union_residual(const Mesh& m, const InFirst& in_first)
 {
   SP::internal::Mesh_state st;
-  CGAL::Constant_property_map<Mesh::Face_index, std::size_t> zero(0);
-  SP::internal::build_state_from_patches<CGAL::Sequential_tag>(m, zero, SP::parameters::default_values(), st);
+  build_state_of_one_g1_patch(m, st);
   std::vector<SP::internal::Index> first, second;
   for(auto f : m.faces()) (in_first(f) ? first : second).push_back(SP::internal::Index(f.idx()));
   std::vector<char> seen(st.arrays.number_of_vertices, 0);

@@ -1135,6 +1135,11 @@ private:
         curvature.push_back((std::max)(fit[i].primitive.shape_operator(x, normal).norm(),
                                        fit[j].primitive.shape_operator(x, normal).norm()));
       }
+      for(std::vector<Index>* faces : {&seam.first_faces, &seam.second_faces}) // a face meets a seam at 1-2 corners
+      {
+        std::sort(faces->begin(), faces->end());
+        faces->erase(std::unique(faces->begin(), faces->end()), faces->end());
+      }
       const Eigen::Matrix3d measured_i = measured_shape_operator_near(seam.first_faces, i),
                             measured_j = measured_shape_operator_near(seam.second_faces, j);
       Bounding_box both = box[i];
@@ -1160,11 +1165,10 @@ private:
   // The mean measured shape operator (k1 d1 d1^T + k2 d2 d2^T of the corners' records) over
   // the faces of piece k one and two faces from `seam_faces`, its faces on a seam; over those
   // when the piece is narrower. Not the seam's own faces: their nodes' fits straddle the seam.
-  Eigen::Matrix3d measured_shape_operator_near(std::vector<Index>& seam_faces, Index k) const
+  // `seam_faces` holds each face once.
+  Eigen::Matrix3d measured_shape_operator_near(const std::vector<Index>& seam_faces, Index k) const
   {
     const Face_graph_arrays& a = m_st.arrays;
-    std::sort(seam_faces.begin(), seam_faces.end());
-    seam_faces.erase(std::unique(seam_faces.begin(), seam_faces.end()), seam_faces.end());
     std::unordered_set<Index> seen(seam_faces.begin(), seam_faces.end());
     std::vector<Index> band, ring = seam_faces, next;
     for(int depth = 1; depth <= 2; ++depth, ring.swap(next))

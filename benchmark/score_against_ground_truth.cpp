@@ -195,6 +195,7 @@ bool set_automatic_field(SP::G2_automatic_settings& a, const std::string& name, 
   const std::map<std::string, std::size_t*> counts{
     {"minimum_cluster_size", &a.minimum_cluster_size}, {"maximum_depth", &a.maximum_depth},
     {"primitive_sample_faces", &a.primitive_sample_faces}, {"maximum_misfit_pieces", &a.maximum_misfit_pieces},
+    {"primitive_refinement_steps", &a.primitive_refinement_steps},
     {"misfit_seed_faces", &a.misfit_seed_faces}, {"misfit_seed_candidates", &a.misfit_seed_candidates},
     {"misfit_refits", &a.misfit_refits}, {"own_fit_ratio", &a.own_fit_ratio},
     {"merge_fits_per_pair", &a.merge_fits_per_pair}, {"merge_fit_allowance", &a.merge_fit_allowance},

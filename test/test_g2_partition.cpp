@@ -511,6 +511,42 @@ TEST_CASE("fitted primitives: distances and normals off the fitted points", "[g2
   }
 }
 
+TEST_CASE("the refinement takes a fit from tilted normals to the surface its points lie on", "[g2][primitive]")
+{
+  // Points exactly on a cylinder, a torus and a cone, with normals tilted by up to 2.3
+  // degrees, as a coarse mesh's estimated normals are. The algebraic fits take the axis from
+  // the normals and so miss the points (the cone's best is then a cylinder); Gauss-Newton
+  // steps on the points' distances start near the optimum, 0 here, and converge
+  // quadratically: 1e-6 of the size after the default 3 steps (the fits' rounding, as in the
+  // tests above). With a tilt of 4.6 degrees the torus needs 4 steps.
+  using V = Eigen::Vector3d;
+  const std::size_t steps = SP::G2_automatic_settings().primitive_refinement_steps;
+  REQUIRE(steps == 3);
+  std::vector<Exact_surface> surfaces = exact_surfaces();
+  surfaces.erase(surfaces.begin(), surfaces.begin() + 2); // the cylinder and the torus
+  surfaces.push_back({"cone", [](double u, double v) { return V((1.5 + 0.4 * v) * std::cos(u), (1.5 + 0.4 * v) * std::sin(u), v); },
+                      [](double u, double) { return V(std::cos(u), std::sin(u), -0.4).normalized(); },
+                      [](double, double) { return std::array<double, 2>{0., 0.}; }});
+  for(const Exact_surface& surface : surfaces)
+  {
+    std::vector<Eigen::Vector3d> points, tilted;
+    for(int i = 0; i < 12; ++i)
+      for(int j = 0; j < 12; ++j)
+      {
+        const double u = -0.8 + 1.6 * i / 11., v = -1.2 + 2.4 * j / 11.;
+        const V n = surface.normal(u, v), across = n.cross(V(0.3, -0.5, 0.8)).normalized();
+        points.push_back(surface.point(u, v));
+        tilted.push_back((n + 0.04 * std::sin(1.7 * i + 2.3 * j) * across).normalized());
+      }
+    const auto algebraic = SP::internal::fit_primitive(points, tilted, SP::internal::Primitive_family::ALSO_REVOLUTION);
+    const auto refined = SP::internal::fit_primitive(points, tilted, SP::internal::Primitive_family::ALSO_REVOLUTION, {}, steps);
+    INFO(surface.name << ": algebraic " << algebraic.relative_residual << " (kind " << int(algebraic.kind) << "), refined "
+                      << refined.relative_residual << " (kind " << int(refined.kind) << ")");
+    CHECK(algebraic.relative_residual > 2e-5); // 4e-5 (cylinder) to 7e-3 (cone) measured: there is something to refine
+    CHECK(refined.relative_residual < 1e-6);
+  }
+}
+
 TEST_CASE("fitted primitives' shape operators: the principal curvatures, convex positive", "[g2][primitive]")
 {
   // The misfit split compares the primitives of two pieces on their seam by their shape
@@ -787,7 +823,7 @@ double union_residual(const Mesh& m, const InFirst& in_first)
 
 TEST_CASE("the merge's residual: small on one primitive, large across two", "[g2][automatic][primitive]")
 {
-  // The automatic mode merges two neighbours below 0.05 mean edge lengths. Nodes lie on the
+  // The automatic mode merges two neighbours below 0.07 mean edge lengths. Nodes lie on the
   // surface, so a true primitive leaves only the error of the estimated normals that place
   // its axis; a union of two surfaces misses the smaller one by a fraction of its width.
   Mesh torus = to_mesh(torus_soup(3., 1., 24, 24));

@@ -124,9 +124,10 @@ TEST_CASE("random parts: the levels of each family", "[hybrid][data][random]")
   // border faces moved to their primitives (session 20): coarse 0.872, 0.798; medium 0.940,
   // 0.922. With the misfit split's seams judged by measured curvature (session 21): coarse
   // 0.877, 0.794; medium 0.956, 0.940; with border faces that lie on their own primitive
-  // only loosely moved too (session 21): coarse 0.897, 0.832; medium 0.961, 0.945. The bounds
-  // follow, 0.02-0.03 under.
-  Family families[] = {{"coarse", 0.98, 0.83, 7, 0.87, 0.80}, {"medium", 0.985, 0.88, 23, 0.93, 0.92}};
+  // only loosely moved too (session 21): coarse 0.897, 0.832; medium 0.961, 0.945. With the
+  // fits refined by Gauss-Newton steps and the merge at 0.07 (session 22): coarse 0.921,
+  // 0.868; medium 0.965, 0.945. The bounds follow, 0.02-0.03 under.
+  Family families[] = {{"coarse", 0.98, 0.83, 7, 0.90, 0.84}, {"medium", 0.985, 0.88, 23, 0.94, 0.92}};
   for(int seed = 0; seed < 40; ++seed)
     for(Family& fam : families)
       for(const char* elem : {"tri", "quad"})

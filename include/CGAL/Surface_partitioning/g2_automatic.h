@@ -518,7 +518,8 @@ inline Own_fit own_fit_of(const Mesh_state& st, const G2_settings& s, const std:
 {
   Own_fit own;
   own.faces = faces.size();
-  own.fit = fit_patches_primitive(st, faces, std::vector<Index>(), node_seen, s.automatic.primitive_sample_faces);
+  own.fit = fit_patches_primitive(st, faces, std::vector<Index>(), node_seen, s.automatic.primitive_sample_faces,
+                                  s.automatic.primitive_refinement_steps);
   if(!(own.fit.mean_edge_length > 0.)) return own;
   const Primitive_alignment alignment =
     alignment_with_primitive(st, faces, own.fit.primitive, std::cos(s.automatic.merge_normal_angle * CGAL_PI / 180.),
@@ -573,7 +574,8 @@ inline double merge_residual(const Mesh_state& st, const G2_settings& s, const P
   }
   else
     residual = union_primitive_residual_per_edge(st, patches.faces[p], patches.faces[q], node_seen,
-                                                 s.automatic.primitive_sample_faces, minimum_cosine, &primitive, &side);
+                                                 s.automatic.primitive_sample_faces, minimum_cosine, &primitive, &side,
+                                                 s.automatic.primitive_refinement_steps);
   if(!(residual <= s.automatic.maximum_merge_residual) || !s.automatic.merge_across_creases) return residual;
   return creases_are_chord_kinks(st, s, patches, patches.faces[smaller], larger, primitive, side) ? residual : none;
 }
@@ -747,7 +749,8 @@ public:
   std::size_t minimum_faces() const { return m_minimum_faces; }
   Patch_fit fit_of(const std::vector<Index>& faces) const
   {
-    return fit_patches_primitive(m_st, faces, std::vector<Index>(), m_scratch.node_seen, m_s.automatic.primitive_sample_faces);
+    return fit_patches_primitive(m_st, faces, std::vector<Index>(), m_scratch.node_seen, m_s.automatic.primitive_sample_faces,
+                                 m_s.automatic.primitive_refinement_steps);
   }
   // a patch of `Patch_set` (grown to its size)
   const Patch_fit& operator()(Index p)

@@ -176,7 +176,7 @@ inline void run_g2_stage(const Mesh_state& st, const G2_settings& s, const Per_c
  *   \cgalParamNBegin{maximum_merge_residual}
  *     \cgalParamDescription{the automatic mode's primitive tolerance, in mean edge lengths: neighbours merge when each lies within it of their union's primitive, and a patch counts as lying on one primitive within it}
  *     \cgalParamType{`double`, >= 0}
- *     \cgalParamDefault{0.05}
+ *     \cgalParamDefault{0.07}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{primitive_growth_tolerance}
  *     \cgalParamDescription{the automatic mode's growth of primitives into misfits takes faces whose nodes lie within this many mean edge lengths of the primitive}

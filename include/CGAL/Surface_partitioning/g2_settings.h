@@ -163,13 +163,26 @@ struct G2_automatic_settings
   /// and 20 best on the tessellations
   double merge_normal_angle = 20.;
   /// the merge's test: the RMS distance of each of the two to the union's primitive, in mean
-  /// edge lengths, is at most this (named parameter `maximum_merge_residual`, >= 0). On the even
-  /// seeds, 65 % of the 204 pairs on one B-rep surface are below 0.05, and 4 of the 1058
-  /// pairs on two (odd seeds: 49 % of 271, 9 of 1631)
-  double maximum_merge_residual = 0.05;
+  /// edge lengths, is at most this (named parameter `maximum_merge_residual`, >= 0). Session 15,
+  /// without the refinement below: on the even seeds, 65 % of the 204 pairs on one B-rep
+  /// surface were below 0.05, and 4 of the 1058 pairs on two (odd seeds: 49 % of 271, 9 of
+  /// 1631). With it (session 22, refining the best candidate only), 0.03, 0.05, 0.07, 0.1 and
+  /// 0.14 gave the random coarse recall 0.797, 0.844, 0.880, 0.877 and 0.888, the cad coarse
+  /// 0.969 up to 0.07, then 0.959 and 0.949; the medium and tessellated families moved by at
+  /// most 0.006
+  double maximum_merge_residual = 0.07;
   /// the fits of the merge, the growth and guard 3 use at most this many faces of a patch,
   /// evenly spread, >= 1: a fit then costs the same on 2M faces as on 20k
   std::size_t primitive_sample_faces = 2000;
+  /// the merge's, the growth's and the misfit split's candidate cylinders, cones and tori (of
+  /// at least 4 nodes per parameter) are refined by at most this many Gauss-Newton steps on
+  /// the nodes' distances before the best is chosen (0: the algebraic fits alone). Those take
+  /// the axis from the nodes' estimated normals, a few degrees off on coarse meshes: a fillet
+  /// of radius 2.5 whose nodes lie on it fitted a cone of radius 2.1 at 0.036 mean edge
+  /// lengths, 0.008 refined. 1, 3 and 6 steps of the best candidate gave the random coarse
+  /// recall 0.840, 0.844 and 0.844 (0 steps: 0.832), at the merge residual 0.05; 4 steps of
+  /// every candidate lost a patch of the cad coarse family against 3
+  std::size_t primitive_refinement_steps = 3;
   /// the merge fits at most this many times its first pairs (plus `merge_fit_allowance`):
   /// a patch that absorbs k neighbours one by one would refit O(k^2) pairs. Never reached on
   /// `../shared/data` (same scores without it)

@@ -485,7 +485,7 @@ private:
  *   \cgalParamNBegin{maximum_merge_residual}
  *     \cgalParamDescription{the automatic mode's primitive tolerance, in mean edge lengths: neighbours merge when each lies within it of their union's primitive, and a patch counts as lying on one primitive within it}
  *     \cgalParamType{`double`, >= 0}
- *     \cgalParamDefault{0.05}
+ *     \cgalParamDefault{0.07}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{primitive_growth_tolerance}
  *     \cgalParamDescription{the automatic mode's growth of primitives into misfits takes faces whose nodes lie within this many mean edge lengths of the primitive}

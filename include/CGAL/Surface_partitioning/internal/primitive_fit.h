@@ -190,6 +190,117 @@ inline void keep_better_fit(Fitted_primitive& best, Fitted_primitive candidate, 
   if(candidate.relative_residual < best.relative_residual) best = candidate;
 }
 
+// The number of parameters by which moved_primitive() moves `f` a small step `d`: for a
+// cylinder (5) its axis tilted about the cross-section axes, its centre moved across, its
+// radius; for a surface of revolution its axis tilted and moved across, then its meridian's
+// line (angle, offset: 6) or circle (centre, radius: 7). Planes and spheres have none (0):
+// their algebraic fits are already geometric.
+inline int refinable_parameters(const Fitted_primitive& f)
+{
+  switch(f.kind)
+  {
+  case Fitted_primitive::CYLINDER: return 5;
+  case Fitted_primitive::REVOLVED_LINE: return 6;
+  case Fitted_primitive::REVOLVED_CIRCLE: return 7;
+  default: return 0;
+  }
+}
+
+// (see refinable_parameters)
+inline Fitted_primitive moved_primitive(const Fitted_primitive& f, const Eigen::Matrix<double, 7, 1>& d)
+{
+  Fitted_primitive g = f;
+  auto rotate = [](const Eigen::Vector3d& x, const Eigen::Vector3d& w) {
+    const double angle = w.norm();
+    return angle > 0. ? Eigen::Vector3d(Eigen::AngleAxisd(angle, w / angle) * x) : x;
+  };
+  if(f.kind == Fitted_primitive::CYLINDER)
+  {
+    const Eigen::Vector3d w = d[0] * f.a + d[1] * f.b;
+    g.a = rotate(f.a, w);
+    g.b = rotate(f.b, w);
+    g.centre2 += Eigen::Vector2d(d[2], d[3]);
+    g.r += d[4];
+    return g;
+  }
+  const Eigen::Vector3d u = f.a.unitOrthogonal(), v = f.a.cross(u);
+  g.a = rotate(f.a, d[0] * u + d[1] * v).normalized();
+  g.c += d[2] * u + d[3] * v;
+  if(f.kind == Fitted_primitive::REVOLVED_LINE)
+  {
+    const double angle = std::atan2(f.normal2[1], f.normal2[0]) + d[4];
+    g.normal2 = Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    g.mean2 += d[5] * g.normal2;
+  }
+  else
+  {
+    g.centre2 += Eigen::Vector2d(d[4], d[5]);
+    g.r += d[6];
+  }
+  return g;
+}
+
+// Gauss-Newton steps on the points' distances to `best` (a cylinder or a surface of
+// revolution, its residual known), kept while its worse group's RMS falls by 1 %. The
+// algebraic fits take the axis from the nodes' estimated normals; on a coarse mesh those are
+// off by a few degrees, and so is the axis: a fillet of radius 2.5 whose nodes lie on its
+// cylinder fitted a cone of radius 2.1 at 0.036 mean edge lengths. The steps use at most
+// `step_points` of the points, evenly spread, with the Jacobian by forward differences; each
+// step is judged on all of them. On all points and with a stored Jacobian, the steps took 40 %
+// of a whole run's time (perf, `ps_occt_linkrods` medium).
+// Fewer than `minimum_points_per_parameter` points per parameter are not refined: a union of
+// a few strips of a coarse tessellation (13 nodes on two arcs and a flat between them) then
+// fits a torus, and merges (2, 4 and 8 gave the STL coarse recall 0.796, 0.811 and 0.804,
+// the random coarse 0.876, 0.868 and 0.861).
+inline void refine_fit(const std::vector<Eigen::Vector3d>& q, const std::vector<unsigned char>& group,
+                       Fitted_primitive& best, std::size_t steps)
+{
+  typedef Eigen::Matrix<double, 7, 1> Step;
+  const int minimum_points_per_parameter = 4;
+  const int k = refinable_parameters(best);
+  if(k == 0 || !std::isfinite(best.relative_residual) || q.size() < std::size_t(minimum_points_per_parameter * k)) return;
+  const std::size_t step_points = 256, stride = (q.size() + step_points - 1) / step_points;
+  const double eps = 1e-7;
+  for(std::size_t step = 0; step < steps && best.relative_residual > 0.; ++step)
+  {
+    Fitted_primitive moved[7];
+    for(int j = 0; j < k; ++j) moved[j] = moved_primitive(best, Step::Unit(j) * eps);
+    Eigen::Matrix<double, 7, 7> JtJ = Eigen::Matrix<double, 7, 7>::Zero();
+    Step Jtr = Step::Zero(), row = Step::Zero();
+    for(std::size_t i = 0; i < q.size(); i += stride)
+    {
+      const double r = best.scaled_distance(q[i]);
+      for(int j = 0; j < k; ++j) row[j] = (moved[j].scaled_distance(q[i]) - r) / eps;
+      add_outer_product(JtJ, row, row);
+      Jtr += r * row;
+    }
+    const Eigen::MatrixXd A = JtJ.topLeftCorner(k, k) + 1e-9 * JtJ.diagonal().maxCoeff() * Eigen::MatrixXd::Identity(k, k);
+    const Eigen::VectorXd delta = A.ldlt().solve(-Jtr.head(k));
+    if(!delta.allFinite()) return;
+    Step d = Step::Zero();
+    d.head(k) = delta;
+    const double before = best.relative_residual;
+    keep_better_fit(best, moved_primitive(best, d), q, group);
+    if(!(best.relative_residual < 0.99 * before)) return;
+  }
+}
+
+// keep_better_fit for `candidate` refined by at most `refinement_steps` steps first (refine_fit),
+// when it has parameters to refine and misses by less than `hopeless` times the best so far:
+// a candidate that loses as fitted may win refined (from normals tilted by 2.3 degrees a
+// cone's best algebraic fit is a cylinder at 0.0075 of the size; the cone refined, 2e-10).
+inline void keep_better_refined_fit(Fitted_primitive& best, Fitted_primitive candidate, const std::vector<Eigen::Vector3d>& q,
+                                    const std::vector<unsigned char>& group, std::size_t refinement_steps)
+{
+  const double hopeless = 20.;
+  if(refinement_steps == 0 || refinable_parameters(candidate) == 0) return keep_better_fit(best, candidate, q, group);
+  candidate.relative_residual = worst_group_rms(q.size(), group, [&](std::size_t i) { return candidate.scaled_distance(q[i]); },
+                                                hopeless * best.relative_residual);
+  if(!std::isfinite(candidate.relative_residual)) return;
+  refine_fit(q, group, candidate, refinement_steps);
+  if(candidate.relative_residual < best.relative_residual) best = candidate;
+}
+
 // The best surface of revolution, into `best`, whose meridian is a line (plane, cylinder,
 // cone) or a circle (sphere, torus); `normals[i]` is the normal at q[i]. The axis (a, a_bar)
 // in Pluecker coordinates meets the normal lines (n, m = q x n): n . a_bar + m . a = 0.
@@ -198,7 +309,7 @@ inline void keep_better_fit(Fitted_primitive& best, Fitted_primitive candidate, 
 // `only`: NONE tries both meridians, REVOLVED_LINE or REVOLVED_CIRCLE only that one.
 inline void fit_revolution(const std::vector<Eigen::Vector3d>& q, const std::vector<Eigen::Vector3d>& normals,
                            const std::vector<unsigned char>& group, Fitted_primitive& best,
-                           Fitted_primitive::Kind only = Fitted_primitive::NONE)
+                           Fitted_primitive::Kind only = Fitted_primitive::NONE, std::size_t refinement_steps = 0)
 {
   if(normals.size() != q.size() || q.size() < 6) return;
   Eigen::Matrix3d A = Eigen::Matrix3d::Zero(), B = Eigen::Matrix3d::Zero(), C = Eigen::Matrix3d::Zero();
@@ -242,12 +353,12 @@ inline void fit_revolution(const std::vector<Eigen::Vector3d>& q, const std::vec
   for(const Eigen::Vector2d& x : profile) add_outer_product(S, x, x);
   f.normal2 = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(S).eigenvectors().col(0);
   f.kind = Fitted_primitive::REVOLVED_LINE;
-  if(only != Fitted_primitive::REVOLVED_CIRCLE) keep_better_fit(best, f, q, group);
+  if(only != Fitted_primitive::REVOLVED_CIRCLE) keep_better_refined_fit(best, f, q, group, refinement_steps);
   // a circle
   if(only != Fitted_primitive::REVOLVED_LINE && fit_circle_or_sphere<2>(profile, f.centre2, f.r))
   {
     f.kind = Fitted_primitive::REVOLVED_CIRCLE;
-    keep_better_fit(best, f, q, group);
+    keep_better_refined_fit(best, f, q, group, refinement_steps);
   }
 }
 
@@ -298,7 +409,7 @@ inline void fit_sphere(const std::vector<Eigen::Vector3d>& q, const std::vector<
 
 // cylinder: the axis is the direction least present in the normals; a circle fit across it
 inline void fit_cylinder(const std::vector<Eigen::Vector3d>& q, const std::vector<Eigen::Vector3d>& normals,
-                         const std::vector<unsigned char>& group, Fitted_primitive& best)
+                         const std::vector<unsigned char>& group, Fitted_primitive& best, std::size_t refinement_steps = 0)
 {
   if(normals.size() < 3) return;
   Fitted_primitive f = best;
@@ -310,25 +421,27 @@ inline void fit_cylinder(const std::vector<Eigen::Vector3d>& q, const std::vecto
   f.b = axis.cross(f.a);
   std::vector<Eigen::Vector2d> across(q.size());
   for(std::size_t i = 0; i < q.size(); ++i) across[i] = Eigen::Vector2d(q[i].dot(f.a), q[i].dot(f.b));
-  if(fit_circle_or_sphere<2>(across, f.centre2, f.r)) keep_better_fit(best, f, q, group);
+  if(fit_circle_or_sphere<2>(across, f.centre2, f.r)) keep_better_refined_fit(best, f, q, group, refinement_steps);
 }
 
 // The best primitive of `family` for `points`, judged by the RMS distance of its
 // worse-fitting group (see worst_group_rms) over the points' bounding-box diagonal (the
 // result's `scale`; kind NONE and residual 0 for fewer than 6 points). `normals` give the
 // cylinder's axis, the direction they are all perpendicular to; for the revolution fit they
-// must be the points'.
+// must be the points'. Cylinders, cones and tori are refined by at most `refinement_steps`
+// Gauss-Newton steps each (refine_fit) before they are compared.
 inline Fitted_primitive fit_primitive(const std::vector<Eigen::Vector3d>& points,
                                       const std::vector<Eigen::Vector3d>& normals, Primitive_family family,
-                                      const std::vector<unsigned char>& group = {})
+                                      const std::vector<unsigned char>& group = {}, std::size_t refinement_steps = 0)
 {
   Fitted_primitive best;
   const std::vector<Eigen::Vector3d> q = scaled_points(points, best);
   if(q.empty()) return best;
   fit_plane(q, group, best);
   fit_sphere(q, group, best);
-  fit_cylinder(q, normals, group, best);
-  if(family == Primitive_family::ALSO_REVOLUTION) fit_revolution(q, normals, group, best);
+  fit_cylinder(q, normals, group, best, refinement_steps);
+  if(family == Primitive_family::ALSO_REVOLUTION)
+    fit_revolution(q, normals, group, best, Fitted_primitive::NONE, refinement_steps);
   if(!std::isfinite(best.relative_residual)) best.kind = Fitted_primitive::NONE;
   return best;
 }
@@ -455,7 +568,7 @@ inline double gather_patch_nodes(const Mesh_state& st, const std::vector<Index>&
 // every k-th is taken.
 inline Patch_fit fit_patches_primitive(const Mesh_state& st, const std::vector<Index>& first,
                                        const std::vector<Index>& second, std::vector<char>& node_seen,
-                                       std::size_t maximum_faces)
+                                       std::size_t maximum_faces, std::size_t refinement_steps = 0)
 {
   std::vector<Eigen::Vector3d> points, normals;
   std::vector<unsigned char> group;
@@ -463,7 +576,7 @@ inline Patch_fit fit_patches_primitive(const Mesh_state& st, const std::vector<I
   const double edge_length = gather_patch_nodes(st, first, second, node_seen, maximum_faces, points, normals, group);
   if(points.size() < 6 || !(edge_length > 0.)) return fit;
   fit.mean_edge_length = edge_length;
-  fit.primitive = fit_primitive(points, normals, Primitive_family::ALSO_REVOLUTION, group);
+  fit.primitive = fit_primitive(points, normals, Primitive_family::ALSO_REVOLUTION, group, refinement_steps);
   fit.residual_per_edge = fit.primitive.relative_residual * fit.primitive.scale / fit.mean_edge_length;
   return fit;
 }
@@ -551,9 +664,10 @@ inline double nodes_rms_to_primitive(const Mesh_state& st, const std::vector<Ind
 inline double union_primitive_residual_per_edge(const Mesh_state& st, const std::vector<Index>& first,
                                                 const std::vector<Index>& second, std::vector<char>& node_seen,
                                                 std::size_t maximum_faces, double minimum_cosine,
-                                                Fitted_primitive* primitive = nullptr, int* side = nullptr)
+                                                Fitted_primitive* primitive = nullptr, int* side = nullptr,
+                                                std::size_t refinement_steps = 0)
 {
-  const Patch_fit fit = fit_patches_primitive(st, first, second, node_seen, maximum_faces);
+  const Patch_fit fit = fit_patches_primitive(st, first, second, node_seen, maximum_faces, refinement_steps);
   if(!(fit.mean_edge_length > 0.)) return std::numeric_limits<double>::infinity();
   const Primitive_alignment of_first = alignment_with_primitive(st, first, fit.primitive, minimum_cosine, maximum_faces);
   const int on_side = of_first.side();

@@ -806,7 +806,8 @@ Mesh revolved_cap()
   return to_mesh(revolution_soup(p, sectors));
 }
 
-// The residual of the union of two face sets of a one-patch mesh, in mean edge lengths.
+// The residual of the union of two face sets of a one-patch mesh, in mean edge lengths, with
+// the automatic mode's refinement.
 template <typename InFirst>
 double union_residual(const Mesh& m, const InFirst& in_first)
 {
@@ -815,8 +816,10 @@ double union_residual(const Mesh& m, const InFirst& in_first)
   std::vector<SP::internal::Index> first, second;
   for(auto f : m.faces()) (in_first(f) ? first : second).push_back(SP::internal::Index(f.idx()));
   std::vector<char> seen(st.arrays.number_of_vertices, 0);
+  const SP::G2_automatic_settings defaults;
   return SP::internal::union_primitive_residual_per_edge(st, first, second, seen, 2000,
-                                                         std::cos(SP::G2_automatic_settings().merge_normal_angle * CGAL_PI / 180.));
+                                                         std::cos(defaults.merge_normal_angle * CGAL_PI / 180.), nullptr,
+                                                         nullptr, defaults.primitive_refinement_steps);
 }
 
 } // namespace

@@ -384,6 +384,63 @@ TEST_CASE("a rounded box's fillets and corners in one patch: the misfit split ke
   CHECK(agreement(m, pid, truth) > 0.95);
 }
 
+TEST_CASE("a coarse rounded box's corners, too small for a seed, are pieces of their own", "[g2][automatic][primitive]")
+{
+  // As above, on coarser grids (10 and 14 cells per side): once the fillets' pieces have grown
+  // into a row of a sphere corner, fewer than the 16 faces of a seed are left of it (no seed
+  // fits there). The faces that no seed reaches and that lie on a primitive of
+  // their own are a piece: before session 23 they were left over, the leftover was too large,
+  // and the whole split was given up (7 and 21 patches for 26 surfaces; rand_0016's corner ball
+  // of 17 faces went to its fillets). 16 cells: seeds fit everywhere. (12 cells per side cut
+  // cells across the fillets' tangent lines, where a face's surface is not defined.)
+  const double a = 3., r = 1.;
+  for(int cells : {10, 14, 16})
+  {
+    Mesh m = rounded_box(a, r, cells);
+    auto truth = [&](Mesh::Face_index f) {
+      const Point q = centroid(m, f);
+      int id = 0;
+      for(int k = 0, scale = 1; k < 3; ++k, scale *= 3) id += scale * (q[k] < -a - 1e-9 ? 0 : q[k] > a + 1e-9 ? 2 : 1);
+      return id;
+    };
+    auto is_plane = [](int id) { return id == 12 || id == 14 || id == 10 || id == 16 || id == 4 || id == 22; };
+    auto is_corner = [](int id) { return id % 3 != 1 && (id / 3) % 3 != 1 && id / 9 != 1; };
+    SP::internal::Mesh_state st;
+    build_state_of_one_g1_patch(m, st);
+    SP::internal::Patch_set patches;
+    for(auto f : m.faces()) patches.labels.push_back(is_plane(truth(f)) ? 0 : 1);
+    patches.rebuild_faces(2);
+    patches.markers.resize(2);
+    SP::G2_settings s;
+    SP::internal::G2_scratch scratch;
+    scratch.resize(st);
+    CHECK(SP::internal::split_misfits(st, s, patches, 0, scratch));
+    // every corner: the patch that holds most of its faces, and how many faces that patch has
+    std::map<int, std::map<std::size_t, int>> patches_of_corner;
+    std::map<std::size_t, int> faces_of_patch;
+    for(auto f : m.faces())
+    {
+      ++faces_of_patch[patches.labels[f.idx()]];
+      if(is_corner(truth(f))) ++patches_of_corner[truth(f)][patches.labels[f.idx()]];
+    }
+    INFO(cells << " cells per side, " << patches.size() << " patches");
+    CHECK(patches_of_corner.size() == 8);
+    for(const auto& c : patches_of_corner)
+    {
+      int all = 0, most = 0;
+      std::size_t holder = 0;
+      for(const auto& p : c.second)
+      {
+        all += p.second;
+        if(p.second > most) { most = p.second; holder = p.first; }
+      }
+      INFO("corner " << c.first << ": " << most << " of " << all << " faces in a patch of " << faces_of_patch[holder]);
+      CHECK(most >= 0.6 * all);                        // the corner is mostly one patch
+      CHECK(faces_of_patch[holder] <= 1.5 * all);      // which holds little besides
+    }
+  }
+}
+
 TEST_CASE("a freeform top with a fillet: the top stays whole", "[g2][automatic]")
 {
   // Revolved profile, bottom to top: disk (z = 0) | cylinder | torus fillet of radius 3 |

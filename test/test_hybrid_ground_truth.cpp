@@ -126,8 +126,10 @@ TEST_CASE("random parts: the levels of each family", "[hybrid][data][random]")
   // 0.877, 0.794; medium 0.956, 0.940; with border faces that lie on their own primitive
   // only loosely moved too (session 21): coarse 0.897, 0.832; medium 0.961, 0.945. With the
   // fits refined by Gauss-Newton steps and the merge at 0.07 (session 22): coarse 0.921,
-  // 0.868; medium 0.965, 0.945. The bounds follow, 0.02-0.03 under.
-  Family families[] = {{"coarse", 0.98, 0.83, 7, 0.90, 0.84}, {"medium", 0.985, 0.88, 23, 0.94, 0.92}};
+  // 0.868; medium 0.965, 0.945. With the misfit split's growth judged by the faces' own
+  // normals and the free sets of faces on primitives of their own as pieces (session 23):
+  // coarse 0.941, 0.903; medium 0.968, 0.948. The bounds follow, 0.02-0.03 under.
+  Family families[] = {{"coarse", 0.98, 0.83, 7, 0.92, 0.87}, {"medium", 0.985, 0.88, 23, 0.94, 0.92}};
   for(int seed = 0; seed < 40; ++seed)
     for(Family& fam : families)
       for(const char* elem : {"tri", "quad"})
@@ -271,7 +273,9 @@ TEST_CASE("CAD tessellations: segment mIoU and patch recall of each family", "[h
   // 0.943 / 0.821 / 0.730; session 19 (the normal-curvature fit where the quadric is poorly
   // posed on sliver rows): 0.970 / 0.882 / 0.864 and 0.955 / 0.838 / 0.743; session 20
   // (border faces moved to their primitives): 0.988 / 0.899 / 0.885 and 0.970 / 0.852 / 0.783;
-  // session 21: 0.992 / 0.903 / 0.887 and 0.975 / 0.859 / 0.812.
+  // session 21: 0.992 / 0.903 / 0.887 and 0.975 / 0.859 / 0.812; session 22 (refined fits):
+  // 0.993 / 0.905 / 0.889 and 0.976 / 0.857 / 0.811; session 23 (the misfit split's free sets
+  // on primitives of their own): 0.993 / 0.908 / 0.892 and 0.984 / 0.871 / 0.820.
   // Before session 18, 0.927 / 0.773 / 0.749 and 0.894 / 0.726 / 0.659:
   // a union of too few nodes for a fit (the two triangles of a plane) had residual 0 and
   // merged, faces across the primitive (a disk whose nodes are on its cylinder's rim) were
@@ -302,8 +306,8 @@ TEST_CASE("CAD tessellations: segment mIoU and patch recall of each family", "[h
                  << miou / n << ", recall " << recall[0] / n << " (single " << recall[1] / n << ")");
     REQUIRE(n == 39);
     const bool fine = std::string(variant) == "stl_fine";
-    CHECK(rand_index[0] / n >= (fine ? 0.97 : 0.95));
-    CHECK(miou / n >= (fine ? 0.87 : 0.83));
+    CHECK(rand_index[0] / n >= (fine ? 0.97 : 0.96));
+    CHECK(miou / n >= (fine ? 0.88 : 0.84));
     CHECK(recall[0] / n >= (fine ? 0.86 : 0.79));
     CHECK(rand_index[0] >= rand_index[1]); // issue 31: never below the paper's single pass
     CHECK(recall[0] >= recall[1]);

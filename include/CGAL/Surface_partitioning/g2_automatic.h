@@ -738,6 +738,27 @@ inline bool face_on_primitive(const Mesh_state& st, Index f, const Fitted_primit
   return true;
 }
 
+// Whether face f lies on `fit`'s primitive: its nodes within `tolerance` mean edge lengths of
+// it, and its own normal within the angle of cosine `minimum_cosine` of the mean of the
+// primitive's normals at its nodes. The face's normal, not its nodes' records: on a strip two
+// elements wide every node is on a border, and its records mix both surfaces.
+inline bool face_lies_on(const Mesh_state& st, Index f, const Patch_fit& fit, double tolerance, double minimum_cosine)
+{
+  const Face_graph_arrays& a = st.arrays;
+  const Vec3& n = st.normals[f];
+  const Eigen::Vector3d face_normal(n[0], n[1], n[2]);
+  Eigen::Vector3d mean_normal = Eigen::Vector3d::Zero();
+  for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+  {
+    const Vec3 p = a.point(a.corner_vertex[c]);
+    const Eigen::Vector3d x(p[0], p[1], p[2]);
+    if(!(fit.primitive.distance(x) <= tolerance * fit.mean_edge_length)) return false;
+    const Eigen::Vector3d m = fit.primitive.normal(x);
+    mean_normal += m.dot(face_normal) < 0. ? Eigen::Vector3d(-m) : m; // the primitive's normal has no sign
+  }
+  return mean_normal.norm() > 0. && face_normal.dot(mean_normal.normalized()) >= minimum_cosine;
+}
+
 // The patches' primitive fits, made when first asked for and kept while a patch is unchanged.
 class Patch_fits
 {
@@ -952,8 +973,9 @@ inline bool grow_primitives_into_misfits(const Mesh_state& st, const G2_settings
 // Step 4 (issue 30, "no misfit is left"): a patch that lies on no primitive is either one
 // freeform face or several surfaces that curvature could not tell apart (two fillets of one
 // radius along different edges, a plane and its fillets in one coarse G1 patch). Such a patch
-// is covered by primitives grown one by one from the best-fitting seed; it splits into them
-// when a few pieces cover it, and stays whole (freeform) when they do not.
+// is covered by primitives grown one by one from the best-fitting seed, then by the sets of
+// free faces that lie on primitives of their own; it splits into them when a few pieces cover
+// it, and stays whole (freeform) when they do not.
 class Misfit_split
 {
 public:
@@ -992,7 +1014,9 @@ public:
       pieces.push_back(std::move(grown));
       rejected = pieces.size() > m_s.automatic.maximum_misfit_pieces;
     }
-    rejected = rejected || pieces.size() < 2 || double(left_over + free_faces) > maximum_left_over;
+    if(!rejected) free_faces -= keep_free_pieces_on_primitives(faces, pieces);
+    rejected = rejected || pieces.size() < 2 || pieces.size() > m_s.automatic.maximum_misfit_pieces ||
+               double(left_over + free_faces) > maximum_left_over;
     if(!rejected)
     {
       give_left_over_to_pieces(faces, pieces);
@@ -1053,17 +1077,44 @@ private:
     {
       const Patch_fit fit = m_fits.fit_of(region);
       if(fit.primitive.kind == Fitted_primitive::NONE) break;
-      const double tolerance = m_tolerance_per_edge * fit.mean_edge_length;
       const std::size_t before = region.size();
       m_queue.assign(region.begin(), region.end());
       grow_faces_from_queue(m_st.arrays, m_piece, [&](Index, std::size_t c, Index g) {
-        return may_enter(c, g) && face_on_primitive(m_st, g, fit.primitive, tolerance, m_minimum_cosine);
+        return may_enter(c, g) && face_lies_on(m_st, g, fit, m_tolerance_per_edge, m_minimum_cosine);
       }, m_queue);
       region.assign(m_queue.begin(), m_queue.end());
       std::sort(region.begin(), region.end());
       if(region.size() == before) break;
     }
     return region;
+  }
+
+  // The free faces left where no seed fits (a seed has `misfit_seed_faces`): each connected
+  // set of them that lies on a primitive of its own is a piece too. A corner blend of 17 faces
+  // between three fillets is no seed once the fillets have taken a row of it. Returns the
+  // faces the new pieces took.
+  std::size_t keep_free_pieces_on_primitives(const std::vector<Index>& faces, std::vector<std::vector<Index>>& pieces)
+  {
+    std::size_t taken = 0;
+    for(Index f : faces)
+    {
+      if(m_piece[f] != NO_FACE) continue;
+      const Index id = Index(pieces.size());
+      grow_faces(m_st.arrays, m_piece, f, id, [&](Index, std::size_t c, Index g) { return may_enter(c, g); }, m_queue);
+      std::vector<Index> region(m_queue.begin(), m_queue.end());
+      std::sort(region.begin(), region.end());
+      const Patch_fit fit = m_fits.fit_of(region);
+      if(fit.primitive.kind != Fitted_primitive::NONE && fit.residual_per_edge <= m_s.automatic.maximum_merge_residual)
+      {
+        taken += region.size();
+        pieces.push_back(std::move(region));
+      }
+      else
+        for(Index g : region) m_piece[g] = SEEDING; // looked at; freed below
+    }
+    for(Index f : faces)
+      if(m_piece[f] == SEEDING) m_piece[f] = NO_FACE;
+    return taken;
   }
 
   // The faces on no piece's primitive join the piece they touch first, breadth-first from all.
@@ -1236,27 +1287,6 @@ inline bool split_misfits(const Mesh_state& st, const G2_settings& s, Patch_set&
   patches.markers.resize(next_id, {Curvature_type::MEAN, {}});
   patches.rebuild_faces(next_id);
   return true;
-}
-
-// Whether face f lies on `fit`'s primitive: its nodes within `tolerance` mean edge lengths of
-// it, and its own normal within the angle of cosine `minimum_cosine` of the mean of the
-// primitive's normals at its nodes. The face's normal, not its nodes' records: on a strip two
-// elements wide every node is on a border, and its records mix both surfaces.
-inline bool face_lies_on(const Mesh_state& st, Index f, const Patch_fit& fit, double tolerance, double minimum_cosine)
-{
-  const Face_graph_arrays& a = st.arrays;
-  const Vec3& n = st.normals[f];
-  const Eigen::Vector3d face_normal(n[0], n[1], n[2]);
-  Eigen::Vector3d mean_normal = Eigen::Vector3d::Zero();
-  for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
-  {
-    const Vec3 p = a.point(a.corner_vertex[c]);
-    const Eigen::Vector3d x(p[0], p[1], p[2]);
-    if(!(fit.primitive.distance(x) <= tolerance * fit.mean_edge_length)) return false;
-    const Eigen::Vector3d m = fit.primitive.normal(x);
-    mean_normal += m.dot(face_normal) < 0. ? Eigen::Vector3d(-m) : m; // the primitive's normal has no sign
-  }
-  return mean_normal.norm() > 0. && face_normal.dot(mean_normal.normalized()) >= minimum_cosine;
 }
 
 // Gives the faces of patch p that are apart from one another (after faces left it) new ids.

@@ -236,8 +236,10 @@ struct G2_automatic_settings
   /// split the patches that lie on no primitive: after the growth, a patch whose primitive
   /// misses it by more than `minimum_misfit_residual` mean edge lengths (RMS) is covered by
   /// primitives grown one by one, each from the best-fitting seed among the free faces (within
-  /// `maximum_merge_residual`) over the faces on it (the growth's tolerance and angle), refitted
-  /// as it grows. It splits into them when at most `maximum_misfit_pieces` pieces of the
+  /// `maximum_merge_residual`) over the faces on it (the growth's tolerance and angle, the
+  /// angle against each face's own normal), refitted as it grows; then each connected set of the
+  /// free faces that lies on a primitive within `maximum_merge_residual` is a piece too. It
+  /// splits into them when at most `maximum_misfit_pieces` pieces of the
   /// minimum cluster size leave at most `maximum_misfit_leftover` of its faces off every
   /// primitive, and stays whole (freeform) otherwise
   bool split_misfits = true;

@@ -96,6 +96,32 @@ TEST_CASE("torus: minor and major radius", "[classification]")
   CHECK(std::abs(r.axis[2]) == Approx(1.).margin(1e-3));
 }
 
+TEST_CASE("a fillet two rows wide is a cylinder, a torus fillet round a hole a torus", "[classification]")
+{
+  // A quarter cylinder of radius 0.5 along x, 20 long, two rows across: its face normals take
+  // two directions, so that the normals alone leave the axis anyone in a plane. Before session
+  // 23 the feature map's axis test sent such fillets to the cone: this one came out freeform
+  // (its cone fit is a cylinder, without an apex), those of rand_0007 cones of half angle
+  // 0.03-0.2 degrees; and a torus fillet, whose small curvature reads as zero, a cone.
+  const double r = 0.5;
+  const SP::Patch_surface fillet = classify(grid_soup(2, 40, false, false, [r](double u, double v) {
+    const double a = 0.5 * CGAL_PI * u;
+    return Point(20. * v, r * std::cos(a), r * std::sin(a));
+  }));
+  CHECK(fillet.type == SP::Surface_type::CYLINDER);
+  CHECK(fillet.radius == Approx(r).epsilon(0.01)); // the nodes lie on the cylinder
+  CHECK(std::abs(fillet.axis[0]) == Approx(1.).margin(1e-6));
+  // a quarter of a tube of radius 0.5 round a hole of radius 5 (major radius 5.5), four rows
+  const double R = 5.5;
+  const SP::Patch_surface round = classify(grid_soup(96, 4, true, false, [R, r](double u, double v) {
+    const double a = 2. * CGAL_PI * u, t = CGAL_PI + 0.5 * CGAL_PI * v; // the inner, lower quarter
+    return Point((R + r * std::cos(t)) * std::cos(a), (R + r * std::cos(t)) * std::sin(a), r * std::sin(t));
+  }));
+  CHECK(round.type == SP::Surface_type::TORUS);
+  CHECK(round.radius == Approx(r).epsilon(0.01));
+  CHECK(round.major_radius == Approx(R).epsilon(0.01));
+}
+
 TEST_CASE("freeform: an extruded ellipse, whose constant curvature is zero, is no torus", "[classification]")
 {
   // Regression: a developable patch that is neither a cylinder nor a cone (one principal curvature

@@ -306,6 +306,27 @@ inline Patch_surface freeform(const Patch_surface& s)
   return f;
 }
 
+// A patch the feature map calls a cone: the cone, unless a cylinder fits it nearly as well (a
+// cone of half angle 0.03-0.2 degrees, on fillets one or two rows wide whose face normals take
+// two directions, so that the normals' axis is anyone in a plane) or a torus fits it much
+// better (a torus fillet round a hole, whose small curvature reads as zero). Each candidate
+// with fewer parameters stays unless the next halves its RMS residual; freeform when none fits.
+inline Patch_surface simplest_fitting_revolution(const Patch_samples& x, const Patch_surface& medians)
+{
+  Patch_surface best = freeform(medians);
+  bool found = false;
+  for(Surface_type type : {Surface_type::CYLINDER, Surface_type::CONE, Surface_type::TORUS})
+  {
+    Patch_surface candidate = freeform(medians);
+    if(fit_surface(x, type, candidate) && (!found || candidate.rms_residual < 0.5 * best.rms_residual))
+    {
+      best = candidate;
+      found = true;
+    }
+  }
+  return best;
+}
+
 // The feature map (paper, Figure 3): which principal curvatures are constant, and which are zero.
 inline Patch_surface classify_patch(const Mesh_state& st, const std::vector<Index>& faces)
 {
@@ -349,7 +370,7 @@ inline Patch_surface classify_patch(const Mesh_state& st, const std::vector<Inde
     if(spread(k1_zero ? x.k2 : x.k1) < tol && std::abs(median_along_axis) < 0.05)
       return fit_surface(x, Surface_type::CYLINDER, s) ? s : freeform(s);
     if(std::abs(median_along_axis) >= 0.05 && std::abs(median_along_axis) < 0.995)
-      return fit_surface(x, Surface_type::CONE, s) ? s : freeform(s);
+      return simplest_fitting_revolution(x, s);
     s.axis = axis;
   }
   // the tube curvature is constant, the other varies around the tube; a constant zero

@@ -326,6 +326,33 @@ Mesh rounded_box(double a, double r, int n)
   return to_mesh(s);
 }
 
+// A face's surface on rounded_box(a, ...): per axis, whether its centroid is below -a, within
+// [-a, a] or above a; the planes are 13 +- 1, 13 +- 3 and 13 +- 9.
+int rounded_box_surface(const Mesh& m, Mesh::Face_index f, double a)
+{
+  const Point q = centroid(m, f);
+  int id = 0;
+  for(int k = 0, scale = 1; k < 3; ++k, scale *= 3) id += scale * (q[k] < -a - 1e-9 ? 0 : q[k] > a + 1e-9 ? 2 : 1);
+  return id;
+}
+bool is_rounded_box_plane(int id) { return id == 12 || id == 14 || id == 10 || id == 16 || id == 4 || id == 22; }
+
+// The rounded box's planes in patch 0 and its curved surfaces in patch 1, of one G1 patch, as
+// coarse curvature levels leave them; then the misfit split. Returns whether it split any.
+bool split_rounded_box_misfits(const Mesh& m, double a, SP::internal::Patch_set& patches)
+{
+  SP::internal::Mesh_state st;
+  build_state_of_one_g1_patch(m, st);
+  patches = SP::internal::Patch_set();
+  for(auto f : m.faces()) patches.labels.push_back(is_rounded_box_plane(rounded_box_surface(m, f, a)) ? 0 : 1);
+  patches.rebuild_faces(2);
+  patches.markers.resize(2);
+  SP::G2_settings s;
+  SP::internal::G2_scratch scratch;
+  scratch.resize(st);
+  return SP::internal::split_misfits(st, s, patches, 0, scratch);
+}
+
 } // namespace
 
 TEST_CASE("a rounded box's fillets and corners in one patch: the misfit split keeps them apart", "[g2][automatic][primitive]")
@@ -340,26 +367,9 @@ TEST_CASE("a rounded box's fillets and corners in one patch: the misfit split ke
   const double a = 3., r = 1.;
   Mesh m = rounded_box(a, r, 32);
   auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
-  // a face's surface: per axis, whether its centroid is below -a, within [-a, a] or above a;
-  // the planes are 13 +- 1, 13 +- 3 and 13 +- 9
-  auto truth = [&](Mesh::Face_index f) {
-    const Point q = centroid(m, f);
-    int id = 0;
-    for(int k = 0, scale = 1; k < 3; ++k, scale *= 3) id += scale * (q[k] < -a - 1e-9 ? 0 : q[k] > a + 1e-9 ? 2 : 1);
-    return id;
-  };
-  auto is_plane = [](int id) { return id == 12 || id == 14 || id == 10 || id == 16 || id == 4 || id == 22; };
-  SP::internal::Mesh_state st;
-  build_state_of_one_g1_patch(m, st);
-  // the planes (patch 0) apart, the curved surfaces in one patch (1), then the misfit split
+  auto truth = [&](Mesh::Face_index f) { return rounded_box_surface(m, f, a); };
   SP::internal::Patch_set patches;
-  for(auto f : m.faces()) patches.labels.push_back(is_plane(truth(f)) ? 0 : 1);
-  patches.rebuild_faces(2);
-  patches.markers.resize(2);
-  SP::G2_settings s;
-  SP::internal::G2_scratch scratch;
-  scratch.resize(st);
-  CHECK(SP::internal::split_misfits(st, s, patches, 0, scratch));
+  CHECK(split_rounded_box_misfits(m, a, patches));
   const std::size_t n = patches.size();
   for(auto f : m.faces()) pid[f] = patches.labels[f.idx()];
   // the area share of faces whose patch's largest surface is their own: 1 when no patch holds
@@ -397,24 +407,10 @@ TEST_CASE("a coarse rounded box's corners, too small for a seed, are pieces of t
   for(int cells : {10, 14, 16})
   {
     Mesh m = rounded_box(a, r, cells);
-    auto truth = [&](Mesh::Face_index f) {
-      const Point q = centroid(m, f);
-      int id = 0;
-      for(int k = 0, scale = 1; k < 3; ++k, scale *= 3) id += scale * (q[k] < -a - 1e-9 ? 0 : q[k] > a + 1e-9 ? 2 : 1);
-      return id;
-    };
-    auto is_plane = [](int id) { return id == 12 || id == 14 || id == 10 || id == 16 || id == 4 || id == 22; };
+    auto truth = [&](Mesh::Face_index f) { return rounded_box_surface(m, f, a); };
     auto is_corner = [](int id) { return id % 3 != 1 && (id / 3) % 3 != 1 && id / 9 != 1; };
-    SP::internal::Mesh_state st;
-    build_state_of_one_g1_patch(m, st);
     SP::internal::Patch_set patches;
-    for(auto f : m.faces()) patches.labels.push_back(is_plane(truth(f)) ? 0 : 1);
-    patches.rebuild_faces(2);
-    patches.markers.resize(2);
-    SP::G2_settings s;
-    SP::internal::G2_scratch scratch;
-    scratch.resize(st);
-    CHECK(SP::internal::split_misfits(st, s, patches, 0, scratch));
+    CHECK(split_rounded_box_misfits(m, a, patches));
     // every corner: the patch that holds most of its faces, and how many faces that patch has
     std::map<int, std::map<std::size_t, int>> patches_of_corner;
     std::map<std::size_t, int> faces_of_patch;

@@ -314,15 +314,12 @@ inline Patch_surface freeform(const Patch_surface& s)
 inline Patch_surface simplest_fitting_revolution(const Patch_samples& x, const Patch_surface& medians)
 {
   Patch_surface best = freeform(medians);
-  bool found = false;
   for(Surface_type type : {Surface_type::CYLINDER, Surface_type::CONE, Surface_type::TORUS})
   {
     Patch_surface candidate = freeform(medians);
-    if(fit_surface(x, type, candidate) && (!found || candidate.rms_residual < 0.5 * best.rms_residual))
-    {
+    if(fit_surface(x, type, candidate) &&
+       (best.type == Surface_type::FREEFORM || candidate.rms_residual < 0.5 * best.rms_residual))
       best = candidate;
-      found = true;
-    }
   }
   return best;
 }

@@ -600,6 +600,60 @@ TEST_CASE("the refinement takes a fit from tilted normals to the surface its poi
   }
 }
 
+TEST_CASE("nodes on a cylinder's two end circles fit the cylinder, not the sphere through them", "[g2][primitive]")
+{
+  // A CAD tessellation's hole wall: every node on one of its two end circles (radius 2, 3
+  // apart), 16 slivers of two triangles around. A sphere passes through the nodes as exactly
+  // as the cylinder; at the faces' centroids (z = +-0.5) its normals are 14 degrees off the
+  // faces'. On a sharp end the nodes' estimated normals tilt along the axis (the quadric cannot
+  // tell its slope from two rows of nodes): tilted at the top circle by 60 + 20 cos(u) degrees,
+  // they give a cylinder axis whose refined fit still misses the nodes, and the sphere wins
+  // with them alone. With the faces' normals and centroids the cylinder wins: its axis from
+  // the faces' normals (square to the axis), the tie between exact fits by the faces' normals.
+  using V = Eigen::Vector3d;
+  using SP::internal::Fitted_primitive;
+  const double radius = 2., half_height = 1.5;
+  const int around = 16;
+  auto node = [&](int i, double z) {
+    const double u = 2. * CGAL_PI * i / around;
+    return V(radius * std::cos(u), radius * std::sin(u), z);
+  };
+  std::vector<V> points, normals, tilted, face_normals, face_centroids;
+  for(int i = 0; i < around; ++i)
+  {
+    const double u = 2. * CGAL_PI * i / around;
+    const V radial(std::cos(u), std::sin(u), 0.);
+    for(double z : {-half_height, half_height})
+    {
+      points.push_back(node(i, z));
+      normals.push_back(radial);
+      const double tilt = z > 0. ? (60. + 20. * std::cos(u)) * CGAL_PI / 180. : 0.;
+      tilted.push_back(std::cos(tilt) * radial + std::sin(tilt) * V(0., 0., 1.));
+    }
+    const V chord_normal(std::cos(u + CGAL_PI / around), std::sin(u + CGAL_PI / around), 0.);
+    const V b0 = node(i, -half_height), b1 = node(i + 1, -half_height), t0 = node(i, half_height), t1 = node(i + 1, half_height);
+    for(const V& centroid : {V((b0 + b1 + t0) / 3.), V((t0 + b1 + t1) / 3.)})
+    {
+      face_normals.push_back(chord_normal);
+      face_centroids.push_back(centroid);
+    }
+  }
+  const auto family = SP::internal::Primitive_family::ALSO_REVOLUTION;
+  const std::size_t steps = SP::G2_automatic_settings().primitive_refinement_steps;
+  const Fitted_primitive exact = SP::internal::fit_primitive(points, normals, family, {}, steps);
+  INFO("true normals: kind " << int(exact.kind) << ", residual " << exact.relative_residual);
+  CHECK(exact.kind == Fitted_primitive::CYLINDER);
+  CHECK(exact.relative_residual < 1e-6);
+  const Fitted_primitive from_nodes = SP::internal::fit_primitive(points, tilted, family, {}, steps);
+  const Fitted_primitive from_faces =
+    SP::internal::fit_primitive(points, tilted, family, {}, steps, face_normals, face_centroids);
+  INFO("tilted normals: kind " << int(from_nodes.kind) << "; with the faces' normals: kind " << int(from_faces.kind));
+  CHECK(from_nodes.kind == Fitted_primitive::SPHERE);
+  CHECK(from_faces.kind == Fitted_primitive::CYLINDER);
+  CHECK(from_faces.relative_residual < 1e-6);
+  CHECK(from_faces.distance(V(radius, 0., 0.)) < 1e-6); // through the wall's middle, where the sphere is not
+}
+
 TEST_CASE("fitted primitives' shape operators: the principal curvatures, convex positive", "[g2][primitive]")
 {
   // The misfit split compares the primitives of two pieces on their seam by their shape
@@ -841,6 +895,52 @@ TEST_CASE("a tessellated fillet's first row in the plane's patch: it goes to the
   CHECK(wrong == 0);
   // with freeform_border_share = 0 no face lies on a primitive strictly: nothing moves
   s.automatic.freeform_border_share = 0.;
+  patches = before;
+  CHECK_FALSE(SP::internal::move_border_faces_to_their_primitives(st, s, patches, 0, scratch));
+}
+
+TEST_CASE("a fine fillet's first row strictly on a sliver plane's patch: it goes to the fillet", "[g2][automatic][primitive]")
+{
+  // A floor of slivers (2.5 x 0.5), a fillet of radius 1 in 16 rows of 5.6 degrees, a wall
+  // like the floor. The floor's patch holds the fillet's first row, whose faces are 2.8
+  // degrees off the floor and 0.005 from it, within the share of the floor patch's tolerances
+  // (5 degrees, 0.025 of its mean edge of about 1.9): strictly on the floor. Their nodes lie on
+  // the fillet's cylinder exactly, and the rest of the fillet fits it exactly: the first row
+  // joins the fillet, and nothing else moves. With closer_primitive_ratio = 0 nothing moves.
+  Profile p;
+  p.add_line(-6., 0., -1., 0., 2);
+  p.add_arc(-1., 1., 1., -0.5 * CGAL_PI, 0., 16);
+  p.add_line(0., 1., 0., 6., 2);
+  const Mesh m = to_mesh(extrusion_soup(p, 6., 12));
+  SP::internal::Mesh_state st;
+  build_state_of_one_g1_patch(m, st);
+  std::vector<int> truth;
+  std::vector<char> first_row;
+  for(auto f : m.faces())
+  {
+    const Point q = centroid(m, f);
+    truth.push_back(q.x() < -1. - 1e-9 ? 0 : q.y() > 1. + 1e-9 ? 2 : 1);
+    first_row.push_back(truth.back() == 1 && q.y() < 1. - std::cos(CGAL_PI / 32.));
+  }
+  SP::internal::Patch_set patches;
+  for(auto f : m.faces())
+    patches.labels.push_back(SP::internal::Index(first_row[f.idx()] ? 0 : truth[f.idx()]));
+  patches.rebuild_faces(3);
+  patches.markers.resize(3);
+  const SP::internal::Patch_set before = patches;
+  SP::G2_settings s;
+  SP::internal::G2_scratch scratch;
+  scratch.resize(st);
+  CHECK(SP::internal::move_border_faces_to_their_primitives(st, s, patches, 0, scratch));
+  std::size_t wrong = 0, first_row_faces = 0;
+  for(auto f : m.faces())
+  {
+    wrong += patches.labels[f.idx()] != SP::internal::Index(truth[f.idx()]);
+    first_row_faces += first_row[f.idx()];
+  }
+  REQUIRE(first_row_faces == 12 * 2); // a cell of two triangles in each of the 12 rows along
+  CHECK(wrong == 0);
+  s.automatic.closer_primitive_ratio = 0.;
   patches = before;
   CHECK_FALSE(SP::internal::move_border_faces_to_their_primitives(st, s, patches, 0, scratch));
 }
@@ -1184,6 +1284,14 @@ TEST_CASE("G2 bad input", "[g2][bad-input]")
   nonsense.freeform_border_share = 1.5;
   CHECK_THROWS_WITH(SP::hybrid_partition(lone, lp, SP::parameters::g2_automatic_settings(nonsense)),
                     Catch::Contains("freeform_border_share"));
+  for(const char* field : {"closer_primitive_ratio", "closer_primitive_floor", "exact_primitive_residual"})
+  {
+    nonsense = SP::G2_automatic_settings();
+    (std::string(field) == "closer_primitive_ratio"   ? nonsense.closer_primitive_ratio
+     : std::string(field) == "closer_primitive_floor" ? nonsense.closer_primitive_floor
+                                                      : nonsense.exact_primitive_residual) = -0.5;
+    CHECK_THROWS_WITH(SP::hybrid_partition(lone, lp, SP::parameters::g2_automatic_settings(nonsense)), Catch::Contains(field));
+  }
   nonsense = SP::G2_automatic_settings();
   nonsense.maximum_chord_kink = 200.;
   CHECK_THROWS_WITH(SP::hybrid_partition(lone, lp, SP::parameters::g2_automatic_settings(nonsense)),

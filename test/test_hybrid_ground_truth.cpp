@@ -275,7 +275,9 @@ TEST_CASE("CAD tessellations: segment mIoU and patch recall of each family", "[h
   // (border faces moved to their primitives): 0.988 / 0.899 / 0.885 and 0.970 / 0.852 / 0.783;
   // session 21: 0.992 / 0.903 / 0.887 and 0.975 / 0.859 / 0.812; session 22 (refined fits):
   // 0.993 / 0.905 / 0.889 and 0.976 / 0.857 / 0.811; session 23 (the misfit split's free sets
-  // on primitives of their own): 0.993 / 0.908 / 0.892 and 0.984 / 0.871 / 0.820.
+  // on primitives of their own): 0.993 / 0.908 / 0.892 and 0.984 / 0.871 / 0.820; session 24
+  // (exact fits told apart by the faces' normals; a face strictly on its own primitive joins
+  // an exact neighbour's): 0.995 / 0.923 / 0.911 and 0.986 / 0.896 / 0.864.
   // Before session 18, 0.927 / 0.773 / 0.749 and 0.894 / 0.726 / 0.659:
   // a union of too few nodes for a fit (the two triangles of a plane) had residual 0 and
   // merged, faces across the primitive (a disk whose nodes are on its cylinder's rim) were
@@ -307,8 +309,8 @@ TEST_CASE("CAD tessellations: segment mIoU and patch recall of each family", "[h
     REQUIRE(n == 39);
     const bool fine = std::string(variant) == "stl_fine";
     CHECK(rand_index[0] / n >= (fine ? 0.97 : 0.96));
-    CHECK(miou / n >= (fine ? 0.88 : 0.84));
-    CHECK(recall[0] / n >= (fine ? 0.86 : 0.79));
+    CHECK(miou / n >= (fine ? 0.90 : 0.87));
+    CHECK(recall[0] / n >= (fine ? 0.88 : 0.84));
     CHECK(rand_index[0] >= rand_index[1]); // issue 31: never below the paper's single pass
     CHECK(recall[0] >= recall[1]);
   }

@@ -759,6 +759,16 @@ inline bool face_lies_on(const Mesh_state& st, Index f, const Patch_fit& fit, do
   return mean_normal.norm() > 0. && face_normal.dot(mean_normal.normalized()) >= minimum_cosine;
 }
 
+// The length of face f's longest edge.
+inline double longest_edge(const Mesh_state& st, Index f)
+{
+  const Face_graph_arrays& a = st.arrays;
+  double longest = 0.;
+  for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+    longest = (std::max)(longest, norm(sub(a.point(a.corner_vertex[next_corner(a, f, c)]), a.point(a.corner_vertex[c]))));
+  return longest;
+}
+
 // The patches' primitive fits, made when first asked for and kept while a patch is unchanged.
 class Patch_fits
 {
@@ -1328,7 +1338,12 @@ inline void split_into_connected_pieces(const Mesh_state& st, Patch_set& patches
 // `freeform_border_share` of both tolerances) joins a neighbour whose primitive it lies on
 // within that share: a tessellated fillet's first row of slivers is 11 degrees off the plane
 // beside it and within the plane patch's tolerance, but on the fillet's cylinder exactly
-// (session 21: STL coarse recall 0.783 -> 0.812). A patch's own primitive counts when the
+// (session 21: STL coarse recall 0.783 -> 0.812). A face that lies on its own primitive
+// strictly still joins a neighbour whose primitive fits it exactly and holds the face's nodes
+// far closer (`closer_primitive_ratio`): a fine fillet's first row beside a plane of long
+// slivers is within the share of the plane's tolerances, whose unit is the slivers' mean edge
+// (session 24: STL coarse recall 0.854 -> 0.861, RI 0.9847 -> 0.9855). A patch's own
+// primitive counts when the
 // patch lies on it and along it (as the merge's own fits): a strip of one row lies on a torus
 // through its two circles of nodes, at 90 degrees. It is refitted only when the patch's faces
 // change; the face lists stay increasing, so a kept fit is the one a refit would give
@@ -1362,13 +1377,23 @@ inline bool move_border_faces_to_their_primitives(const Mesh_state& st, const G2
       return share > 0. && on_primitive(patches.faces[p], own[p]) &&
              face_lies_on(st, f, own[p].fit, share * tolerance, strict_cosine);
     };
+    // f lies on q's primitive, which fits its patch exactly, far closer than on p's (see
+    // `closer_primitive_ratio`)
+    auto lies_much_closer_to = [&](Index f, Index q, Index p) {
+      if(!(s.automatic.closer_primitive_ratio > 0.) || !lies_strictly_on_patch(f, q) ||
+         !(own[q].fit.residual_per_edge <= s.automatic.exact_primitive_residual))
+        return false;
+      const double to_own = face_distance_to_primitive(a, f, own[p].fit.primitive);
+      return to_own > s.automatic.closer_primitive_floor * longest_edge(st, f) &&
+             face_distance_to_primitive(a, f, own[q].fit.primitive) <= s.automatic.closer_primitive_ratio * to_own;
+    };
     std::vector<std::pair<Index, Index>> moves; // (face, the patch it joins)
     for(Index f = 0; f < a.number_of_faces; ++f)
     {
       if(!automatic(f)) continue;
       const Index p = patches.labels[f];
       // asked: a neighbour in another patch was met; loosely: f lies on its own primitive, not within the share
-      bool asked = false, loosely = false;
+      bool asked = false, loosely = false, strictly = false;
       for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
       {
         const Index g = a.corner_neighbor[c];
@@ -1378,12 +1403,12 @@ inline bool move_border_faces_to_their_primitives(const Mesh_state& st, const G2
           asked = true;
           if(lies_on_patch(f, p))
           {
-            if(lies_strictly_on_patch(f, p)) break;
-            loosely = true;
+            strictly = lies_strictly_on_patch(f, p);
+            loosely = !strictly;
           }
         }
         const Index q = patches.labels[g];
-        if(loosely ? lies_strictly_on_patch(f, q) : lies_on_patch(f, q))
+        if(strictly ? lies_much_closer_to(f, q, p) : loosely ? lies_strictly_on_patch(f, q) : lies_on_patch(f, q))
         {
           moves.emplace_back(f, q);
           break;

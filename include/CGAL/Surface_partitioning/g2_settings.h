@@ -228,6 +228,24 @@ struct G2_automatic_settings
   /// 0.770 and 0.769, the STL fine 0.870, 0.868 and 0.859; a B-spline fillet's first row lies
   /// within the whole tolerances of its plane on medium meshes
   double freeform_border_share = 0.25;
+  /// a face that lies on its own patch's primitive strictly (within `freeform_border_share`)
+  /// still joins a neighbour whose primitive fits the neighbour exactly (RMS within
+  /// `exact_primitive_residual` mean edge lengths), and which it lies on strictly too, when its
+  /// nodes are at most this share of their distance to its own primitive from the neighbour's,
+  /// and that distance is over `closer_primitive_floor` of the face's longest edge (the
+  /// width across it, a smaller floor, moved the two-triangle planes of `box_fillet` STL fine
+  /// onto their fillets: recall 1.0 -> 0.65). A CAD tessellation's plane is a few long slivers: the first row of a fine
+  /// torus fillet round a hole is 3 degrees off the plane and 0.001 of its mean edge from it,
+  /// strictly on it, while its nodes lie on the torus to 1e-8 (`rand_0003` STL fine: the
+  /// plane's patch held a row of each of its four hole fillets, and was reported freeform).
+  /// Ratios 0.1, 0.25 and 0.5 and floors 0.002 and 0.005 scored alike on `../shared/data`
+  /// (0: no such move).
+  double closer_primitive_ratio = 0.25;
+  double closer_primitive_floor = 0.005;   ///< see `closer_primitive_ratio`
+  /// see `closer_primitive_ratio`: 1e-3 let a freeform bump's patches of 7-20 faces, which fit
+  /// a torus to 1e-3, take faces from their neighbour (`rand_0024` medium quad, 11 -> 12
+  /// patches); 1e-4 and 1e-5 did not
+  double exact_primitive_residual = 1e-4;
   /// @}
 
   /// \name Misfits: the patches that lie on no primitive (issue 30)
@@ -331,7 +349,9 @@ inline void check_automatic_settings(const G2_automatic_settings& a)
     {"misfit_seed_faces", a.misfit_seed_faces >= 6}, {"misfit_seed_candidates", a.misfit_seed_candidates >= 1},
     {"misfit_refits", a.misfit_refits >= 1}, {"own_fit_ratio", a.own_fit_ratio >= 2},
     {"minimum_curvature_jump", in(a.minimum_curvature_jump, 0., 2.)},
-    {"freeform_border_share", in(a.freeform_border_share, 0., 1.)}};
+    {"freeform_border_share", in(a.freeform_border_share, 0., 1.)},
+    {"closer_primitive_ratio", in(a.closer_primitive_ratio, 0., 1.)}, {"closer_primitive_floor", in(a.closer_primitive_floor, 0., inf)},
+    {"exact_primitive_residual", in(a.exact_primitive_residual, 0., inf)}};
   for(const auto& c : checks)
     if(!c.ok) throw Invalid_input(std::string("G2_automatic_settings::") + c.name + " is out of its range (see its documentation)");
 }

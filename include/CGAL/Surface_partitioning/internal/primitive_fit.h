@@ -137,9 +137,10 @@ struct Fitted_primitive
   double distance(const Eigen::Vector3d& p) const { return std::abs(scaled_distance((p - origin) / scale)) * scale; }
   // the unit normal at (near) p, up to its sign: the gradient of the distance, by central
   // differences (eps: the primitives are of size about 1 in scaled coordinates)
-  Eigen::Vector3d normal(const Eigen::Vector3d& p) const
+  Eigen::Vector3d normal(const Eigen::Vector3d& p) const { return scaled_normal((p - origin) / scale); }
+  // the same at a point q in scaled coordinates
+  Eigen::Vector3d scaled_normal(const Eigen::Vector3d& q) const
   {
-    const Eigen::Vector3d q = (p - origin) / scale;
     const double eps = 1e-6;
     Eigen::Vector3d g;
     for(int k = 0; k < 3; ++k)
@@ -180,14 +181,52 @@ struct Fitted_primitive
   }
 };
 
-// Keeps `candidate` in `best` when its worse group fits better.
-inline void keep_better_fit(Fitted_primitive& best, Fitted_primitive candidate, const std::vector<Eigen::Vector3d>& q,
-                            const std::vector<unsigned char>& group)
+// A fit whose worse group misses by at most this share of the points' extent passes through
+// them to their precision (coordinates of 9 digits: 1e-8; a float STL file's: 1e-7 of the
+// coordinates). Two such fits are told apart by their normals (fits_better).
+constexpr double exact_fit_residual = 1e-5;
+
+// Normals known at some places (in the fit's scaled coordinates), by which fits_better tells
+// two exact fits apart: the faces' own normals at their centroids, or the points' own.
+struct Normal_samples
 {
+  std::vector<Eigen::Vector3d> at, normal;
+};
+
+// The mean of 1 - |cos| between `f`'s normals and the samples'.
+inline double normal_disagreement(const Fitted_primitive& f, const Normal_samples& samples)
+{
+  double sum = 0.;
+  for(std::size_t i = 0; i < samples.at.size(); ++i) sum += 1. - std::abs(f.scaled_normal(samples.at[i]).dot(samples.normal[i]));
+  return sum / double(samples.at.size());
+}
+
+// Whether `candidate` fits the points better than `best` (both with their residuals): by a
+// smaller residual, unless both pass through the points exactly; then by normals that agree
+// with the samples' clearly better, by 0.01 of the mean 1 - |cos| (8 degrees everywhere), so
+// that the simpler, earlier fit stays on a tie. The nodes of a CAD tessellation's cylinder lie
+// on its two end circles, and so does a sphere, whose normals there are 50 degrees off: its
+// pieces fitted as spheres lay across their faces and never merged back (`rand_0011` STL fine,
+// a hole's wall in 13 patches). The faces' normals, not the nodes' estimated ones: on a sharp
+// end of such a wall those tilt along the axis by up to 80 degrees (see fit_primitive).
+inline bool fits_better(const Fitted_primitive& candidate, const Fitted_primitive& best, const Normal_samples& samples)
+{
+  const double clearly = 0.01;
+  if(best.kind != Fitted_primitive::NONE && !samples.at.empty() && candidate.relative_residual <= exact_fit_residual &&
+     best.relative_residual <= exact_fit_residual)
+    return normal_disagreement(candidate, samples) < normal_disagreement(best, samples) - clearly;
+  return candidate.relative_residual < best.relative_residual;
+}
+
+// Keeps `candidate` in `best` when it fits better (fits_better).
+inline void keep_better_fit(Fitted_primitive& best, Fitted_primitive candidate, const std::vector<Eigen::Vector3d>& q,
+                            const std::vector<unsigned char>& group, const Normal_samples& samples = {})
+{
+  // past the best residual the candidate loses, but for a tie between exact fits
   candidate.relative_residual =
     worst_group_rms(q.size(), group, [&](std::size_t i) { return candidate.scaled_distance(q[i]); },
-                    best.relative_residual);
-  if(candidate.relative_residual < best.relative_residual) best = candidate;
+                    (std::max)(best.relative_residual, exact_fit_residual));
+  if(fits_better(candidate, best, samples)) best = candidate;
 }
 
 // The number of parameters by which moved_primitive() moves `f` a small step `d`: for a
@@ -290,15 +329,16 @@ inline void refine_fit(const std::vector<Eigen::Vector3d>& q, const std::vector<
 // a candidate that loses as fitted may win refined (from normals tilted by 2.3 degrees a
 // cone's best algebraic fit is a cylinder at 0.0075 of the size; the cone refined, 2e-10).
 inline void keep_better_refined_fit(Fitted_primitive& best, Fitted_primitive candidate, const std::vector<Eigen::Vector3d>& q,
-                                    const std::vector<unsigned char>& group, std::size_t refinement_steps)
+                                    const std::vector<unsigned char>& group, std::size_t refinement_steps,
+                                    const Normal_samples& samples)
 {
   const double hopeless = 20.;
-  if(refinement_steps == 0 || refinable_parameters(candidate) == 0) return keep_better_fit(best, candidate, q, group);
+  if(refinement_steps == 0 || refinable_parameters(candidate) == 0) return keep_better_fit(best, candidate, q, group, samples);
   candidate.relative_residual = worst_group_rms(q.size(), group, [&](std::size_t i) { return candidate.scaled_distance(q[i]); },
-                                                hopeless * best.relative_residual);
+                                                hopeless * (std::max)(best.relative_residual, exact_fit_residual));
   if(!std::isfinite(candidate.relative_residual)) return;
   refine_fit(q, group, candidate, refinement_steps);
-  if(candidate.relative_residual < best.relative_residual) best = candidate;
+  if(fits_better(candidate, best, samples)) best = candidate;
 }
 
 // The best surface of revolution, into `best`, whose meridian is a line (plane, cylinder,
@@ -309,7 +349,8 @@ inline void keep_better_refined_fit(Fitted_primitive& best, Fitted_primitive can
 // `only`: NONE tries both meridians, REVOLVED_LINE or REVOLVED_CIRCLE only that one.
 inline void fit_revolution(const std::vector<Eigen::Vector3d>& q, const std::vector<Eigen::Vector3d>& normals,
                            const std::vector<unsigned char>& group, Fitted_primitive& best,
-                           Fitted_primitive::Kind only = Fitted_primitive::NONE, std::size_t refinement_steps = 0)
+                           Fitted_primitive::Kind only = Fitted_primitive::NONE, std::size_t refinement_steps = 0,
+                           const Normal_samples& samples = {})
 {
   if(normals.size() != q.size() || q.size() < 6) return;
   Eigen::Matrix3d A = Eigen::Matrix3d::Zero(), B = Eigen::Matrix3d::Zero(), C = Eigen::Matrix3d::Zero();
@@ -353,12 +394,12 @@ inline void fit_revolution(const std::vector<Eigen::Vector3d>& q, const std::vec
   for(const Eigen::Vector2d& x : profile) add_outer_product(S, x, x);
   f.normal2 = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(S).eigenvectors().col(0);
   f.kind = Fitted_primitive::REVOLVED_LINE;
-  if(only != Fitted_primitive::REVOLVED_CIRCLE) keep_better_refined_fit(best, f, q, group, refinement_steps);
+  if(only != Fitted_primitive::REVOLVED_CIRCLE) keep_better_refined_fit(best, f, q, group, refinement_steps, samples);
   // a circle
   if(only != Fitted_primitive::REVOLVED_LINE && fit_circle_or_sphere<2>(profile, f.centre2, f.r))
   {
     f.kind = Fitted_primitive::REVOLVED_CIRCLE;
-    keep_better_refined_fit(best, f, q, group, refinement_steps);
+    keep_better_refined_fit(best, f, q, group, refinement_steps, samples);
   }
 }
 
@@ -390,38 +431,41 @@ inline std::vector<Eigen::Vector3d> scaled_points(const std::vector<Eigen::Vecto
 }
 
 // plane: the smallest eigenvector of the covariance is its normal
-inline void fit_plane(const std::vector<Eigen::Vector3d>& q, const std::vector<unsigned char>& group, Fitted_primitive& best)
+inline void fit_plane(const std::vector<Eigen::Vector3d>& q, const std::vector<unsigned char>& group, Fitted_primitive& best,
+                      const Normal_samples& samples = {})
 {
   Fitted_primitive f = best;
   Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
   for(const Eigen::Vector3d& p : q) add_outer_product(C, p, p);
   f.kind = Fitted_primitive::PLANE;
   f.a = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(C).eigenvectors().col(0);
-  keep_better_fit(best, f, q, group);
+  keep_better_fit(best, f, q, group, samples);
 }
 
-inline void fit_sphere(const std::vector<Eigen::Vector3d>& q, const std::vector<unsigned char>& group, Fitted_primitive& best)
+inline void fit_sphere(const std::vector<Eigen::Vector3d>& q, const std::vector<unsigned char>& group, Fitted_primitive& best,
+                       const Normal_samples& samples = {})
 {
   Fitted_primitive f = best;
   f.kind = Fitted_primitive::SPHERE;
-  if(fit_circle_or_sphere<3>(q, f.c, f.r)) keep_better_fit(best, f, q, group);
+  if(fit_circle_or_sphere<3>(q, f.c, f.r)) keep_better_fit(best, f, q, group, samples);
 }
 
-// cylinder: the axis is the direction least present in the normals; a circle fit across it
-inline void fit_cylinder(const std::vector<Eigen::Vector3d>& q, const std::vector<Eigen::Vector3d>& normals,
-                         const std::vector<unsigned char>& group, Fitted_primitive& best, std::size_t refinement_steps = 0)
+// cylinder: the axis is the direction least present in `axis_normals`; a circle fit across it
+inline void fit_cylinder(const std::vector<Eigen::Vector3d>& q, const std::vector<Eigen::Vector3d>& axis_normals,
+                         const std::vector<unsigned char>& group, Fitted_primitive& best, std::size_t refinement_steps = 0,
+                         const Normal_samples& samples = {})
 {
-  if(normals.size() < 3) return;
+  if(axis_normals.size() < 3) return;
   Fitted_primitive f = best;
   Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
-  for(const Eigen::Vector3d& m : normals) add_outer_product(N, m, m);
+  for(const Eigen::Vector3d& m : axis_normals) add_outer_product(N, m, m);
   const Eigen::Vector3d axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(N).eigenvectors().col(0);
   f.kind = Fitted_primitive::CYLINDER;
   f.a = axis.unitOrthogonal();
   f.b = axis.cross(f.a);
   std::vector<Eigen::Vector2d> across(q.size());
   for(std::size_t i = 0; i < q.size(); ++i) across[i] = Eigen::Vector2d(q[i].dot(f.a), q[i].dot(f.b));
-  if(fit_circle_or_sphere<2>(across, f.centre2, f.r)) keep_better_refined_fit(best, f, q, group, refinement_steps);
+  if(fit_circle_or_sphere<2>(across, f.centre2, f.r)) keep_better_refined_fit(best, f, q, group, refinement_steps, samples);
 }
 
 // The best primitive of `family` for `points`, judged by the RMS distance of its
@@ -429,19 +473,41 @@ inline void fit_cylinder(const std::vector<Eigen::Vector3d>& q, const std::vecto
 // result's `scale`; kind NONE and residual 0 for fewer than 6 points). `normals` give the
 // cylinder's axis, the direction they are all perpendicular to; for the revolution fit they
 // must be the points'. Cylinders, cones and tori are refined by at most `refinement_steps`
-// Gauss-Newton steps each (refine_fit) before they are compared.
+// Gauss-Newton steps each (refine_fit) before they are compared. Exact fits are told apart
+// by the faces' normals at their centroids when given (`face_normals`, `face_centroids`),
+// else by `normals` when they are the points' (fits_better). When the best fit so far is
+// exact, a cylinder whose axis comes from the faces' normals is tried too: where a tessellated
+// cylinder's nodes are all on its two end circles, the estimated normals of the nodes on a
+// sharp end tilt along the axis (the quadric cannot tell its slope there), and the axis they
+// give misses by 0.02 of the size; the slivers' own normals are all square to the axis. Only
+// then: on gmsh's coarse meshes the faces' axis, chosen by residual alone, let unions of
+// fillet pieces merge (random coarse recall 0.903 -> 0.897, STL coarse RI 0.984 -> 0.982).
 inline Fitted_primitive fit_primitive(const std::vector<Eigen::Vector3d>& points,
                                       const std::vector<Eigen::Vector3d>& normals, Primitive_family family,
-                                      const std::vector<unsigned char>& group = {}, std::size_t refinement_steps = 0)
+                                      const std::vector<unsigned char>& group = {}, std::size_t refinement_steps = 0,
+                                      const std::vector<Eigen::Vector3d>& face_normals = {},
+                                      const std::vector<Eigen::Vector3d>& face_centroids = {})
 {
   Fitted_primitive best;
   const std::vector<Eigen::Vector3d> q = scaled_points(points, best);
   if(q.empty()) return best;
-  fit_plane(q, group, best);
-  fit_sphere(q, group, best);
-  fit_cylinder(q, normals, group, best, refinement_steps);
+  Normal_samples samples;
+  if(!face_centroids.empty() && face_centroids.size() == face_normals.size())
+  {
+    samples.normal = face_normals;
+    for(const Eigen::Vector3d& c : face_centroids) samples.at.push_back((c - best.origin) / best.scale);
+  }
+  else if(normals.size() == q.size())
+  {
+    samples.at = q;
+    samples.normal = normals;
+  }
+  fit_plane(q, group, best, samples);
+  fit_sphere(q, group, best, samples);
+  fit_cylinder(q, normals, group, best, refinement_steps, samples);
+  if(best.relative_residual <= exact_fit_residual) fit_cylinder(q, face_normals, group, best, refinement_steps, samples);
   if(family == Primitive_family::ALSO_REVOLUTION)
-    fit_revolution(q, normals, group, best, Fitted_primitive::NONE, refinement_steps);
+    fit_revolution(q, normals, group, best, Fitted_primitive::NONE, refinement_steps, samples);
   if(!std::isfinite(best.relative_residual)) best.kind = Fitted_primitive::NONE;
   return best;
 }
@@ -526,7 +592,8 @@ struct Patch_fit
 inline double gather_patch_nodes(const Mesh_state& st, const std::vector<Index>& first, const std::vector<Index>& second,
                                  std::vector<char>& node_seen, std::size_t maximum_faces,
                                  std::vector<Eigen::Vector3d>& points, std::vector<Eigen::Vector3d>& normals,
-                                 std::vector<unsigned char>& group)
+                                 std::vector<unsigned char>& group, std::vector<Eigen::Vector3d>* face_normals = nullptr,
+                                 std::vector<Eigen::Vector3d>* face_centroids = nullptr)
 {
   const Face_graph_arrays& a = st.arrays;
   double edge_length = 0.;
@@ -537,6 +604,21 @@ inline double gather_patch_nodes(const Mesh_state& st, const std::vector<Index>&
   };
   for(unsigned char part = 0; part < 2; ++part)
     sampled(part == 0 ? first : second, [&](Index f) {
+      if(face_normals && !is_degenerate(st.normals[f]))
+      {
+        const Vec3 m = normalized(st.normals[f]);
+        face_normals->emplace_back(m[0], m[1], m[2]);
+        if(face_centroids)
+        {
+          Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+          for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+          {
+            const Vec3 p = a.point(a.corner_vertex[c]);
+            centroid += Eigen::Vector3d(p[0], p[1], p[2]);
+          }
+          face_centroids->push_back(centroid / double(a.face_start[f + 1] - a.face_start[f]));
+        }
+      }
       for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
       {
         const Index v = a.corner_vertex[c];
@@ -570,13 +652,15 @@ inline Patch_fit fit_patches_primitive(const Mesh_state& st, const std::vector<I
                                        const std::vector<Index>& second, std::vector<char>& node_seen,
                                        std::size_t maximum_faces, std::size_t refinement_steps = 0)
 {
-  std::vector<Eigen::Vector3d> points, normals;
+  std::vector<Eigen::Vector3d> points, normals, face_normals, face_centroids;
   std::vector<unsigned char> group;
   Patch_fit fit;
-  const double edge_length = gather_patch_nodes(st, first, second, node_seen, maximum_faces, points, normals, group);
+  const double edge_length =
+    gather_patch_nodes(st, first, second, node_seen, maximum_faces, points, normals, group, &face_normals, &face_centroids);
   if(points.size() < 6 || !(edge_length > 0.)) return fit;
   fit.mean_edge_length = edge_length;
-  fit.primitive = fit_primitive(points, normals, Primitive_family::ALSO_REVOLUTION, group, refinement_steps);
+  fit.primitive =
+    fit_primitive(points, normals, Primitive_family::ALSO_REVOLUTION, group, refinement_steps, face_normals, face_centroids);
   fit.residual_per_edge = fit.primitive.relative_residual * fit.primitive.scale / fit.mean_edge_length;
   return fit;
 }

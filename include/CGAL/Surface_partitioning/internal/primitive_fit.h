@@ -289,8 +289,13 @@ inline Fitted_primitive moved_primitive(const Fitted_primitive& f, const Eigen::
 // of a whole run's time (perf, `ps_occt_linkrods` medium).
 // Fewer than `minimum_points_per_parameter` points per parameter are not refined: a union of
 // a few strips of a coarse tessellation (13 nodes on two arcs and a flat between them) then
-// fits a torus, and merges (2, 4 and 8 gave the STL coarse recall 0.796, 0.811 and 0.804,
-// the random coarse 0.876, 0.868 and 0.861).
+// fits a torus, and merges (session 22: 2, 4 and 8 gave the STL coarse recall 0.796, 0.811
+// and 0.804, the random coarse 0.876, 0.868 and 0.861). Session 24, with exact fits told
+// apart by the faces' normals: 2, 3 and 4 gave the random medium recall 0.953, 0.951 and
+// 0.948 and the STL coarse 0.875, 0.872 and 0.864 (the pieces of `rand_0022`'s corner tori of
+// 27 faces, 18 nodes in a pair, fit one torus and merge), but at 2 and 3 a B-spline fillet of
+// `rand_0026` medium splits in two (the test "fillets that curvature cannot tell apart") and
+// coarse quads lose up to 0.018 of RI (`rand_0037`, `rand_0027`): 4 stays.
 inline void refine_fit(const std::vector<Eigen::Vector3d>& q, const std::vector<unsigned char>& group,
                        Fitted_primitive& best, std::size_t steps)
 {

@@ -1342,10 +1342,9 @@ inline void split_into_connected_pieces(const Mesh_state& st, Patch_set& patches
 // strictly still joins a neighbour whose primitive fits it exactly and holds the face's nodes
 // far closer (`closer_primitive_ratio`): a fine fillet's first row beside a plane of long
 // slivers is within the share of the plane's tolerances, whose unit is the slivers' mean edge
-// (session 24: STL coarse recall 0.854 -> 0.861, RI 0.9847 -> 0.9855). A patch's own
-// primitive counts when the
-// patch lies on it and along it (as the merge's own fits): a strip of one row lies on a torus
-// through its two circles of nodes, at 90 degrees. It is refitted only when the patch's faces
+// (session 24: STL coarse recall 0.857 -> 0.864, RI 0.9847 -> 0.9855). A patch's own
+// primitive counts when the patch lies on it and along it (as the merge's own fits): a strip
+// of one row lies on a torus through its two circles of nodes, at 90 degrees. It is refitted only when the patch's faces
 // change; the face lists stay increasing, so a kept fit is the one a refit would give
 // (refitting every patch in every round: 17.0 s against 11.1 s for the whole automatic mode,
 // summed over the scorer's 247 meshes, with the same patches). Returns whether any face moved.

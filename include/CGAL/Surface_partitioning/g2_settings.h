@@ -234,10 +234,11 @@ struct G2_automatic_settings
   /// nodes are at most this share of their distance to its own primitive from the neighbour's,
   /// and that distance is over `closer_primitive_floor` of the face's longest edge (the
   /// width across it, a smaller floor, moved the two-triangle planes of `box_fillet` STL fine
-  /// onto their fillets: recall 1.0 -> 0.65). A CAD tessellation's plane is a few long slivers: the first row of a fine
-  /// torus fillet round a hole is 3 degrees off the plane and 0.001 of its mean edge from it,
-  /// strictly on it, while its nodes lie on the torus to 1e-8 (`rand_0003` STL fine: the
-  /// plane's patch held a row of each of its four hole fillets, and was reported freeform).
+  /// onto their fillets: recall 1.0 -> 0.65). A CAD tessellation's plane is a few long
+  /// slivers: the first row of a fine torus fillet round a hole is 3 degrees off the plane and
+  /// 0.001 of its mean edge from it, strictly on it, while its nodes lie on the torus to 1e-8
+  /// (`rand_0003` STL fine: the plane's patch held a row of each of its four hole fillets, and
+  /// was reported freeform).
   /// Ratios 0.1, 0.25 and 0.5 and floors 0.002 and 0.005 scored alike on `../shared/data`
   /// (0: no such move).
   double closer_primitive_ratio = 0.25;

@@ -851,6 +851,51 @@ TEST_CASE("fillet pieces that hold faces of the planes beside them: the faces go
   CHECK_FALSE(SP::internal::move_border_faces_to_their_primitives(st, s, kept, 0, scratch));
 }
 
+namespace {
+
+// A floor (x < -1) of `floor_cells` cells across, a fillet of radius 1 in `fillet_rows` rows,
+// a wall (y > 1) like the floor, extruded 6 long in `cells_along` cells. `patches` holds the
+// floor (0), the fillet (1) and the wall (2), with the fillet's first row (its faces below the
+// height of the first arc node) in the floor's patch; `truth` without it.
+struct Fillet_first_row_case
+{
+  Mesh mesh;
+  SP::internal::Mesh_state st;
+  SP::internal::Patch_set patches;
+  std::vector<int> truth;
+  std::size_t first_row_faces = 0;
+
+  Fillet_first_row_case(int floor_cells, int fillet_rows, int cells_along)
+  {
+    Profile p;
+    p.add_line(-6., 0., -1., 0., floor_cells);
+    p.add_arc(-1., 1., 1., -0.5 * CGAL_PI, 0., fillet_rows);
+    p.add_line(0., 1., 0., 6., floor_cells);
+    mesh = to_mesh(extrusion_soup(p, 6., cells_along));
+    build_state_of_one_g1_patch(mesh, st);
+    const double first_row_height = 1. - std::cos(0.5 * CGAL_PI / fillet_rows);
+    for(auto f : mesh.faces())
+    {
+      const Point q = centroid(mesh, f);
+      truth.push_back(q.x() < -1. - 1e-9 ? 0 : q.y() > 1. + 1e-9 ? 2 : 1);
+      const bool first_row = truth.back() == 1 && q.y() < first_row_height;
+      first_row_faces += first_row;
+      patches.labels.push_back(SP::internal::Index(first_row ? 0 : truth.back()));
+    }
+    patches.rebuild_faces(3);
+    patches.markers.resize(3);
+  }
+  // the faces of `moved` that are not in their truth patch
+  std::size_t wrong(const SP::internal::Patch_set& moved) const
+  {
+    std::size_t n = 0;
+    for(std::size_t f = 0; f < truth.size(); ++f) n += moved.labels[f] != SP::internal::Index(truth[f]);
+    return n;
+  }
+};
+
+} // namespace
+
 TEST_CASE("a tessellated fillet's first row in the plane's patch: it goes to the fillet", "[g2][automatic][primitive]")
 {
   // As CAD "export STL" makes them: a floor and a wall of long slivers (two rows along the
@@ -858,45 +903,18 @@ TEST_CASE("a tessellated fillet's first row in the plane's patch: it goes to the
   // holds the fillet's first row, whose faces are 11 degrees off the floor and within the
   // floor patch's tolerance (0.1 of its mean edge, about 2): they lie on the floor loosely,
   // and on the fillet's cylinder exactly. The first row joins the fillet; nothing else moves.
-  Profile p;
-  p.add_line(-6., 0., -1., 0., 20);
-  p.add_arc(-1., 1., 1., -0.5 * CGAL_PI, 0., 4);
-  p.add_line(0., 1., 0., 6., 20);
-  const Mesh m = to_mesh(extrusion_soup(p, 6., 2));
-  SP::internal::Mesh_state st;
-  build_state_of_one_g1_patch(m, st);
-  // truth: 0 the floor, 1 the fillet, 2 the wall; the fillet's first row: its faces below
-  // the height of the first arc node, 1 - cos(22.5 degrees)
-  std::vector<int> truth;
-  std::vector<char> first_row;
-  for(auto f : m.faces())
-  {
-    const Point q = centroid(m, f);
-    truth.push_back(q.x() < -1. - 1e-9 ? 0 : q.y() > 1. + 1e-9 ? 2 : 1);
-    first_row.push_back(truth.back() == 1 && q.y() < 1. - std::cos(CGAL_PI / 8.));
-  }
-  SP::internal::Patch_set patches;
-  for(auto f : m.faces())
-    patches.labels.push_back(SP::internal::Index(first_row[f.idx()] ? 0 : truth[f.idx()]));
-  patches.rebuild_faces(3);
-  patches.markers.resize(3);
-  const SP::internal::Patch_set before = patches;
+  Fillet_first_row_case c(20, 4, 2);
+  SP::internal::Patch_set patches = c.patches;
   SP::G2_settings s;
   SP::internal::G2_scratch scratch;
-  scratch.resize(st);
-  CHECK(SP::internal::move_border_faces_to_their_primitives(st, s, patches, 0, scratch));
-  std::size_t wrong = 0, first_row_faces = 0;
-  for(auto f : m.faces())
-  {
-    wrong += patches.labels[f.idx()] != SP::internal::Index(truth[f.idx()]);
-    first_row_faces += first_row[f.idx()];
-  }
-  REQUIRE(first_row_faces == 2 * 2); // one cell of two triangles in each of the two rows
-  CHECK(wrong == 0);
+  scratch.resize(c.st);
+  CHECK(SP::internal::move_border_faces_to_their_primitives(c.st, s, patches, 0, scratch));
+  REQUIRE(c.first_row_faces == 2 * 2); // one cell of two triangles in each of the two rows
+  CHECK(c.wrong(patches) == 0);
   // with freeform_border_share = 0 no face lies on a primitive strictly: nothing moves
   s.automatic.freeform_border_share = 0.;
-  patches = before;
-  CHECK_FALSE(SP::internal::move_border_faces_to_their_primitives(st, s, patches, 0, scratch));
+  patches = c.patches;
+  CHECK_FALSE(SP::internal::move_border_faces_to_their_primitives(c.st, s, patches, 0, scratch));
 }
 
 TEST_CASE("a fine fillet's first row strictly on a sliver plane's patch: it goes to the fillet", "[g2][automatic][primitive]")
@@ -907,42 +925,17 @@ TEST_CASE("a fine fillet's first row strictly on a sliver plane's patch: it goes
   // (5 degrees, 0.025 of its mean edge of about 1.9): strictly on the floor. Their nodes lie on
   // the fillet's cylinder exactly, and the rest of the fillet fits it exactly: the first row
   // joins the fillet, and nothing else moves. With closer_primitive_ratio = 0 nothing moves.
-  Profile p;
-  p.add_line(-6., 0., -1., 0., 2);
-  p.add_arc(-1., 1., 1., -0.5 * CGAL_PI, 0., 16);
-  p.add_line(0., 1., 0., 6., 2);
-  const Mesh m = to_mesh(extrusion_soup(p, 6., 12));
-  SP::internal::Mesh_state st;
-  build_state_of_one_g1_patch(m, st);
-  std::vector<int> truth;
-  std::vector<char> first_row;
-  for(auto f : m.faces())
-  {
-    const Point q = centroid(m, f);
-    truth.push_back(q.x() < -1. - 1e-9 ? 0 : q.y() > 1. + 1e-9 ? 2 : 1);
-    first_row.push_back(truth.back() == 1 && q.y() < 1. - std::cos(CGAL_PI / 32.));
-  }
-  SP::internal::Patch_set patches;
-  for(auto f : m.faces())
-    patches.labels.push_back(SP::internal::Index(first_row[f.idx()] ? 0 : truth[f.idx()]));
-  patches.rebuild_faces(3);
-  patches.markers.resize(3);
-  const SP::internal::Patch_set before = patches;
+  Fillet_first_row_case c(2, 16, 12);
+  SP::internal::Patch_set patches = c.patches;
   SP::G2_settings s;
   SP::internal::G2_scratch scratch;
-  scratch.resize(st);
-  CHECK(SP::internal::move_border_faces_to_their_primitives(st, s, patches, 0, scratch));
-  std::size_t wrong = 0, first_row_faces = 0;
-  for(auto f : m.faces())
-  {
-    wrong += patches.labels[f.idx()] != SP::internal::Index(truth[f.idx()]);
-    first_row_faces += first_row[f.idx()];
-  }
-  REQUIRE(first_row_faces == 12 * 2); // a cell of two triangles in each of the 12 rows along
-  CHECK(wrong == 0);
+  scratch.resize(c.st);
+  CHECK(SP::internal::move_border_faces_to_their_primitives(c.st, s, patches, 0, scratch));
+  REQUIRE(c.first_row_faces == 12 * 2); // a cell of two triangles in each of the 12 rows along
+  CHECK(c.wrong(patches) == 0);
   s.automatic.closer_primitive_ratio = 0.;
-  patches = before;
-  CHECK_FALSE(SP::internal::move_border_faces_to_their_primitives(st, s, patches, 0, scratch));
+  patches = c.patches;
+  CHECK_FALSE(SP::internal::move_border_faces_to_their_primitives(c.st, s, patches, 0, scratch));
 }
 
 namespace {

@@ -1348,72 +1348,112 @@ inline void split_into_connected_pieces(const Mesh_state& st, Patch_set& patches
 // change; the face lists stay increasing, so a kept fit is the one a refit would give
 // (refitting every patch in every round: 17.0 s against 11.1 s for the whole automatic mode,
 // summed over the scorer's 247 meshes, with the same patches). Returns whether any face moved.
+// Step 5's tests of a face against a patch's own primitive (see own_fit_of), made when first
+// needed and kept in `own` until the patch changes.
+class Border_face_tests
+{
+public:
+  Border_face_tests(const Mesh_state& st, const G2_settings& s, const Patch_set& patches, std::vector<Own_fit>& own,
+                    G2_scratch& scratch)
+    : m_st(st), m_s(s), m_patches(patches), m_own(own), m_scratch(scratch),
+      m_tolerance(s.automatic.primitive_growth_tolerance),
+      m_minimum_cosine(std::cos(s.automatic.merge_normal_angle * CGAL_PI / 180.)),
+      m_share(s.automatic.freeform_border_share),
+      m_strict_cosine(std::cos(m_share * s.automatic.merge_normal_angle * CGAL_PI / 180.))
+  {}
+  // whether `faces` lie on and along their primitive `fit` (fitted when fit.faces is 0)
+  bool on_primitive(const std::vector<Index>& faces, Own_fit& fit) const
+  {
+    if(fit.faces == 0) fit = own_fit_of(m_st, m_s, faces, m_scratch.node_seen);
+    return fit.along && fit.fit.primitive.kind != Fitted_primitive::NONE &&
+           fit.fit.residual_per_edge <= m_s.automatic.maximum_merge_residual;
+  }
+  bool lies_on(Index f, const Patch_fit& fit) const { return face_lies_on(m_st, f, fit, m_tolerance, m_minimum_cosine); }
+  // within `freeform_border_share` of both tolerances
+  bool lies_strictly_on(Index f, const Patch_fit& fit) const
+  {
+    return m_share > 0. && face_lies_on(m_st, f, fit, m_share * m_tolerance, m_strict_cosine);
+  }
+  bool lies_on_patch(Index f, Index p) const { return on_primitive(m_patches.faces[p], m_own[p]) && lies_on(f, m_own[p].fit); }
+  bool lies_strictly_on_patch(Index f, Index p) const
+  {
+    return on_primitive(m_patches.faces[p], m_own[p]) && lies_strictly_on(f, m_own[p].fit);
+  }
+  // f lies on q's primitive, which fits its patch exactly, far closer than on p's (see
+  // `closer_primitive_ratio`)
+  bool lies_much_closer_to(Index f, Index q, Index p) const
+  {
+    const G2_automatic_settings& a = m_s.automatic;
+    if(!(a.closer_primitive_ratio > 0.) || !lies_strictly_on_patch(f, q) || !(m_own[q].fit.residual_per_edge <= a.exact_primitive_residual))
+      return false;
+    const double to_own = face_distance_to_primitive(m_st.arrays, f, m_own[p].fit.primitive);
+    return to_own > a.closer_primitive_floor * longest_edge(m_st, f) &&
+           face_distance_to_primitive(m_st.arrays, f, m_own[q].fit.primitive) <= a.closer_primitive_ratio * to_own;
+  }
+
+private:
+  const Mesh_state& m_st;
+  const G2_settings& m_s;
+  const Patch_set& m_patches;
+  std::vector<Own_fit>& m_own;
+  G2_scratch& m_scratch;
+  double m_tolerance, m_minimum_cosine, m_share, m_strict_cosine;
+};
+
+// Step 5's candidate moves of one round, (face, the patch it joins): each face on a border in
+// its G1 patch that lies off its patch's primitive and on a neighbour's, loosely on its own and
+// strictly on a neighbour's, or strictly on its own and far closer on an exact neighbour's.
+inline std::vector<std::pair<Index, Index>> border_face_moves(const Mesh_state& st, const G2_settings& s,
+                                                              const Patch_set& patches, std::size_t first_domain,
+                                                              const Border_face_tests& tests)
+{
+  const Face_graph_arrays& a = st.arrays;
+  auto automatic = [&](Index f) { return patches.labels[f] >= first_domain && s.user_markers.count(st.g1[f]) == 0; };
+  std::vector<std::pair<Index, Index>> moves;
+  for(Index f = 0; f < a.number_of_faces; ++f)
+  {
+    if(!automatic(f)) continue;
+    const Index p = patches.labels[f];
+    // asked: a neighbour in another patch was met; loosely / strictly: f lies on its own
+    // primitive, not within the share / within it
+    bool asked = false, loosely = false, strictly = false;
+    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+    {
+      const Index g = a.corner_neighbor[c];
+      if(g == NO_FACE || !automatic(g) || patches.labels[g] == p || st.g1[g] != st.g1[f] || st.barrier_corner[c]) continue;
+      if(!asked)
+      {
+        asked = true;
+        if(tests.lies_on_patch(f, p))
+        {
+          strictly = tests.lies_strictly_on_patch(f, p);
+          loosely = !strictly;
+        }
+      }
+      const Index q = patches.labels[g];
+      if(strictly ? tests.lies_much_closer_to(f, q, p) : loosely ? tests.lies_strictly_on_patch(f, q) : tests.lies_on_patch(f, q))
+      {
+        moves.emplace_back(f, q);
+        break;
+      }
+    }
+  }
+  return moves;
+}
+
 inline bool move_border_faces_to_their_primitives(const Mesh_state& st, const G2_settings& s, Patch_set& patches,
                                                   std::size_t first_domain, G2_scratch& scratch)
 {
   const Face_graph_arrays& a = st.arrays;
-  const double tolerance = s.automatic.primitive_growth_tolerance;
-  const double minimum_cosine = std::cos(s.automatic.merge_normal_angle * CGAL_PI / 180.);
-  auto automatic = [&](Index f) { return patches.labels[f] >= first_domain && s.user_markers.count(st.g1[f]) == 0; };
   std::vector<Index> region(a.number_of_faces, NO_FACE), queue;
   std::vector<char> leaving(a.number_of_faces, 0);
   std::vector<Own_fit> own; // each patch's own primitive (see above), kept across rounds
+  const Border_face_tests tests(st, s, patches, own, scratch);
   bool moved_any = false;
   for(std::size_t round = 0; round < s.automatic.border_face_rounds; ++round)
   {
     own.resize(patches.size());
-    auto on_primitive = [&](const std::vector<Index>& faces, Own_fit& fit) {
-      if(fit.faces == 0) fit = own_fit_of(st, s, faces, scratch.node_seen);
-      return fit.along && fit.fit.primitive.kind != Fitted_primitive::NONE &&
-             fit.fit.residual_per_edge <= s.automatic.maximum_merge_residual;
-    };
-    auto lies_on_patch = [&](Index f, Index p) {
-      return on_primitive(patches.faces[p], own[p]) && face_lies_on(st, f, own[p].fit, tolerance, minimum_cosine);
-    };
-    const double share = s.automatic.freeform_border_share;
-    const double strict_cosine = std::cos(share * s.automatic.merge_normal_angle * CGAL_PI / 180.);
-    auto lies_strictly_on_patch = [&](Index f, Index p) {
-      return share > 0. && on_primitive(patches.faces[p], own[p]) &&
-             face_lies_on(st, f, own[p].fit, share * tolerance, strict_cosine);
-    };
-    // f lies on q's primitive, which fits its patch exactly, far closer than on p's (see
-    // `closer_primitive_ratio`)
-    auto lies_much_closer_to = [&](Index f, Index q, Index p) {
-      if(!(s.automatic.closer_primitive_ratio > 0.) || !lies_strictly_on_patch(f, q) ||
-         !(own[q].fit.residual_per_edge <= s.automatic.exact_primitive_residual))
-        return false;
-      const double to_own = face_distance_to_primitive(a, f, own[p].fit.primitive);
-      return to_own > s.automatic.closer_primitive_floor * longest_edge(st, f) &&
-             face_distance_to_primitive(a, f, own[q].fit.primitive) <= s.automatic.closer_primitive_ratio * to_own;
-    };
-    std::vector<std::pair<Index, Index>> moves; // (face, the patch it joins)
-    for(Index f = 0; f < a.number_of_faces; ++f)
-    {
-      if(!automatic(f)) continue;
-      const Index p = patches.labels[f];
-      // asked: a neighbour in another patch was met; loosely: f lies on its own primitive, not within the share
-      bool asked = false, loosely = false, strictly = false;
-      for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
-      {
-        const Index g = a.corner_neighbor[c];
-        if(g == NO_FACE || !automatic(g) || patches.labels[g] == p || st.g1[g] != st.g1[f] || st.barrier_corner[c]) continue;
-        if(!asked)
-        {
-          asked = true;
-          if(lies_on_patch(f, p))
-          {
-            strictly = lies_strictly_on_patch(f, p);
-            loosely = !strictly;
-          }
-        }
-        const Index q = patches.labels[g];
-        if(strictly ? lies_much_closer_to(f, q, p) : loosely ? lies_strictly_on_patch(f, q) : lies_on_patch(f, q))
-        {
-          moves.emplace_back(f, q);
-          break;
-        }
-      }
-    }
+    const std::vector<std::pair<Index, Index>> moves = border_face_moves(st, s, patches, first_domain, tests);
     // A patch on no primitive gives only the faces off the primitive of what is left of it,
     // when that lies on one: a fillet's faces next to its tangent neighbours lie on theirs
     // too. When it lies on none, the patch is freeform (a B-spline fillet whose faces next to
@@ -1428,11 +1468,11 @@ inline bool move_border_faces_to_their_primitives(const Mesh_state& st, const G2
       const Index p = patches.labels[fq.first];
       if(examined[p]) continue;
       examined[p] = 1;
-      if(on_primitive(patches.faces[p], own[p])) continue;
+      if(tests.on_primitive(patches.faces[p], own[p])) continue;
       std::vector<Index> rest;
       for(Index f : patches.faces[p])
         if(!leaving[f]) rest.push_back(f);
-      if(!rest.empty() && !on_primitive(rest, rest_fit[p])) rest_fit[p].along = false; // then the strict test
+      if(!rest.empty() && !tests.on_primitive(rest, rest_fit[p])) rest_fit[p].along = false; // then the strict test
     }
     std::vector<Index> left, joined;
     for(const auto& fq : moves)
@@ -1440,8 +1480,7 @@ inline bool move_border_faces_to_their_primitives(const Mesh_state& st, const G2
       leaving[fq.first] = 0;
       const Index p = patches.labels[fq.first];
       const Own_fit& rest = rest_fit[p];
-      if(rest.faces != 0 && (rest.along ? face_lies_on(st, fq.first, rest.fit, tolerance, minimum_cosine)
-                                        : !(share > 0. && face_lies_on(st, fq.first, own[fq.second].fit, share * tolerance, strict_cosine))))
+      if(rest.faces != 0 && (rest.along ? tests.lies_on(fq.first, rest.fit) : !tests.lies_strictly_on(fq.first, own[fq.second].fit)))
         continue;
       left.push_back(p);
       joined.push_back(fq.second);

@@ -600,6 +600,49 @@ TEST_CASE("the refinement takes a fit from tilted normals to the surface its poi
   }
 }
 
+TEST_CASE("few points per parameter: the refinement is kept only when it reaches an exact fit", "[g2][primitive]")
+{
+  // A 4 x 4 grid, under 4 points per parameter of a torus (7) or a cone (6), as two pieces of
+  // a corner torus of 27 faces hold (18 nodes). On the torus they lie on, the refinement from
+  // normals tilted by 2.3 degrees reaches it (1e-6 of the size, the fits' rounding as above);
+  // on a surface of no primitive family it could only bend a primitive through a few points,
+  // so the refined fit is dropped and the result is the algebraic one.
+  using V = Eigen::Vector3d;
+  const std::size_t steps = SP::G2_automatic_settings().primitive_refinement_steps;
+  const std::vector<Exact_surface> surfaces = exact_surfaces();
+  const Exact_surface torus = surfaces.back(); // torus 3 / 1
+  REQUIRE(std::string(torus.name) == "torus 3 / 1");
+  const Exact_surface wavy{"wavy", [](double u, double v) { return V(u, v, 0.3 * u * u * v + 0.2 * std::sin(2. * v)); },
+                           [](double u, double v) { return V(-0.6 * u * v, -(0.3 * u * u + 0.4 * std::cos(2. * v)), 1.).normalized(); },
+                           [](double, double) { return std::array<double, 2>{0., 0.}; }};
+  for(const Exact_surface* surface : {&torus, &wavy})
+  {
+    std::vector<Eigen::Vector3d> points, tilted;
+    for(int i = 0; i < 4; ++i)
+      for(int j = 0; j < 4; ++j)
+      {
+        const double u = -0.8 + 1.6 * i / 3., v = -1.2 + 2.4 * j / 3.;
+        const V n = surface->normal(u, v), across = n.cross(V(0.3, -0.5, 0.8)).normalized();
+        points.push_back(surface->point(u, v));
+        tilted.push_back((n + 0.04 * std::sin(1.7 * i + 2.3 * j) * across).normalized());
+      }
+    const auto algebraic = SP::internal::fit_primitive(points, tilted, SP::internal::Primitive_family::ALSO_REVOLUTION);
+    const auto refined = SP::internal::fit_primitive(points, tilted, SP::internal::Primitive_family::ALSO_REVOLUTION, {}, steps);
+    INFO(surface->name << ": algebraic " << algebraic.relative_residual << " (kind " << int(algebraic.kind) << "), refined "
+                       << refined.relative_residual << " (kind " << int(refined.kind) << ")");
+    if(surface == &torus)
+    {
+      CHECK(algebraic.relative_residual > 2e-5); // there is something to refine
+      CHECK(refined.relative_residual < 1e-6);
+    }
+    else
+    {
+      CHECK(algebraic.relative_residual > 1e-3); // far from every primitive
+      CHECK(refined.relative_residual == Approx(algebraic.relative_residual));
+    }
+  }
+}
+
 TEST_CASE("nodes on a cylinder's two end circles fit the cylinder, not the sphere through them", "[g2][primitive]")
 {
   // A CAD tessellation's hole wall: every node on one of its two end circles (radius 2, 3

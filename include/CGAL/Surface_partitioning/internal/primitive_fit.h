@@ -287,22 +287,24 @@ inline Fitted_primitive moved_primitive(const Fitted_primitive& f, const Eigen::
 // `step_points` of the points, evenly spread, with the Jacobian by forward differences; each
 // step is judged on all of them. On all points and with a stored Jacobian, the steps took 40 %
 // of a whole run's time (perf, `ps_occt_linkrods` medium).
-// Fewer than `minimum_points_per_parameter` points per parameter are not refined: a union of
-// a few strips of a coarse tessellation (13 nodes on two arcs and a flat between them) then
-// fits a torus, and merges (session 22: 2, 4 and 8 gave the STL coarse recall 0.796, 0.811
-// and 0.804, the random coarse 0.876, 0.868 and 0.861). Session 24, with exact fits told
-// apart by the faces' normals: 2, 3 and 4 gave the random medium recall 0.953, 0.951 and
-// 0.948 and the STL coarse 0.875, 0.872 and 0.864 (the pieces of `rand_0022`'s corner tori of
-// 27 faces, 18 nodes in a pair, fit one torus and merge), but at 2 and 3 a B-spline fillet of
-// `rand_0026` medium splits in two (the test "fillets that curvature cannot tell apart") and
-// coarse quads lose up to 0.018 of RI (`rand_0037`, `rand_0027`): 4 stays.
-inline void refine_fit(const std::vector<Eigen::Vector3d>& q, const std::vector<unsigned char>& group,
-                       Fitted_primitive& best, std::size_t steps)
+// Fewer than `minimum_points_per_parameter` points per parameter are refined only into an
+// exact fit (exact_fit_residual), and fewer than `minimum_points_per_parameter_if_exact` not at
+// all: a union of a few strips of a coarse tessellation (13 nodes on two arcs and a flat
+// between them) then fits a torus that it does not lie on, and merges (session 22: 2, 4 and 8
+// points per parameter gave the STL coarse recall 0.796, 0.811 and 0.804, the random coarse
+// 0.876, 0.868 and 0.861). Session 24, with exact fits told apart by the faces' normals: 2, 3
+// and 4 gave the random medium recall 0.953, 0.951 and 0.948, but at 2 and 3 a B-spline fillet
+// of `rand_0026` medium split in two and coarse quads lost up to 0.018 of RI. Session 25:
+// refined from 2 per parameter only when the fit becomes exact, the pieces of `rand_0022`'s
+// corner tori (27 faces, 18 nodes in a pair) fit one torus to 4e-8 edge lengths and merge; a
+// B-spline's do not: random medium recall 0.948 -> 0.953, coarse 0.904 -> 0.908, exact counts
+// on random medium 0.67 -> 0.70; `plate_holes` coarse quads lose a hole wall (0.974 -> 0.969
+// on cad coarse), where a crease is off a chord kink by 8.2 degrees against 7.9 allowed.
+inline void refine_steps(const std::vector<Eigen::Vector3d>& q, const std::vector<unsigned char>& group,
+                         Fitted_primitive& best, std::size_t steps)
 {
   typedef Eigen::Matrix<double, 7, 1> Step;
-  const int minimum_points_per_parameter = 4;
   const int k = refinable_parameters(best);
-  if(k == 0 || !std::isfinite(best.relative_residual) || q.size() < std::size_t(minimum_points_per_parameter * k)) return;
   const std::size_t step_points = 256, stride = (q.size() + step_points - 1) / step_points;
   const double eps = 1e-7;
   for(std::size_t step = 0; step < steps && best.relative_residual > 0.; ++step)
@@ -327,6 +329,23 @@ inline void refine_fit(const std::vector<Eigen::Vector3d>& q, const std::vector<
     keep_better_fit(best, moved_primitive(best, d), q, group);
     if(!(best.relative_residual < 0.99 * before)) return;
   }
+}
+
+inline void refine_fit(const std::vector<Eigen::Vector3d>& q, const std::vector<unsigned char>& group,
+                       Fitted_primitive& best, std::size_t steps)
+{
+  const int minimum_points_per_parameter = 4, minimum_points_per_parameter_if_exact = 2;
+  const int k = refinable_parameters(best);
+  if(k == 0 || !std::isfinite(best.relative_residual) || q.size() < std::size_t(minimum_points_per_parameter_if_exact * k)) return;
+  if(q.size() < std::size_t(minimum_points_per_parameter * k))
+  {
+    // few points per parameter: the steps are kept only if they reach an exact fit
+    Fitted_primitive refined = best;
+    refine_steps(q, group, refined, steps);
+    if(refined.relative_residual <= exact_fit_residual) best = refined;
+    return;
+  }
+  refine_steps(q, group, best, steps);
 }
 
 // keep_better_fit for `candidate` refined by at most `refinement_steps` steps first (refine_fit),

@@ -264,6 +264,19 @@ TEST_CASE("plates whose fillets are one or two elements wide: the planes come ap
   }
 }
 
+TEST_CASE("a tessellation's fillets and corner tori in one patch that fits a sphere loosely: it splits", "[hybrid][data][tessellated]")
+{
+  // rand_0007's STL fine export: cylindrical fillets of 32 faces and the tori they run into,
+  // one radius, in one patch of 337 faces that fits a sphere at 0.012 mean edge lengths
+  // (RMS), while each of its pieces fits its own primitive to 1e-4. The misfit split looked
+  // only beyond 0.05 and left it whole: recall 0.52; from 0.005 it splits: 0.70.
+  const std::string stem = std::string(SP_SHARED_DATA_DIR) + "/tessellated/random/rand_0007_stl_fine_tri";
+  if(!std::ifstream(stem + ".off")) SP_SKIP(stem << ".off is absent; the loose misfit did not run");
+  const sp_bench::Scores s = score_file(stem + ".off", stem + ".labels");
+  INFO(s.patches << " patches, RI " << s.rand_index << ", recall " << s.patch_recall);
+  CHECK(s.patch_recall >= 0.65);
+}
+
 TEST_CASE("CAD tessellations: segment mIoU and patch recall of each family", "[hybrid][data][tessellated]")
 {
   // The STL exports of the development parts (../shared/data/tessellated: cad, 12 of random,

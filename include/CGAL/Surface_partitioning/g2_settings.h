@@ -262,7 +262,7 @@ struct G2_automatic_settings
   /// minimum cluster size leave at most `maximum_misfit_leftover` of its faces off every
   /// primitive, and stays whole (freeform) otherwise
   bool split_misfits = true;
-  double minimum_misfit_residual = 0.05;    ///< see `split_misfits`, >= 0
+  double minimum_misfit_residual = 0.005;   ///< see `split_misfits`, >= 0
   std::size_t maximum_misfit_pieces = 64;   ///< see `split_misfits`, >= 2
   double maximum_misfit_leftover = 0.1;     ///< see `split_misfits`, in [0, 1]
   std::size_t misfit_seed_faces = 16;       ///< faces of a seed, >= 6

@@ -122,6 +122,40 @@ TEST_CASE("a fillet two rows wide is a cylinder, a torus fillet round a hole a t
   CHECK(round.major_radius == Approx(R).epsilon(0.01));
 }
 
+TEST_CASE("a hole wall one sliver high, its nodes on its two end circles, is a cylinder, not a sphere", "[classification]")
+{
+  // A CAD tessellation's hole wall: one row of slivers between the two end circles (radius 5,
+  // height 2.5). A sphere passes through both circles as exactly as the cylinder, and comes
+  // first as the simpler primitive; the faces' own normals tell them apart: at the slivers'
+  // centroids the sphere's tilt by 5 degrees. The nodes' estimated normals cannot, on a wall
+  // one element high. Told apart with G2's margin (0.01 of the mean 1 - |cos|), 31 walls of
+  // the tessellations (pure patches) came out spheres; with 0.001, 11.
+  const SP::Patch_surface wall = classify(cylinder_soup(5., 2.5, 48, 1));
+  INFO("type " << int(wall.type) << ", radius " << wall.radius << ", residual " << wall.rms_residual);
+  CHECK(wall.type == SP::Surface_type::CYLINDER);
+  CHECK(wall.radius == Approx(5.).epsilon(1e-6)); // the nodes lie on it
+  CHECK(std::abs(wall.axis[2]) == Approx(1.).margin(1e-6));
+}
+
+TEST_CASE("no patch is called a primitive that misses it: a plane bent by 3 degrees is freeform", "[classification]")
+{
+  // Issue 30, item 4. A sheet 10 long with a bend of 0.05 rad in the middle (a crease G1 does
+  // not see): its best plane misses its nodes by 0.07 (RMS), an eighth of a mean edge length,
+  // and every other primitive by more than the report's 0.02: freeform. Until session 25 the
+  // feature map alone called it a plane (its nodes' curvatures are 0 but on the crease).
+  // Unbent, it is a plane.
+  auto sheet = [](double bend) {
+    return grid_soup(20, 10, false, false, [bend](double u, double v) {
+      const double x = 10. * u - 5.;
+      return Point(x, 5. * v, std::abs(x) * std::tan(bend));
+    });
+  };
+  CHECK(classify(sheet(0.)).type == SP::Surface_type::PLANE);
+  const SP::Patch_surface bent = classify(sheet(0.05));
+  INFO("type " << int(bent.type) << ", residual " << bent.rms_residual);
+  CHECK(bent.type == SP::Surface_type::FREEFORM);
+}
+
 TEST_CASE("freeform: an extruded ellipse, whose constant curvature is zero, is no torus", "[classification]")
 {
   // Regression: a developable patch that is neither a cylinder nor a cone (one principal curvature

@@ -3,8 +3,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Beyond the paper: each patch is classified as plane, cylinder, cone, sphere, torus or
-// freeform from its nodal curvatures (the feature map of the paper's Figure 3), and the
-// primitive's parameters are fitted: normal, radius, axis, apex, half angle.
+// freeform by the primitive that fits its nodes (the paper's Figure 3 reads the type from the
+// nodal curvatures; see classify_patch), with the primitive's parameters: normal, radius,
+// axis, apex, half angle.
 
 #ifndef CGAL_SURFACE_PARTITIONING_SURFACE_CLASSIFICATION_H
 #define CGAL_SURFACE_PARTITIONING_SURFACE_CLASSIFICATION_H
@@ -220,11 +221,24 @@ inline void gather_face_samples(const Mesh_state& st, const std::vector<Index>& 
   if(out.area > 0.) out.centroid = scale(out.centroid, 1. / out.area);
 }
 
-// The parameters of a patch of type `type` (the feature map's) from the least-squares fit of
-// that kind (internal/primitive_fit.h, the fits of G2 too) to its nodes and their normals,
-// and the RMS distance of all of its nodes to them. False when the fit fails (the patch is
-// then reported freeform).
-inline bool fit_surface(const Patch_samples& x, Surface_type type, Patch_surface& s)
+// The Gauss-Newton steps by which the report's cylinders, cones and tori are refined from
+// their algebraic fits (refine_fit; the automatic G2 mode's default too).
+constexpr std::size_t report_refinement_steps = 3;
+// A patch is reported as a primitive when the nodes' RMS distance to it is within this share
+// of its mean edge length (session 25: 0.02, 0.05 and 0.1 gave 97.9, 96.5 and 94.0 % of the
+// area of random coarse the CAD type, 97.8, 98.2 and 98.0 % of random medium; coarse B-spline
+// faces fit cylinders within 0.05).
+constexpr double report_fit_tolerance = 0.02;
+// Fits within this share of the mean edge length pass through the nodes (to the file's
+// precision, as G2's exact_primitive_residual); two of them are told apart by their normals.
+constexpr double report_exact_residual = 1e-4;
+
+// The parameters of a patch of type `type` from the least-squares fit of that kind
+// (internal/primitive_fit.h, the fits of G2 too) to its nodes and their normals (the
+// cylinder's axis from `cylinder_axis_normals` when given), and the RMS distance of all of
+// its nodes to them. False when the fit fails.
+inline bool fit_surface(const Patch_samples& x, Surface_type type, Patch_surface& s,
+                        const std::vector<Eigen::Vector3d>* cylinder_axis_normals = nullptr)
 {
   Fitted_primitive::Kind kind = Fitted_primitive::NONE;
   switch(type)
@@ -236,7 +250,9 @@ inline bool fit_surface(const Patch_samples& x, Surface_type type, Patch_surface
     case Surface_type::TORUS: kind = Fitted_primitive::REVOLVED_CIRCLE; break;
     case Surface_type::FREEFORM: return false;
   }
-  const Fitted_primitive f = fit_primitive_of_kind(x.fit_points, x.fit_normals, kind);
+  const Fitted_primitive f = fit_primitive_of_kind(
+    x.fit_points, kind == Fitted_primitive::CYLINDER && cylinder_axis_normals ? *cylinder_axis_normals : x.fit_normals,
+    kind, report_refinement_steps);
   if(f.kind != kind) return false;
   auto unscaled = [&](const Eigen::Vector3d& q) { return to_vec(f.origin + f.scale * q); };
   s.type = type;
@@ -284,19 +300,6 @@ inline bool fit_surface(const Patch_samples& x, Surface_type type, Patch_surface
   return true;
 }
 
-// Surfaces of revolution: the axis is the direction the normals vary least along (the
-// smallest eigenvector of the normals' covariance about their mean).
-inline Vec3 axis_of_revolution(const std::vector<Vec3>& normals)
-{
-  Eigen::Vector3d m = Eigen::Vector3d::Zero();
-  for(const Vec3& n : normals) m += to_eigen(n);
-  m /= double(normals.size());
-  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-  for(const Vec3& n : normals) { const Eigen::Vector3d d = to_eigen(n) - m; C += d * d.transpose(); }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(C);
-  return normalized(to_vec(eig.eigenvectors().col(0)));
-}
-
 // A freeform surface with the medians of `s` (a fit that failed leaves nothing else).
 inline Patch_surface freeform(const Patch_surface& s)
 {
@@ -306,25 +309,68 @@ inline Patch_surface freeform(const Patch_surface& s)
   return f;
 }
 
-// A patch the feature map calls a cone: the cone, unless a cylinder fits it nearly as well (a
-// cone of half angle 0.03-0.2 degrees, on fillets one or two rows wide whose face normals take
-// two directions, so that the normals' axis is anyone in a plane) or a torus fits it much
-// better (a torus fillet round a hole, whose small curvature reads as zero). Each candidate
-// with fewer parameters stays unless the next halves its RMS residual; freeform when none fits.
-inline Patch_surface simplest_fitting_revolution(const Patch_samples& x, const Patch_surface& medians)
+// The unit normal at p of the primitive that `s` reports, up to sign (zero for freeform).
+inline Vec3 surface_normal(const Patch_surface& s, const Vec3& p)
 {
-  Patch_surface best = freeform(medians);
-  for(Surface_type type : {Surface_type::CYLINDER, Surface_type::CONE, Surface_type::TORUS})
+  const Vec3 d = sub(p, s.point), radial = normalized(sub(d, scale(s.axis, dot(d, s.axis))));
+  switch(s.type)
   {
-    Patch_surface candidate = freeform(medians);
-    if(fit_surface(x, type, candidate) &&
-       (best.type == Surface_type::FREEFORM || candidate.rms_residual < 0.5 * best.rms_residual))
-      best = candidate;
+    case Surface_type::PLANE: return s.normal;
+    case Surface_type::SPHERE: return normalized(d);
+    case Surface_type::CYLINDER: return radial;
+    case Surface_type::CONE:
+    {
+      const double t = s.half_angle * CGAL_PI / 180.;
+      return sub(scale(radial, std::cos(t)), scale(s.axis, std::sin(t)));
+    }
+    case Surface_type::TORUS: return normalized(sub(d, scale(radial, s.major_radius)));
+    case Surface_type::FREEFORM: break;
   }
-  return best;
+  return {0., 0., 0.};
 }
 
-// The feature map (paper, Figure 3): which principal curvatures are constant, and which are zero.
+// The mean of 1 - |cos| between the primitive's normals and the faces' own at their centroids.
+inline double normal_disagreement(const Patch_surface& s, const Patch_samples& x)
+{
+  double sum = 0.;
+  for(std::size_t i = 0; i < x.face_points.size(); ++i)
+    sum += 1. - std::abs(dot(surface_normal(s, x.face_points[i]), normalized(x.face_normals[i])));
+  return sum / double((std::max)(x.face_points.size(), std::size_t(1)));
+}
+
+// Whether `candidate`, a primitive with more parameters, fits clearly better than `best`: by
+// half the RMS residual; or, when both pass through the nodes (within `exact`), by normals
+// that agree with the faces' better, by 0.001 of the mean 1 - |cos| (2.6 degrees everywhere),
+// as the fits of G2 tell exact fits apart (fits_better): the nodes of a CAD tessellation's
+// hole wall lie on its two end circles, and so does a sphere, whose normals at the slivers'
+// centroids tilt by 5 degrees on a wall half as high as its radius. G2's margin, 0.01, left
+// 31 such walls of the tessellations spheres.
+inline bool clearly_closer(const Patch_surface& candidate, const Patch_surface& best, double exact, const Patch_samples& x)
+{
+  if(best.rms_residual <= exact)
+    return candidate.rms_residual <= exact && normal_disagreement(candidate, x) < normal_disagreement(best, x) - 0.001;
+  return candidate.rms_residual < 0.5 * best.rms_residual;
+}
+
+inline double mean_edge_length(const Mesh_state& st, const std::vector<Index>& faces)
+{
+  const Face_graph_arrays& a = st.arrays;
+  double sum = 0.;
+  std::size_t edges = 0;
+  for(Index f : faces)
+    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c, ++edges)
+      sum += norm(sub(a.point(a.corner_vertex[next_corner(a, f, c)]), a.point(a.corner_vertex[c])));
+  return edges == 0 ? 0. : sum / double(edges);
+}
+
+// A patch's surface: the simplest primitive (plane, sphere, cylinder, cone, torus: by their
+// numbers of parameters) whose RMS distance to the nodes is within `report_fit_tolerance` of
+// the patch's mean edge length, a more complex one only where it fits clearly better
+// (clearly_closer); freeform when none is within it. The cylinder is fitted with its axis from
+// the nodes' estimated normals and from the faces' own (a hole wall's sharp ends tilt the
+// nodes' normals along the axis; see fit_primitive). A patch of fewer than 6 nodes with an
+// estimate is no fit: a plane (the mean normal through the centroid) when its curvatures are
+// flat, else freeform.
 inline Patch_surface classify_patch(const Mesh_state& st, const std::vector<Index>& faces)
 {
   Patch_surface s;
@@ -332,49 +378,38 @@ inline Patch_surface classify_patch(const Mesh_state& st, const std::vector<Inde
   gather_node_samples(st, faces, x);
   gather_face_samples(st, faces, x);
   if(x.k1.empty() || x.face_points.empty() || !(x.area > 0.)) return s;
-
   s.median_k1 = quantile(x.k1, 0.5);
   s.median_k2 = quantile(x.k2, 0.5);
-  Bounding_box box;
-  for(const Vec3& p : x.points) box.add(p);
-  const double kmax = std::max(std::abs(s.median_k1), std::abs(s.median_k2));
-  const double flat = 0.05 / std::max(box.diagonal(), 1e-300); // a bend of under 3 degrees over the patch
-  auto spread = [](const std::vector<double>& v) { return quantile(v, 0.9) - quantile(v, 0.1); };
-  const double tol = 0.15 * kmax + flat;
-  const bool k1_const = spread(x.k1) < tol, k2_const = spread(x.k2) < tol;
-  const bool k1_zero = k1_const && std::abs(s.median_k1) < tol;
-  const bool k2_zero = k2_const && std::abs(s.median_k2) < tol;
-
-  if(kmax < flat)
+  if(x.fit_points.size() < 6)
   {
-    if(fit_surface(x, Surface_type::PLANE, s)) return s;
-    // too few nodes for a fit: the plane of the mean normal through the centroid
+    Bounding_box box;
+    for(const Vec3& p : x.points) box.add(p);
+    const double flat = 0.05 / (std::max)(box.diagonal(), 1e-300); // a bend of under 3 degrees over the patch
+    if((std::max)(std::abs(s.median_k1), std::abs(s.median_k2)) >= flat) return s;
     s.type = Surface_type::PLANE;
     s.normal = normalized(x.mean_normal);
     s.point = x.centroid;
     s.rms_residual = x.rms_to([&](const Vec3& p) { return surface_distance(s, p); });
     return s;
   }
-  if(std::abs(s.median_k1 - s.median_k2) < tol && k1_const && k2_const)
-    return fit_surface(x, Surface_type::SPHERE, s) ? s : freeform(s);
-  if(k1_zero || k2_zero)
-  {
-    const Vec3 axis = axis_of_revolution(x.face_normals);
-    // n . axis: constant 0 on a cylinder, a constant non-zero on a cone
-    std::vector<double> normal_along_axis;
-    for(const Vec3& n : x.face_normals) normal_along_axis.push_back(dot(n, axis));
-    const double median_along_axis = quantile(normal_along_axis, 0.5);
-    if(spread(k1_zero ? x.k2 : x.k1) < tol && std::abs(median_along_axis) < 0.05)
-      return fit_surface(x, Surface_type::CYLINDER, s) ? s : freeform(s);
-    if(std::abs(median_along_axis) >= 0.05 && std::abs(median_along_axis) < 0.995)
-      return simplest_fitting_revolution(x, s);
-    s.axis = axis;
-  }
-  // the tube curvature is constant, the other varies around the tube; a constant zero
-  // curvature is no tube's (an extrusion of a freeform profile)
-  if(k1_const != k2_const && !k1_zero && !k2_zero && fit_surface(x, Surface_type::TORUS, s)) return s;
-  s.type = Surface_type::FREEFORM;
-  return s;
+  const double edge = mean_edge_length(st, faces), tolerance = report_fit_tolerance * edge,
+               exact = report_exact_residual * edge;
+  std::vector<Eigen::Vector3d> face_normals;
+  for(const Vec3& n : x.face_normals) face_normals.push_back(to_eigen(normalized(n)));
+  Patch_surface best = freeform(s);
+  auto consider = [&](Surface_type type, const std::vector<Eigen::Vector3d>* axis_normals) {
+    Patch_surface candidate = freeform(s);
+    if(fit_surface(x, type, candidate, axis_normals) && candidate.rms_residual <= tolerance &&
+       (best.type == Surface_type::FREEFORM || clearly_closer(candidate, best, exact, x)))
+      best = candidate;
+  };
+  consider(Surface_type::PLANE, nullptr);
+  consider(Surface_type::SPHERE, nullptr);
+  consider(Surface_type::CYLINDER, nullptr);
+  consider(Surface_type::CYLINDER, &face_normals);
+  consider(Surface_type::CONE, nullptr);
+  consider(Surface_type::TORUS, nullptr);
+  return best;
 }
 
 } // namespace internal

@@ -540,7 +540,8 @@ inline Fitted_primitive fit_primitive(const std::vector<Eigen::Vector3d>& points
 // feature map has chosen the kind), with `normals` the points' own; kind NONE when it cannot
 // be fitted.
 inline Fitted_primitive fit_primitive_of_kind(const std::vector<Eigen::Vector3d>& points,
-                                              const std::vector<Eigen::Vector3d>& normals, Fitted_primitive::Kind kind)
+                                              const std::vector<Eigen::Vector3d>& normals, Fitted_primitive::Kind kind,
+                                              std::size_t refinement_steps = 0)
 {
   Fitted_primitive best;
   const std::vector<Eigen::Vector3d> q = scaled_points(points, best);
@@ -550,9 +551,9 @@ inline Fitted_primitive fit_primitive_of_kind(const std::vector<Eigen::Vector3d>
   {
     case Fitted_primitive::PLANE: fit_plane(q, one_group, best); break;
     case Fitted_primitive::SPHERE: fit_sphere(q, one_group, best); break;
-    case Fitted_primitive::CYLINDER: fit_cylinder(q, normals, one_group, best); break;
+    case Fitted_primitive::CYLINDER: fit_cylinder(q, normals, one_group, best, refinement_steps); break;
     case Fitted_primitive::REVOLVED_LINE:
-    case Fitted_primitive::REVOLVED_CIRCLE: fit_revolution(q, normals, one_group, best, kind); break;
+    case Fitted_primitive::REVOLVED_CIRCLE: fit_revolution(q, normals, one_group, best, kind, refinement_steps); break;
     case Fitted_primitive::NONE: break;
   }
   if(!std::isfinite(best.relative_residual)) best.kind = Fitted_primitive::NONE;

@@ -290,7 +290,8 @@ TEST_CASE("CAD tessellations: segment mIoU and patch recall of each family", "[h
   // 0.993 / 0.905 / 0.889 and 0.976 / 0.857 / 0.811; session 23 (the misfit split's free sets
   // on primitives of their own): 0.993 / 0.908 / 0.892 and 0.984 / 0.871 / 0.820; session 24
   // (exact fits told apart by the faces' normals; a face strictly on its own primitive joins
-  // an exact neighbour's): 0.995 / 0.923 / 0.911 and 0.986 / 0.896 / 0.864.
+  // an exact neighbour's): 0.995 / 0.923 / 0.911 and 0.986 / 0.896 / 0.864; session 25 (the
+  // misfit split from 0.005 edge lengths): 0.995 / 0.926 / 0.915 and 0.986 / 0.899 / 0.869.
   // Before session 18, 0.927 / 0.773 / 0.749 and 0.894 / 0.726 / 0.659:
   // a union of too few nodes for a fit (the two triangles of a plane) had residual 0 and
   // merged, faces across the primitive (a disk whose nodes are on its cylinder's rim) were

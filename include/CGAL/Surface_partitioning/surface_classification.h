@@ -29,7 +29,8 @@ namespace Surface_partitioning {
 
 /*!
  * \ingroup PkgSurfacePartitioningRef
- * \brief the surface types of the feature map (paper, Figure 3).
+ * \brief the surface types of the report: the primitives of the paper's feature map (Figure 3)
+ * and freeform.
  */
 enum class Surface_type { PLANE, CYLINDER, CONE, SPHERE, TORUS, FREEFORM };
 

@@ -192,7 +192,8 @@ bool set_automatic_field(SP::G2_automatic_settings& a, const std::string& name, 
     {"minimum_curvature_jump", &a.minimum_curvature_jump}, {"chord_kink_tolerance", &a.chord_kink_tolerance},
     {"maximum_chord_kink", &a.maximum_chord_kink}, {"merge_normal_angle", &a.merge_normal_angle},
     {"freeform_border_share", &a.freeform_border_share}, {"closer_primitive_ratio", &a.closer_primitive_ratio},
-    {"closer_primitive_floor", &a.closer_primitive_floor}, {"exact_primitive_residual", &a.exact_primitive_residual}};
+    {"closer_primitive_floor", &a.closer_primitive_floor}, {"exact_primitive_residual", &a.exact_primitive_residual},
+    {"exact_parts_merge_residual", &a.exact_parts_merge_residual}};
   const std::map<std::string, std::size_t*> counts{
     {"minimum_cluster_size", &a.minimum_cluster_size}, {"maximum_depth", &a.maximum_depth},
     {"primitive_sample_faces", &a.primitive_sample_faces}, {"maximum_misfit_pieces", &a.maximum_misfit_pieces},

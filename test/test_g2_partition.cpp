@@ -1320,12 +1320,13 @@ TEST_CASE("G2 bad input", "[g2][bad-input]")
   nonsense.freeform_border_share = 1.5;
   CHECK_THROWS_WITH(SP::hybrid_partition(lone, lp, SP::parameters::g2_automatic_settings(nonsense)),
                     Catch::Contains("freeform_border_share"));
-  for(const char* field : {"closer_primitive_ratio", "closer_primitive_floor", "exact_primitive_residual"})
+  for(const char* field : {"closer_primitive_ratio", "closer_primitive_floor", "exact_primitive_residual", "exact_parts_merge_residual"})
   {
     nonsense = SP::G2_automatic_settings();
-    (std::string(field) == "closer_primitive_ratio"   ? nonsense.closer_primitive_ratio
-     : std::string(field) == "closer_primitive_floor" ? nonsense.closer_primitive_floor
-                                                      : nonsense.exact_primitive_residual) = -0.5;
+    (std::string(field) == "closer_primitive_ratio"     ? nonsense.closer_primitive_ratio
+     : std::string(field) == "closer_primitive_floor"   ? nonsense.closer_primitive_floor
+     : std::string(field) == "exact_primitive_residual" ? nonsense.exact_primitive_residual
+                                                        : nonsense.exact_parts_merge_residual) = -0.5;
     CHECK_THROWS_WITH(SP::hybrid_partition(lone, lp, SP::parameters::g2_automatic_settings(nonsense)), Catch::Contains(field));
   }
   nonsense = SP::G2_automatic_settings();

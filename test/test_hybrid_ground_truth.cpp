@@ -264,6 +264,29 @@ TEST_CASE("plates whose fillets are one or two elements wide: the planes come ap
   }
 }
 
+TEST_CASE("a plane and its tangent torus fillet, each exact, do not merge on a loose torus", "[hybrid][data][random]")
+{
+  // A plane and the torus fillet tangent to it: the union fits one torus at 0.04 mean edge
+  // lengths, within the merge's 0.07, while each part fits its own primitive to 1e-8. Until
+  // session 25 they merged (rand_0017 coarse 9 patches, recall 0.80; rand_0035 medium 11,
+  // 0.92); two exact parts now merge only within exact_parts_merge_residual (0.01).
+  const std::string dir = std::string(SP_SHARED_DATA_DIR) + "/random";
+  if(!std::ifstream(dir + "/rand_0017/rand_0017_coarse_tri.off.gz"))
+    SP_SKIP(dir << " is absent; the tangent torus fillets did not run");
+  for(const char* name : {"rand_0017/rand_0017_coarse_tri", "rand_0035/rand_0035_medium_tri"})
+  {
+    const std::string stem = dir + "/" + name;
+    const std::string off = sp_bench::plain_copy(stem + ".off", ".off");
+    const std::string labels = sp_bench::plain_copy(stem + ".labels", ".labels");
+    REQUIRE(!off.empty());
+    REQUIRE(!labels.empty());
+    const sp_bench::Scores s = score_file(off, labels);
+    INFO(name << ": " << s.patches << " patches (truth " << s.truth_patches << "), recall " << s.patch_recall);
+    CHECK(s.patches == s.truth_patches);
+    CHECK(s.patch_recall >= 0.95);
+  }
+}
+
 TEST_CASE("a tessellation's fillets and corner tori in one patch that fits a sphere loosely: it splits", "[hybrid][data][tessellated]")
 {
   // rand_0007's STL fine export: cylindrical fillets of 32 faces and the tori they run into,

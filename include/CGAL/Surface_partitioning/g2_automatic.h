@@ -543,9 +543,35 @@ inline bool judged_by_larger_part(const G2_settings& s, const Patch_set& patches
   return (std::max)(a, b) >= s.automatic.own_fit_ratio * (std::min)(a, b);
 }
 
+// Whether patch x lies on a primitive of its own exactly (`exact_primitive_residual`), from at
+// least 4 of its nodes per parameter of that primitive (3 for a plane, 4 for a sphere, else
+// refinable_parameters): fewer fit some primitive exactly whatever surface they lie on.
+// `own[x]` when made, else fitted here.
+inline bool lies_exactly_on_own_primitive(const Mesh_state& st, const G2_settings& s, const Patch_set& patches,
+                                          const std::vector<Own_fit>& own, Index x, std::vector<char>& node_seen)
+{
+  const Own_fit fitted = own[x].faces != 0 ? Own_fit() : own_fit_of(st, s, patches.faces[x], node_seen);
+  const Own_fit& o = own[x].faces != 0 ? own[x] : fitted;
+  if(o.fit.primitive.kind == Fitted_primitive::NONE || !(o.fit.residual_per_edge <= s.automatic.exact_primitive_residual))
+    return false;
+  const int parameters = o.fit.primitive.kind == Fitted_primitive::PLANE    ? 3
+                         : o.fit.primitive.kind == Fitted_primitive::SPHERE ? 4
+                                                                            : refinable_parameters(o.fit.primitive);
+  const Face_graph_arrays& a = st.arrays;
+  std::size_t nodes = 0;
+  for(Index f : patches.faces[x])
+    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+      if(!node_seen[a.corner_vertex[c]]) { node_seen[a.corner_vertex[c]] = 1; ++nodes; }
+  for(Index f : patches.faces[x])
+    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c) node_seen[a.corner_vertex[c]] = 0;
+  return nodes >= std::size_t(4 * parameters);
+}
+
 // The merge's measure for the neighbours p and q: the residual per edge length of their
 // union's primitive (union_primitive_residual_per_edge), infinite unless the creases between
-// them that G1 saw are chord kinks of it. A union judged by its larger part takes that part's
+// them that G1 saw are chord kinks of it, and infinite beyond `exact_parts_merge_residual`
+// when both parts lie exactly on primitives of their own (lies_exactly_on_own_primitive: a
+// plane and its tangent torus fillet fit one torus at 0.04 edge lengths). A union judged by its larger part takes that part's
 // own primitive (`own[larger]`, made): the worse of the two parts' RMS distances to it over
 // the larger part's mean edge length, and both parts along it. Without this, a patch that
 // takes in its many small neighbours one by one refits all its pairs each time; with clusters
@@ -576,7 +602,11 @@ inline double merge_residual(const Mesh_state& st, const G2_settings& s, const P
     residual = union_primitive_residual_per_edge(st, patches.faces[p], patches.faces[q], node_seen,
                                                  s.automatic.primitive_sample_faces, minimum_cosine, &primitive, &side,
                                                  s.automatic.primitive_refinement_steps);
-  if(!(residual <= s.automatic.maximum_merge_residual) || !s.automatic.merge_across_creases) return residual;
+  if(!(residual <= s.automatic.maximum_merge_residual)) return residual;
+  if(residual > s.automatic.exact_parts_merge_residual && lies_exactly_on_own_primitive(st, s, patches, own, p, node_seen) &&
+     lies_exactly_on_own_primitive(st, s, patches, own, q, node_seen))
+    return none;
+  if(!s.automatic.merge_across_creases) return residual;
   return creases_are_chord_kinks(st, s, patches, patches.faces[smaller], larger, primitive, side) ? residual : none;
 }
 

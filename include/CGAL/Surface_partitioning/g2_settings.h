@@ -171,6 +171,13 @@ struct G2_automatic_settings
   /// 0.969 up to 0.07, then 0.959 and 0.949; the medium and tessellated families moved by at
   /// most 0.006
   double maximum_merge_residual = 0.07;
+  /// two neighbours that each lie on a primitive of their own exactly (within
+  /// `exact_primitive_residual`, from at least 4 nodes per parameter of that primitive) merge
+  /// only when their union's residual is at most this, not `maximum_merge_residual`: a
+  /// plane and the torus fillet tangent to it fit one torus at 0.04 edge lengths, while each
+  /// fits its own to 1e-8 (`rand_0017` coarse, `rand_0035` medium). 0.003 and 0.01 scored alike
+  /// on `../shared/data` (random coarse recall 0.908 -> 0.914, 4 meshes better, none worse), >= 0
+  double exact_parts_merge_residual = 0.01;
   /// the fits of the merge, the growth and guard 3 use at most this many faces of a patch,
   /// evenly spread, >= 1: a fit then costs the same on 2M faces as on 20k
   std::size_t primitive_sample_faces = 2000;
@@ -352,7 +359,8 @@ inline void check_automatic_settings(const G2_automatic_settings& a)
     {"minimum_curvature_jump", in(a.minimum_curvature_jump, 0., 2.)},
     {"freeform_border_share", in(a.freeform_border_share, 0., 1.)},
     {"closer_primitive_ratio", in(a.closer_primitive_ratio, 0., 1.)}, {"closer_primitive_floor", in(a.closer_primitive_floor, 0., inf)},
-    {"exact_primitive_residual", in(a.exact_primitive_residual, 0., inf)}};
+    {"exact_primitive_residual", in(a.exact_primitive_residual, 0., inf)},
+    {"exact_parts_merge_residual", in(a.exact_parts_merge_residual, 0., inf)}};
   for(const auto& c : checks)
     if(!c.ok) throw Invalid_input(std::string("G2_automatic_settings::") + c.name + " is out of its range (see its documentation)");
 }

@@ -571,8 +571,9 @@ inline bool lies_exactly_on_own_primitive(const Mesh_state& st, const G2_setting
 // union's primitive (union_primitive_residual_per_edge), infinite unless the creases between
 // them that G1 saw are chord kinks of it, and infinite beyond `exact_parts_merge_residual`
 // when both parts lie exactly on primitives of their own (lies_exactly_on_own_primitive: a
-// plane and its tangent torus fillet fit one torus at 0.04 edge lengths). A union judged by its larger part takes that part's
-// own primitive (`own[larger]`, made): the worse of the two parts' RMS distances to it over
+// plane and its tangent torus fillet fit one torus at 0.04 edge lengths). A union judged by
+// its larger part takes that part's own primitive (`own[larger]`, made): the worse of the
+// two parts' RMS distances to it over
 // the larger part's mean edge length, and both parts along it. Without this, a patch that
 // takes in its many small neighbours one by one refits all its pairs each time; with clusters
 // of 1 face, that was 90 % of the automatic mode's time.

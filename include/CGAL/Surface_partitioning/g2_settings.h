@@ -176,7 +176,7 @@ struct G2_automatic_settings
   /// only when their union's residual is at most this, not `maximum_merge_residual`: a
   /// plane and the torus fillet tangent to it fit one torus at 0.04 edge lengths, while each
   /// fits its own to 1e-8 (`rand_0017` coarse, `rand_0035` medium). 0.003 and 0.01 scored alike
-  /// on `../shared/data` (random coarse recall 0.908 -> 0.914, 4 meshes better, none worse), >= 0
+  /// on `../shared/data` (random coarse recall 0.908 -> 0.914, 5 meshes better, none worse), >= 0
   double exact_parts_merge_residual = 0.01;
   /// the fits of the merge, the growth and guard 3 use at most this many faces of a patch,
   /// evenly spread, >= 1: a fit then costs the same on 2M faces as on 20k

@@ -573,10 +573,9 @@ inline bool lies_exactly_on_own_primitive(const Mesh_state& st, const G2_setting
 // when both parts lie exactly on primitives of their own (lies_exactly_on_own_primitive: a
 // plane and its tangent torus fillet fit one torus at 0.04 edge lengths). A union judged by
 // its larger part takes that part's own primitive (`own[larger]`, made): the worse of the
-// two parts' RMS distances to it over
-// the larger part's mean edge length, and both parts along it. Without this, a patch that
-// takes in its many small neighbours one by one refits all its pairs each time; with clusters
-// of 1 face, that was 90 % of the automatic mode's time.
+// two parts' RMS distances to it over the larger part's mean edge length, and both parts
+// along it. Without this, a patch that takes in its many small neighbours one by one refits
+// all its pairs each time; with clusters of 1 face, that was 90 % of the automatic mode's time.
 inline double merge_residual(const Mesh_state& st, const G2_settings& s, const Patch_set& patches, Index p, Index q,
                              const std::vector<Own_fit>& own, std::vector<char>& node_seen)
 {

@@ -449,6 +449,14 @@ inline void commit_domain_split(Domain_split& d, Patch_set& patches, std::vector
   if(histograms && d.has_histogram) histograms->push_back(std::move(d.first_histogram));
 }
 
+// Whether face f is in a patch from `first_domain` on, outside G1 patches with user markers:
+// the faces the automatic mode's later steps may change.
+inline bool in_automatic_domain(const Mesh_state& st, const G2_settings& s, const Patch_set& patches,
+                                std::size_t first_domain, Index f)
+{
+  return patches.labels[f] >= first_domain && s.user_markers.count(st.g1[f]) == 0;
+}
+
 // The pairs (p, q), p < q, of patches from `first_domain` on, outside G1 patches with user
 // markers, that are neighbours across an edge that growth may cross, or across a border of
 // their G1 patches when `merge_across_creases` is set; sorted.
@@ -456,7 +464,7 @@ inline std::vector<std::pair<Index, Index>> neighbouring_patches(const Mesh_stat
                                                                  const Patch_set& patches, std::size_t first_domain)
 {
   const Face_graph_arrays& a = st.arrays;
-  auto automatic = [&](Index f) { return patches.labels[f] >= first_domain && s.user_markers.count(st.g1[f]) == 0; };
+  auto automatic = [&](Index f) { return in_automatic_domain(st, s, patches, first_domain, f); };
   std::vector<std::pair<Index, Index>> pairs;
   for(Index f = 0; f < a.number_of_faces; ++f)
   {
@@ -543,28 +551,21 @@ inline bool judged_by_larger_part(const G2_settings& s, const Patch_set& patches
   return (std::max)(a, b) >= s.automatic.own_fit_ratio * (std::min)(a, b);
 }
 
-// Whether patch x lies on a primitive of its own exactly (`exact_primitive_residual`), from at
-// least 4 of its nodes per parameter of that primitive (3 for a plane, 4 for a sphere, else
+// Whether patch x lies on a primitive of its own exactly (`exact_primitive_residual`), fitted
+// from at least 4 nodes per parameter of that primitive (3 for a plane, 4 for a sphere, else
 // refinable_parameters): fewer fit some primitive exactly whatever surface they lie on.
 // `own[x]` when made, else fitted here.
 inline bool lies_exactly_on_own_primitive(const Mesh_state& st, const G2_settings& s, const Patch_set& patches,
                                           const std::vector<Own_fit>& own, Index x, std::vector<char>& node_seen)
 {
   const Own_fit fitted = own[x].faces != 0 ? Own_fit() : own_fit_of(st, s, patches.faces[x], node_seen);
-  const Own_fit& o = own[x].faces != 0 ? own[x] : fitted;
-  if(o.fit.primitive.kind == Fitted_primitive::NONE || !(o.fit.residual_per_edge <= s.automatic.exact_primitive_residual))
+  const Patch_fit& fit = (own[x].faces != 0 ? own[x] : fitted).fit;
+  if(fit.primitive.kind == Fitted_primitive::NONE || !(fit.residual_per_edge <= s.automatic.exact_primitive_residual))
     return false;
-  const int parameters = o.fit.primitive.kind == Fitted_primitive::PLANE    ? 3
-                         : o.fit.primitive.kind == Fitted_primitive::SPHERE ? 4
-                                                                            : refinable_parameters(o.fit.primitive);
-  const Face_graph_arrays& a = st.arrays;
-  std::size_t nodes = 0;
-  for(Index f : patches.faces[x])
-    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
-      if(!node_seen[a.corner_vertex[c]]) { node_seen[a.corner_vertex[c]] = 1; ++nodes; }
-  for(Index f : patches.faces[x])
-    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c) node_seen[a.corner_vertex[c]] = 0;
-  return nodes >= std::size_t(4 * parameters);
+  const int parameters = fit.primitive.kind == Fitted_primitive::PLANE    ? 3
+                         : fit.primitive.kind == Fitted_primitive::SPHERE ? 4
+                                                                          : refinable_parameters(fit.primitive);
+  return fit.points >= std::size_t(4 * parameters);
 }
 
 // The merge's measure for the neighbours p and q: the residual per edge length of their
@@ -1438,7 +1439,7 @@ inline std::vector<std::pair<Index, Index>> border_face_moves(const Mesh_state& 
                                                               const Border_face_tests& tests)
 {
   const Face_graph_arrays& a = st.arrays;
-  auto automatic = [&](Index f) { return patches.labels[f] >= first_domain && s.user_markers.count(st.g1[f]) == 0; };
+  auto automatic = [&](Index f) { return in_automatic_domain(st, s, patches, first_domain, f); };
   std::vector<std::pair<Index, Index>> moves;
   for(Index f = 0; f < a.number_of_faces; ++f)
   {

@@ -609,6 +609,7 @@ struct Patch_fit
   Fitted_primitive primitive;
   double mean_edge_length = 0.;
   double residual_per_edge = 0.; // the worse part's RMS distance over the mean edge length
+  std::size_t points = 0;        // the nodes fitted
 };
 
 // The nodes of `first` and `second` with valid records (`group` 0 and 1), their records'
@@ -684,6 +685,7 @@ inline Patch_fit fit_patches_primitive(const Mesh_state& st, const std::vector<I
     gather_patch_nodes(st, first, second, node_seen, maximum_faces, points, normals, group, &face_normals, &face_centroids);
   if(points.size() < 6 || !(edge_length > 0.)) return fit;
   fit.mean_edge_length = edge_length;
+  fit.points = points.size();
   fit.primitive =
     fit_primitive(points, normals, Primitive_family::ALSO_REVOLUTION, group, refinement_steps, face_normals, face_centroids);
   fit.residual_per_edge = fit.primitive.relative_residual * fit.primitive.scale / fit.mean_edge_length;

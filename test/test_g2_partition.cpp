@@ -437,6 +437,73 @@ TEST_CASE("a coarse rounded box's corners, too small for a seed, are pieces of t
   }
 }
 
+TEST_CASE("two fillets of one radius along edges 10 degrees apart: the misfit split keeps them apart", "[g2][automatic][primitive]")
+{
+  // A tube of radius 2 along two straight legs whose axes turn by 10 degrees at a ball joint
+  // of the same radius: cylinder | a sphere lune two rows wide | cylinder, tangent everywhere,
+  // as a fillet of one radius runs along two edges of a floor that meet at 170 degrees
+  // (rand_0008 medium). The union lies on no primitive, each leg on its own cylinder. Their
+  // shape operators differ by sqrt(2) sin(10 degrees) = 0.25 of the curvature on the seam, so the
+  // measured jump (0.18 on rand_0008) is under `minimum_curvature_jump`, and the legs were joined
+  // into one freeform patch again; the union's fit, many times worse than each leg's, keeps them
+  // apart. (`distinct_surfaces_fit_ratio`)
+  const double rho = 2., leg = 20., bend = 10. * CGAL_PI / 180.;
+  const int around = 48, leg_rows = 60, joint_rows = 2;
+  auto direction = [](double t) { return std::array<double, 3>{std::sin(t), std::cos(t), 0.}; };
+  std::vector<std::pair<std::array<double, 3>, double>> frames; // centre, turn of the frame
+  for(int i = 0; i <= leg_rows; ++i) frames.push_back({{0., -leg + leg * i / leg_rows, 0.}, 0.});
+  for(int i = 1; i <= joint_rows; ++i) frames.push_back({{0., 0., 0.}, bend * i / joint_rows});
+  for(int i = 1; i <= leg_rows; ++i)
+  {
+    const std::array<double, 3> d = direction(bend);
+    const double l = leg * i / leg_rows;
+    frames.push_back({{l * d[0], l * d[1], 0.}, bend});
+  }
+  Soup soup;
+  for(const auto& frame : frames)
+    for(int k = 0; k < around; ++k)
+    {
+      const double t = 2. * CGAL_PI * k / around, turn = frame.second;
+      const std::array<double, 3> n{std::cos(turn), -std::sin(turn), 0.}; // across the axis, in the plane of the turn
+      soup.points.emplace_back(frame.first[0] + rho * std::cos(t) * n[0], frame.first[1] + rho * std::cos(t) * n[1],
+                               rho * std::sin(t));
+    }
+  for(std::size_t j = 0; j + 1 < frames.size(); ++j)
+    for(int k = 0; k < around; ++k)
+    {
+      const std::size_t a = j * around + k, b = j * around + (k + 1) % around, c = b + around, d = a + around;
+      soup.faces.push_back({a, c, b});
+      soup.faces.push_back({a, d, c});
+    }
+  Mesh m = to_mesh(soup);
+  auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+  const std::size_t n = SP::hybrid_partition(m, pid);
+  // the legs' faces: the first before the joint, the second beyond it
+  std::map<std::size_t, std::array<int, 2>> legs_of_patch;
+  std::array<int, 2> leg_faces{0, 0};
+  for(auto f : m.faces())
+  {
+    const Point q = centroid(m, f);
+    const std::array<double, 3> d = direction(bend);
+    const int which = q.y() < 0. ? 0 : q.x() * d[0] + q.y() * d[1] > 0.05 ? 1 : -1;
+    if(which < 0) continue; // the joint
+    ++leg_faces[which];
+    ++legs_of_patch[pid[f]][which];
+  }
+  INFO(n << " patches");
+  CHECK(n >= 2);
+  CHECK(n <= 3);
+  // no patch holds much of both legs, and each leg is mostly one patch
+  std::array<int, 2> largest{0, 0};
+  for(const auto& p : legs_of_patch)
+  {
+    CHECK((std::min)(p.second[0], p.second[1]) <= 0.02 * (std::min)(leg_faces[0], leg_faces[1]));
+    for(int k : {0, 1}) largest[k] = (std::max)(largest[k], p.second[k]);
+  }
+  CHECK(largest[0] >= 0.95 * leg_faces[0]);
+  CHECK(largest[1] >= 0.95 * leg_faces[1]);
+}
+
 TEST_CASE("a freeform top with a fillet: the top stays whole", "[g2][automatic]")
 {
   // Revolved profile, bottom to top: disk (z = 0) | cylinder | torus fillet of radius 3 |
@@ -1329,6 +1396,10 @@ TEST_CASE("G2 bad input", "[g2][bad-input]")
                                                         : nonsense.exact_parts_merge_residual) = -0.5;
     CHECK_THROWS_WITH(SP::hybrid_partition(lone, lp, SP::parameters::g2_automatic_settings(nonsense)), Catch::Contains(field));
   }
+  nonsense = SP::G2_automatic_settings();
+  nonsense.distinct_surfaces_fit_ratio = 0.5; // would keep apart pieces whose union fits as well as they do
+  CHECK_THROWS_WITH(SP::hybrid_partition(lone, lp, SP::parameters::g2_automatic_settings(nonsense)),
+                    Catch::Contains("distinct_surfaces_fit_ratio"));
   nonsense = SP::G2_automatic_settings();
   nonsense.maximum_chord_kink = 200.;
   CHECK_THROWS_WITH(SP::hybrid_partition(lone, lp, SP::parameters::g2_automatic_settings(nonsense)),

@@ -1179,7 +1179,10 @@ private:
   // shape operators one and two faces either side of the seam, against the largest of the
   // primitives' median curvature on the seam, the two measured ones, and one over the two
   // pieces' size (a jump below that bends neither piece visibly); below
-  // `minimum_curvature_jump` of it, the pieces join.
+  // `minimum_curvature_jump` of it, the pieces join. Unless their union fits a primitive
+  // `distinct_surfaces_fit_ratio` times worse than either piece its own: then they are two
+  // surfaces whose jump is too small to measure (two fillets of one radius along edges a few
+  // degrees apart), not one freeform face, whose pieces each fit only roughly.
   void join_pieces_of_one_smooth_surface(std::vector<std::vector<Index>>& pieces)
   {
     const Face_graph_arrays& a = m_st.arrays;
@@ -1220,7 +1223,7 @@ private:
       const Index i = pair_seam.first.first, j = pair_seam.first.second;
       Seam& seam = pair_seam.second;
       if(fit[i].primitive.kind == Fitted_primitive::NONE || fit[j].primitive.kind == Fitted_primitive::NONE ||
-         seam.nodes.empty())
+         seam.nodes.empty() || two_surfaces(pieces[i], pieces[j], fit[i], fit[j]))
         continue;
       std::vector<double> curvature;
       for(const auto& node : seam.nodes)
@@ -1255,6 +1258,22 @@ private:
     }
     for(std::vector<Index>& r : joined) std::sort(r.begin(), r.end());
     pieces.swap(joined);
+  }
+
+  // Whether the union of two pieces (sorted faces, their fits) fits a primitive of its own
+  // `distinct_surfaces_fit_ratio` times worse than the worse of the two, and beyond
+  // `exact_primitive_residual` (two exact pieces of one surface differ by rounding alone).
+  bool two_surfaces(const std::vector<Index>& first, const std::vector<Index>& second, const Patch_fit& first_fit,
+                    const Patch_fit& second_fit)
+  {
+    std::vector<Index> both;
+    both.reserve(first.size() + second.size());
+    std::merge(first.begin(), first.end(), second.begin(), second.end(), std::back_inserter(both));
+    const Patch_fit union_fit = m_fits.fit_of(both);
+    const double worse = (std::max)(first_fit.residual_per_edge, second_fit.residual_per_edge);
+    return union_fit.primitive.kind != Fitted_primitive::NONE &&
+           union_fit.residual_per_edge > (std::max)(m_s.automatic.distinct_surfaces_fit_ratio * worse,
+                                       m_s.automatic.exact_primitive_residual);
   }
 
   // The mean measured shape operator (k1 d1 d1^T + k2 d2 d2^T of the corners' records) over

@@ -279,6 +279,16 @@ struct G2_automatic_settings
   /// differ by less than this share of the larger curvature are one smooth surface and join
   /// again, in [0, 2] (see the manual, "the misfit split")
   double minimum_curvature_jump = 0.45;
+  /// ...unless they are two surfaces: pieces whose union fits its best primitive more than this
+  /// many times worse (RMS, mean edge lengths) than the worse of the two fits its own, and
+  /// beyond `exact_primitive_residual`, stay apart whatever the measured jump, >= 1. Two fillets
+  /// of one radius along edges 10 degrees apart meet with a jump of 0.25 of their curvature,
+  /// which the measured shape operators cannot tell from a freeform face's variation; their
+  /// union misfits 30 times worse than either (`rand_0008` medium: 0.24 against 0.008 edge
+  /// lengths), while a freeform face's pieces fit 2-5 times better than their union. Ratios 10,
+  /// 15 and 20 scored alike (random medium recall 0.955 -> 0.959, real coarse 0.916 -> 0.937,
+  /// no mesh worse); 5 and 7 split a freeform face of `rand_0019`, 40 lost half of the gain
+  double distinct_surfaces_fit_ratio = 15.;
   /// @}
 
 };
@@ -357,6 +367,7 @@ inline void check_automatic_settings(const G2_automatic_settings& a)
     {"misfit_seed_faces", a.misfit_seed_faces >= 6}, {"misfit_seed_candidates", a.misfit_seed_candidates >= 1},
     {"misfit_refits", a.misfit_refits >= 1}, {"own_fit_ratio", a.own_fit_ratio >= 2},
     {"minimum_curvature_jump", in(a.minimum_curvature_jump, 0., 2.)},
+    {"distinct_surfaces_fit_ratio", in(a.distinct_surfaces_fit_ratio, 1., inf)},
     {"freeform_border_share", in(a.freeform_border_share, 0., 1.)},
     {"closer_primitive_ratio", in(a.closer_primitive_ratio, 0., 1.)}, {"closer_primitive_floor", in(a.closer_primitive_floor, 0., inf)},
     {"exact_primitive_residual", in(a.exact_primitive_residual, 0., inf)},

@@ -8,6 +8,7 @@
 #include "state_checks.h"
 
 #include <CGAL/Surface_partitioning/hybrid_partition.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include <algorithm>
@@ -502,6 +503,60 @@ TEST_CASE("two fillets of one radius along edges 10 degrees apart: the misfit sp
   }
   CHECK(largest[0] >= 0.95 * leg_faces[0]);
   CHECK(largest[1] >= 0.95 * leg_faces[1]);
+}
+
+TEST_CASE("an exact cylinder of few wide faces: its pieces merge though the faces tilt by 24 degrees", "[g2][automatic][primitive]")
+{
+  // A fillet of small radius meshed with few, wide faces (rand_0007 medium: radius 0.52, a
+  // quarter of its area 20.0-20.3 degrees off its cylinder at the centroids): every node lies
+  // on the cylinder, yet a chord face's normal leans from the cylinder's normal at its
+  // centroid by up to about half the turn of the cylinder's normal across the face. Here: 5
+  // nodes a ring, each ring turned by half a step, rings 0.43 r apart, so every triangle
+  // spans 72 degrees and leans by atan((1 - cos 36 deg) / 0.43) = 23.9 degrees, over
+  // `merge_normal_angle` (20). Its two halves did not lie "along" their union's cylinder and
+  // never merged (56 patches for 46 on rand_0007 medium). An exact fit from enough nodes allows
+  // half the turn of its normal across each face, at most half the angle more.
+  const double r = 1., spacing = 0.43;
+  const int around = 5, rings = 41;
+  Soup soup;
+  for(int k = 0; k < rings; ++k)
+    for(int i = 0; i < around; ++i)
+    {
+      const double t = 2. * CGAL_PI * (i + 0.5 * k) / around;
+      soup.points.emplace_back(r * std::cos(t), r * std::sin(t), spacing * k);
+    }
+  auto id = [&](int k, int i) { return std::size_t(k * around + (i % around)); };
+  for(int k = 0; k + 1 < rings; ++k)
+    for(int i = 0; i < around; ++i)
+    {
+      soup.faces.push_back({id(k, i), id(k, i + 1), id(k + 1, i)});
+      soup.faces.push_back({id(k + 1, i), id(k, i + 1), id(k + 1, i + 1)});
+    }
+  const Mesh m = to_mesh(soup);
+  SP::internal::Mesh_state st;
+  build_state_of_one_g1_patch(m, st);
+  SP::internal::Patch_set patches;
+  const double middle = 0.5 * spacing * (rings - 1);
+  for(auto f : m.faces()) patches.labels.push_back(centroid(m, f).z() < middle ? 0 : 1);
+  patches.rebuild_faces(2);
+  patches.markers.resize(2);
+  REQUIRE(!patches.faces[0].empty());
+  REQUIRE(!patches.faces[1].empty());
+  // the faces lean as computed: none within 20 degrees of the cylinder's normal at its centroid
+  for(auto f : m.faces())
+  {
+    const Point c = centroid(m, f);
+    const K::Vector_3 radial(c.x(), c.y(), 0.);
+    const K::Vector_3 n = CGAL::Polygon_mesh_processing::compute_face_normal(f, m);
+    const double lean = std::acos(radial * n / std::sqrt(radial.squared_length())) * 180. / CGAL_PI;
+    CHECK(lean > 23.);
+    CHECK(lean < 25.);
+  }
+  SP::G2_settings s;
+  SP::internal::merge_patches_on_one_primitive(st, s, patches, 0);
+  std::size_t non_empty = 0;
+  for(const auto& faces : patches.faces) non_empty += !faces.empty();
+  CHECK(non_empty == 1);
 }
 
 TEST_CASE("a freeform top with a fillet: the top stays whole", "[g2][automatic]")

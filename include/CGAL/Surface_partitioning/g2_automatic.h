@@ -531,7 +531,8 @@ inline Own_fit own_fit_of(const Mesh_state& st, const G2_settings& s, const std:
   if(!(own.fit.mean_edge_length > 0.)) return own;
   const Primitive_alignment alignment =
     alignment_with_primitive(st, faces, own.fit.primitive, std::cos(s.automatic.merge_normal_angle * CGAL_PI / 180.),
-                             s.automatic.primitive_sample_faces);
+                             s.automatic.primitive_sample_faces,
+                             fits_exactly_from_enough_nodes(own.fit, s.automatic.exact_primitive_residual));
   own.side = alignment.side();
   own.along = alignment.share_across(own.side) <= 0.1;
   return own;
@@ -559,13 +560,7 @@ inline bool lies_exactly_on_own_primitive(const Mesh_state& st, const G2_setting
                                           const std::vector<Own_fit>& own, Index x, std::vector<char>& node_seen)
 {
   const Own_fit fitted = own[x].faces != 0 ? Own_fit() : own_fit_of(st, s, patches.faces[x], node_seen);
-  const Patch_fit& fit = (own[x].faces != 0 ? own[x] : fitted).fit;
-  if(fit.primitive.kind == Fitted_primitive::NONE || !(fit.residual_per_edge <= s.automatic.exact_primitive_residual))
-    return false;
-  const int parameters = fit.primitive.kind == Fitted_primitive::PLANE    ? 3
-                         : fit.primitive.kind == Fitted_primitive::SPHERE ? 4
-                                                                          : refinable_parameters(fit.primitive);
-  return fit.points >= std::size_t(4 * parameters);
+  return fits_exactly_from_enough_nodes((own[x].faces != 0 ? own[x] : fitted).fit, s.automatic.exact_primitive_residual);
 }
 
 // The merge's measure for the neighbours p and q: the residual per edge length of their
@@ -589,12 +584,15 @@ inline double merge_residual(const Mesh_state& st, const G2_settings& s, const P
   if(judged_by_larger_part(s, patches, p, q))
   {
     const Own_fit& o = own[larger];
-    if(!o.along ||
-       alignment_with_primitive(st, patches.faces[smaller], o.fit.primitive, minimum_cosine,
-                                s.automatic.primitive_sample_faces).share_across(o.side) > 0.1)
-      return none;
+    if(!o.along) return none;
     const double rms = nodes_rms_to_primitive(st, patches.faces[smaller], o.fit.primitive, node_seen,
                                               s.automatic.primitive_sample_faces);
+    // the smaller part leans further only when its nodes lie on the exact primitive too
+    const bool exact = fits_exactly_from_enough_nodes(o.fit, s.automatic.exact_primitive_residual) &&
+                       rms <= s.automatic.exact_primitive_residual * o.fit.mean_edge_length;
+    if(alignment_with_primitive(st, patches.faces[smaller], o.fit.primitive, minimum_cosine,
+                                s.automatic.primitive_sample_faces, exact).share_across(o.side) > 0.1)
+      return none;
     residual = (std::max)(o.fit.residual_per_edge, rms / o.fit.mean_edge_length);
     primitive = o.fit.primitive;
     side = o.side;
@@ -602,7 +600,7 @@ inline double merge_residual(const Mesh_state& st, const G2_settings& s, const P
   else
     residual = union_primitive_residual_per_edge(st, patches.faces[p], patches.faces[q], node_seen,
                                                  s.automatic.primitive_sample_faces, minimum_cosine, &primitive, &side,
-                                                 s.automatic.primitive_refinement_steps);
+                                                 s.automatic.primitive_refinement_steps, s.automatic.exact_primitive_residual);
   if(!(residual <= s.automatic.maximum_merge_residual)) return residual;
   if(residual > s.automatic.exact_parts_merge_residual && lies_exactly_on_own_primitive(st, s, patches, own, p, node_seen) &&
      lies_exactly_on_own_primitive(st, s, patches, own, q, node_seen))

@@ -160,7 +160,10 @@ struct G2_automatic_settings
   /// has a normal further than this angle from the primitive's normal at the face's centroid,
   /// or on its other side; in degrees in [0, 90]. Chords of a surface cut at 60 degrees are 10
   /// degrees off at their centroids; 10-45 degrees scored within 0.004 on the gmsh families,
-  /// and 20 best on the tessellations
+  /// and 20 best on the tessellations. A primitive fitted exactly (`exact_primitive_residual`,
+  /// from at least 4 nodes per parameter) allows each face half the turn of its normal across
+  /// the face more, at most half this angle: the wide chord faces of a small fillet lean by
+  /// more than it (`rand_0007` medium: 56 -> 48 patches, truth 46)
   double merge_normal_angle = 20.;
   /// the merge's test: the RMS distance of each of the two to the union's primitive, in mean
   /// edge lengths, is at most this (named parameter `maximum_merge_residual`, >= 0). Session 15,

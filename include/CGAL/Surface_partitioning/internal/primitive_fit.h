@@ -23,6 +23,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -692,6 +693,35 @@ inline Patch_fit fit_patches_primitive(const Mesh_state& st, const std::vector<I
   return fit;
 }
 
+// The largest angle between the normals of `primitive` at two nodes of face f (its first 8),
+// in radians.
+inline double normal_turn_across_face(const Face_graph_arrays& a, Index f, const Fitted_primitive& primitive)
+{
+  std::array<Eigen::Vector3d, 8> normals;
+  const std::size_t n = (std::min)(normals.size(), std::size_t(a.face_start[f + 1] - a.face_start[f]));
+  for(std::size_t k = 0; k < n; ++k)
+  {
+    const Vec3 p = a.point(a.corner_vertex[a.face_start[f] + k]);
+    normals[k] = primitive.normal(Eigen::Vector3d(p[0], p[1], p[2]));
+  }
+  double smallest_cosine = 1.;
+  for(std::size_t i = 0; i < n; ++i)
+    for(std::size_t j = i + 1; j < n; ++j) smallest_cosine = (std::min)(smallest_cosine, normals[i].dot(normals[j]));
+  return std::acos(std::clamp(smallest_cosine, -1., 1.));
+}
+
+// Whether `fit` passes within `exact_residual` mean edge lengths from at least 4 nodes per
+// parameter of its primitive (3 for a plane, 4 for a sphere, else refinable_parameters):
+// fewer fit some primitive exactly whatever surface they lie on.
+inline bool fits_exactly_from_enough_nodes(const Patch_fit& fit, double exact_residual)
+{
+  if(fit.primitive.kind == Fitted_primitive::NONE || !(fit.residual_per_edge <= exact_residual)) return false;
+  const int parameters = fit.primitive.kind == Fitted_primitive::PLANE    ? 3
+                         : fit.primitive.kind == Fitted_primitive::SPHERE ? 4
+                                                                          : refinable_parameters(fit.primitive);
+  return fit.points >= std::size_t(4 * parameters);
+}
+
 // How faces lie against a primitive, by area: in all, on the side of its normal, and along
 // it (the face's normal within an angle of the primitive's normal at its centroid) on either
 // side. Nodes alone cannot tell a disk whose nodes are all on its rim from a cap of a sphere
@@ -709,12 +739,22 @@ struct Primitive_alignment
 };
 
 // The alignment of `faces` (every k-th of more than `maximum_faces`) with `primitive`, along
-// within the angle of cosine `minimum_cosine`.
+// within the angle of cosine `minimum_cosine`. With `exact_fit` (the faces' nodes lie on the
+// primitive exactly, see fits_exactly_from_enough_nodes), a face may lean further by half the
+// largest angle between the primitive's normals at its nodes, at most by half that angle: a
+// chord face leans from the normal at its centroid by up to about half the turn of the
+// normal across it, and a fillet of small radius meshed with few wide faces leans by more
+// than the angle (`rand_0007` medium, radius 0.52: a quarter of its area 20.0-20.3 degrees off).
+// Not without an exact fit: the faces of a tessellation's plane and of its fillets' first rows
+// lie loosely on one torus or sphere, and a wider angle joins them.
 inline Primitive_alignment alignment_with_primitive(const Mesh_state& st, const std::vector<Index>& faces,
                                                     const Fitted_primitive& primitive, double minimum_cosine,
-                                                    std::size_t maximum_faces)
+                                                    std::size_t maximum_faces, bool exact_fit = false)
 {
   const Face_graph_arrays& a = st.arrays;
+  // the widened angle stays within 90 degrees, so that no face is along on both sides
+  const double right_angle = std::acos(0.), angle = std::acos(std::clamp(minimum_cosine, -1., 1.)),
+               widest_cosine = std::cos((std::min)(1.5 * angle, right_angle));
   const std::size_t stride = faces.size() > maximum_faces ? (faces.size() + maximum_faces - 1) / maximum_faces : 1;
   Primitive_alignment out;
   for(std::size_t k = 0; k < faces.size(); k += stride)
@@ -734,8 +774,12 @@ inline Primitive_alignment alignment_with_primitive(const Mesh_state& st, const 
     const double area = st.areas[f];
     out.total += area;
     if(cosine >= 0.) out.on_positive_side += area;
-    if(cosine >= minimum_cosine) out.along[0] += area;
-    if(-cosine >= minimum_cosine) out.along[1] += area;
+    double face_minimum_cosine = minimum_cosine;
+    if(exact_fit && std::abs(cosine) < minimum_cosine && std::abs(cosine) >= widest_cosine) // the turn only when it counts
+      face_minimum_cosine =
+        std::cos((std::min)(angle + (std::min)(0.5 * angle, 0.5 * normal_turn_across_face(a, f, primitive)), right_angle));
+    if(cosine >= face_minimum_cosine) out.along[0] += area;
+    if(-cosine >= face_minimum_cosine) out.along[1] += area;
   }
   return out;
 }
@@ -770,20 +814,22 @@ inline double nodes_rms_to_primitive(const Mesh_state& st, const std::vector<Ind
 // fit_patches_primitive), or infinity when the union has too few nodes to fit one (a residual
 // of 0 there merged the two-triangle planes of a CAD tessellation into their neighbours) or
 // more than a tenth of a part's area lies across it, on the side of the first part's majority
-// (Primitive_alignment; `side` receives that side). Shares of 0 to 0.3 scored within 0.001 on
-// ../shared/data.
+// (Primitive_alignment; `side` receives that side; the faces lean further when the union fits
+// within `exact_residual` from enough nodes, see alignment_with_primitive). Shares of 0 to 0.3
+// scored within 0.001 on ../shared/data.
 inline double union_primitive_residual_per_edge(const Mesh_state& st, const std::vector<Index>& first,
                                                 const std::vector<Index>& second, std::vector<char>& node_seen,
                                                 std::size_t maximum_faces, double minimum_cosine,
                                                 Fitted_primitive* primitive = nullptr, int* side = nullptr,
-                                                std::size_t refinement_steps = 0)
+                                                std::size_t refinement_steps = 0, double exact_residual = -1.)
 {
   const Patch_fit fit = fit_patches_primitive(st, first, second, node_seen, maximum_faces, refinement_steps);
   if(!(fit.mean_edge_length > 0.)) return std::numeric_limits<double>::infinity();
-  const Primitive_alignment of_first = alignment_with_primitive(st, first, fit.primitive, minimum_cosine, maximum_faces);
+  const bool exact = fits_exactly_from_enough_nodes(fit, exact_residual);
+  const Primitive_alignment of_first = alignment_with_primitive(st, first, fit.primitive, minimum_cosine, maximum_faces, exact);
   const int on_side = of_first.side();
   if(of_first.share_across(on_side) > 0.1 ||
-     alignment_with_primitive(st, second, fit.primitive, minimum_cosine, maximum_faces).share_across(on_side) > 0.1)
+     alignment_with_primitive(st, second, fit.primitive, minimum_cosine, maximum_faces, exact).share_across(on_side) > 0.1)
     return std::numeric_limits<double>::infinity();
   if(primitive) *primitive = fit.primitive;
   if(side) *side = on_side;

@@ -516,14 +516,21 @@ TEST_CASE("an exact cylinder of few wide faces: its pieces merge though the face
   // `merge_normal_angle` (20). Its two halves did not lie "along" their union's cylinder and
   // never merged (56 patches for 46 on rand_0007 medium). An exact fit from enough nodes allows
   // half the turn of its normal across each face, at most half the angle more.
+  // Not without an exact fit: with its nodes moved off the cylinder by up to 2 % of the radius
+  // (about 0.02 mean edge lengths; a tessellation's plane and its fillets' first rows lie so
+  // loosely on one torus), the halves stay apart.
+  for(const double off : {0., 0.02})
+  {
   const double r = 1., spacing = 0.43;
   const int around = 5, rings = 41;
+  std::mt19937 random(3u);
+  std::uniform_real_distribution<double> radial_offset(-off, off);
   Soup soup;
   for(int k = 0; k < rings; ++k)
     for(int i = 0; i < around; ++i)
     {
-      const double t = 2. * CGAL_PI * (i + 0.5 * k) / around;
-      soup.points.emplace_back(r * std::cos(t), r * std::sin(t), spacing * k);
+      const double t = 2. * CGAL_PI * (i + 0.5 * k) / around, rho = r * (1. + radial_offset(random));
+      soup.points.emplace_back(rho * std::cos(t), rho * std::sin(t), spacing * k);
     }
   auto id = [&](int k, int i) { return std::size_t(k * around + (i % around)); };
   for(int k = 0; k + 1 < rings; ++k)
@@ -549,14 +556,19 @@ TEST_CASE("an exact cylinder of few wide faces: its pieces merge though the face
     const K::Vector_3 radial(c.x(), c.y(), 0.);
     const K::Vector_3 n = CGAL::Polygon_mesh_processing::compute_face_normal(f, m);
     const double lean = std::acos(radial * n / std::sqrt(radial.squared_length())) * 180. / CGAL_PI;
-    CHECK(lean > 23.);
-    CHECK(lean < 25.);
+    if(off == 0.)
+    {
+      CHECK(lean > 23.);
+      CHECK(lean < 25.);
+    }
   }
   SP::G2_settings s;
   SP::internal::merge_patches_on_one_primitive(st, s, patches, 0);
   std::size_t non_empty = 0;
   for(const auto& faces : patches.faces) non_empty += !faces.empty();
-  CHECK(non_empty == 1);
+  INFO("nodes off the cylinder by up to " << off << " r");
+  CHECK(non_empty == (off == 0. ? 1u : 2u));
+  }
 }
 
 TEST_CASE("a freeform top with a fillet: the top stays whole", "[g2][automatic]")

@@ -1221,7 +1221,7 @@ private:
       const Index i = pair_seam.first.first, j = pair_seam.first.second;
       Seam& seam = pair_seam.second;
       if(fit[i].primitive.kind == Fitted_primitive::NONE || fit[j].primitive.kind == Fitted_primitive::NONE ||
-         seam.nodes.empty() || two_surfaces(pieces[i], pieces[j], fit[i], fit[j]))
+         seam.nodes.empty())
         continue;
       std::vector<double> curvature;
       for(const auto& node : seam.nodes)
@@ -1243,7 +1243,10 @@ private:
       both.add(box[j].hi);
       const double scale = (std::max)({quantile_in_place(curvature, 0.5), measured_i.norm(), measured_j.norm(),
                                        1. / both.diagonal()});
-      if((measured_i - measured_j).norm() <= m_s.automatic.minimum_curvature_jump * scale) root[find(i)] = find(j);
+      // the union's fit only for the pairs the jump would join
+      if((measured_i - measured_j).norm() <= m_s.automatic.minimum_curvature_jump * scale &&
+         !two_surfaces(pieces[i], pieces[j], fit[i], fit[j]))
+        root[find(i)] = find(j);
     }
     std::vector<std::vector<Index>> joined;
     std::vector<Index> joined_id(n, NO_FACE);

@@ -1234,6 +1234,75 @@ TEST_CASE("a coarse tube and torus: G1 cuts them at every chord, the merge joins
   CHECK(SP::g1_partition(torus, tid) == 8);
 }
 
+namespace {
+
+// A cone of half angle 33.7 degrees (radius 2 at the base z = 0, apex at z = 3), meshed as
+// a mesher does around an apex: a fan of 3 faces (120 degrees of turn each) to a ring at 0.06
+// of the slant, rings of 6, 12 and 24 nodes at 0.1, 0.2 and 0.3, then rows of 24. Each face
+// below the fan's outer edge is a chord whose third node lies on the next ring: at 0.06 its
+// kink to the fan is over the G1 angle, its kinks to its other neighbours are under it.
+// Open at its base.
+Mesh cone_with_wide_apex_fan()
+{
+  Soup s;
+  const double radius = 2., height = 3.;
+  auto ring = [&](double t, int nodes) {
+    std::vector<std::size_t> r;
+    for(int k = 0; k < nodes; ++k)
+    {
+      const double a = 2. * CGAL_PI * k / nodes;
+      s.points.emplace_back(t * radius * std::cos(a), t * radius * std::sin(a), height * (1. - t));
+      r.push_back(s.points.size() - 1);
+    }
+    return r;
+  };
+  s.points.emplace_back(0., 0., height);
+  std::vector<std::size_t> upper = ring(0.06, 3);
+  for(std::size_t k = 0; k < 3; ++k) s.faces.push_back({0, upper[k], upper[(k + 1) % 3]});
+  // a ring of twice the nodes: each segment AB above gets the nodes A', M, B' below
+  for(double t : {0.1, 0.2, 0.3})
+  {
+    const std::size_t n = upper.size();
+    const std::vector<std::size_t> lower = ring(t, int(2 * n));
+    for(std::size_t k = 0; k < n; ++k)
+    {
+      const std::size_t a = upper[k], b = upper[(k + 1) % n], a1 = lower[2 * k], m = lower[2 * k + 1],
+                        b1 = lower[(2 * k + 2) % (2 * n)];
+      s.faces.push_back({a, a1, m});
+      s.faces.push_back({a, m, b});
+      s.faces.push_back({b, m, b1});
+    }
+    upper = lower;
+  }
+  for(int row = 1; row <= 7; ++row)
+  {
+    const std::vector<std::size_t> lower = ring(0.3 + 0.1 * row, 24);
+    for(std::size_t k = 0; k < 24; ++k)
+    {
+      const std::size_t a = upper[k], b = upper[(k + 1) % 24], c = lower[(k + 1) % 24], d = lower[k];
+      s.faces.push_back({a, d, c});
+      s.faces.push_back({a, c, b});
+    }
+    upper = lower;
+  }
+  return to_mesh(s);
+}
+
+} // namespace
+
+TEST_CASE("a cone whose apex fan has 3 faces: the fan joins the cone", "[g2][automatic][primitive]")
+{
+  // G1 cuts out each face of the fan, and they meet at 92 degrees, over maximum_chord_kink
+  // (75): a square's kinks, a pocket's corners elsewhere. From a cone's apex, its fan faces
+  // are chords of any width. Every node lies on the cone, so the automatic merge gives one
+  // patch (cone medium of ../shared/data: one face of 126 degrees, kinks up to 108).
+  Mesh cone = cone_with_wide_apex_fan();
+  auto pid = cone.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+  auto g1 = cone.add_property_map<Mesh::Face_index, std::size_t>("f:g1", 0).first;
+  REQUIRE(SP::g1_partition(cone, g1) == 4);
+  CHECK(SP::hybrid_partition(cone, pid) == 1);
+}
+
 // The nodes of each patch of `pid` (distinct vertices of its faces).
 std::map<std::size_t, std::set<Mesh::Vertex_index>> nodes_per_patch(const Mesh& m,
                                                                     const Mesh::Property_map<Mesh::Face_index, std::size_t>& pid)

@@ -485,11 +485,23 @@ inline std::vector<std::pair<Index, Index>> neighbouring_patches(const Mesh_stat
   return pairs;
 }
 
+// Whether the edge uw starts at an apex of `primitive`: within a thousandth of the edge's
+// length of it (an apex node of a CAD mesh lies on it to rounding).
+inline bool edge_from_apex(const Fitted_primitive& primitive, const Vec3& u, const Vec3& w)
+{
+  const Eigen::Vector3d x(u[0], u[1], u[2]), y(w[0], w[1], w[2]);
+  const double tolerance = 1e-3 * (x - y).norm();
+  return primitive.is_apex(x, tolerance) || primitive.is_apex(y, tolerance);
+}
+
 // Whether every edge between faces of `first` and faces of patch q that is a border of their
 // G1 patches is a chord kink of `primitive` (oriented by `side`, see Primitive_alignment):
 // the primitive's normal at the edge's midpoint is within `chord_kink_tolerance` times the
 // kink of the mean of the two faces' normals. Where both faces are chords of the surface, it
 // bisects them: G1 cuts a hole of 6-8 chords, or a fillet of one or two rows, at every node.
+// The kink is bounded by `maximum_chord_kink`, except on an edge from a cone's apex: the
+// faces of a fan there are chords of any width (cone medium: 55-126 degrees of turn each,
+// kinks of 108 degrees between them).
 inline bool creases_are_chord_kinks(const Mesh_state& st, const G2_settings& s, const Patch_set& patches,
                                     const std::vector<Index>& first, Index q, const Fitted_primitive& primitive, int side)
 {
@@ -506,7 +518,8 @@ inline bool creases_are_chord_kinks(const Mesh_state& st, const G2_settings& s, 
       const Eigen::Vector3d n =
         double(side) * primitive.normal(Eigen::Vector3d(u[0] + w[0], u[1] + w[1], u[2] + w[2]) * 0.5);
       const double off = std::acos(std::clamp(n.dot(Eigen::Vector3d(mean[0], mean[1], mean[2])), -1., 1.));
-      if(!(off <= s.automatic.chord_kink_tolerance * kink) || kink > s.automatic.maximum_chord_kink * CGAL_PI / 180.) return false;
+      if(!(off <= s.automatic.chord_kink_tolerance * kink)) return false;
+      if(kink > s.automatic.maximum_chord_kink * CGAL_PI / 180. && !edge_from_apex(primitive, u, w)) return false;
     }
   return true;
 }

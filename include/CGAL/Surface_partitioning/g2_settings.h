@@ -154,7 +154,8 @@ struct G2_automatic_settings
   double chord_kink_tolerance = 0.25;
   /// ...and its kink is at most this angle, in degrees in [0, 180]: a pentagon's 72 degrees may
   /// be a hole of five chords, a square is a pocket. Bounds of 50-89 degrees scored alike;
-  /// without one, the annuli at the ends of tessellated cylinders (90 degrees) joined them
+  /// without one, the annuli at the ends of tessellated cylinders (90 degrees) joined them.
+  /// Not on an edge from a cone's apex, where the fan's faces are chords of any width
   double maximum_chord_kink = 75.;
   /// the faces of a merge lie along the union's primitive: at most a tenth of each part's area
   /// has a normal further than this angle from the primitive's normal at the face's centroid,

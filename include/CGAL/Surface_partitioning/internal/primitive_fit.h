@@ -180,6 +180,16 @@ struct Fitted_primitive
     const double along = d.dot(a);
     return Eigen::Vector2d((d - along * a).norm(), along);
   }
+  // Whether p is a cone's apex, within `tolerance` in the points' units: the one point of a
+  // fitted primitive where the surface has no normal, so that the faces around it may turn
+  // by any angle from one to the next.
+  bool is_apex(const Eigen::Vector3d& p, double tolerance) const
+  {
+    if(kind != REVOLVED_LINE) return false;
+    const Eigen::Vector2d x = profile((p - origin) / scale);
+    // on the axis and on the profile line
+    return x[0] * scale <= tolerance && std::abs((x - mean2).dot(normal2)) * scale <= tolerance;
+  }
 };
 
 // A fit whose worse group misses by at most this share of the points' extent passes through

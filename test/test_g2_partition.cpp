@@ -438,6 +438,31 @@ TEST_CASE("a coarse rounded box's corners, too small for a seed, are pieces of t
   }
 }
 
+TEST_CASE("an STL fillet between two planes of 2 triangles each: three patches", "[g2][automatic][primitive]")
+{
+  // A CAD "export STL" of a rounded edge: each plane one rectangle of 2 triangles, the fillet
+  // (radius 1) 12 or 16 slivers wide and one row long, all tangent (one G1 patch). The
+  // fillet's nodes lie on a cylinder exactly; a plane's 4 nodes are too few for a fit, but
+  // they lie on one plane exactly. Before, the split found the fillet, left the planes as
+  // free faces and was rejected with one piece; or a plane joined the fillet as a patch
+  // without a surface (step 6). Pass/fail: every face of the three in its own patch.
+  for(int arc_cells : {12, 16})
+  {
+    Profile p;
+    p.add_line(-6., 0., 0., 0., 1);
+    p.add_arc(0., 1., 1., -0.5 * CGAL_PI, 0., arc_cells);
+    p.add_line(1., 1., 1., 7., 1);
+    Mesh m = to_mesh(extrusion_soup(p, 6., 1));
+    auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+    INFO(arc_cells << " slivers across the fillet");
+    CHECK(SP::hybrid_partition(m, pid) == 3);
+    CHECK(agreement(m, pid, [&](Mesh::Face_index f) {
+      const Point c = centroid(m, f);
+      return c.x() < 0. ? 0 : (c.y() > 1. ? 2 : 1);
+    }) == Approx(1.).margin(1e-12));
+  }
+}
+
 TEST_CASE("two fillets of one radius along edges 10 degrees apart: the misfit split keeps them apart", "[g2][automatic][primitive]")
 {
   // A tube of radius 2 along two straight legs whose axes turn by 10 degrees at a ball joint

@@ -1143,8 +1143,10 @@ private:
 
   // The free faces left where no seed fits (a seed has `misfit_seed_faces`): each connected
   // set of them that lies on a primitive of its own is a piece too. A corner blend of 17 faces
-  // between three fillets is no seed once the fillets have taken a row of it. Returns the
-  // faces the new pieces took.
+  // between three fillets is no seed once the fillets have taken a row of it; the planes of 2
+  // triangles that an STL tessellation puts beside a fillet have too few nodes for a fit, but
+  // lie on one plane exactly (few_nodes_lie_on_one_plane). Returns the faces the new pieces
+  // took.
   std::size_t keep_free_pieces_on_primitives(const std::vector<Index>& faces, std::vector<std::vector<Index>>& pieces)
   {
     std::size_t taken = 0;
@@ -1156,7 +1158,8 @@ private:
       std::vector<Index> region(m_queue.begin(), m_queue.end());
       std::sort(region.begin(), region.end());
       const Patch_fit fit = m_fits.fit_of(region);
-      if(fit.primitive.kind != Fitted_primitive::NONE && fit.residual_per_edge <= m_s.automatic.maximum_merge_residual)
+      if((fit.primitive.kind != Fitted_primitive::NONE && fit.residual_per_edge <= m_s.automatic.maximum_merge_residual) ||
+         (region.size() >= 2 && few_nodes_lie_on_one_plane(m_st.arrays, region, m_s.automatic.exact_primitive_residual)))
       {
         taken += region.size();
         pieces.push_back(std::move(region));
@@ -1562,13 +1565,27 @@ inline bool move_border_faces_to_their_primitives(const Mesh_state& st, const G2
   return moved_any;
 }
 
+// Whether the nodes of `faces` lie on the primitive of the patch `patch` (its faces) within
+// the merge's residual of its mean edge length; no when it fits none.
+inline bool nodes_lie_on_patch(const Mesh_state& st, const G2_settings& s, const std::vector<Index>& patch,
+                               const std::vector<Index>& faces, std::vector<char>& node_seen)
+{
+  const Patch_fit fit = fit_patches_primitive(st, patch, std::vector<Index>(), node_seen,
+                                              s.automatic.primitive_sample_faces, s.automatic.primitive_refinement_steps);
+  if(fit.primitive.kind == Fitted_primitive::NONE) return false;
+  return nodes_rms_to_primitive(st, faces, fit.primitive, node_seen, s.automatic.primitive_sample_faces) <=
+         s.automatic.maximum_merge_residual * fit.mean_edge_length;
+}
+
 // Step 6: a patch from `first_domain` on, outside G1 patches with user markers, with fewer
 // than 6 nodes holds no primitive of its own (fit_patches_primitive needs 6), so it is no
 // surface an engineer could name: it joins the neighbour in its G1 patch with which it shares
 // the longest border (ties: the larger one). With clusters of one face, the faces between two
 // grown regions stay as patches of 1-2 faces that fit neither neighbour (101 on a 19k-face
 // filleted cylinder). A whole G1 patch, such as the two triangles of a tessellated plane, has
-// no such neighbour and stays. Returns whether any patch joined another.
+// no such neighbour and stays; so does a plane of 2-4 faces whose nodes lie on one plane
+// exactly (few_nodes_lie_on_one_plane) but off that neighbour's primitive: an STL
+// tessellation's rectangle beside its fillet. Returns whether any patch joined another.
 inline bool absorb_patches_without_a_surface(const Mesh_state& st, const G2_settings& s, Patch_set& patches,
                                              std::size_t first_domain)
 {
@@ -1578,6 +1595,7 @@ inline bool absorb_patches_without_a_surface(const Mesh_state& st, const G2_sett
   bool any = false;
   std::vector<Index> nodes;
   std::map<Index, double> border;
+  std::vector<char> node_seen(a.number_of_vertices, 0);
   // a patch may join a neighbour that is too small itself; the union is looked at again
   for(bool changed = true; changed;)
   {
@@ -1608,6 +1626,9 @@ inline bool absorb_patches_without_a_surface(const Mesh_state& st, const G2_sett
            (qb.second == border[best] && patches.faces[qb.first].size() > patches.faces[best].size()))
           best = qb.first;
       if(best == NO_FACE) continue;
+      if(faces.size() >= 2 && few_nodes_lie_on_one_plane(a, faces, s.automatic.exact_primitive_residual) &&
+         !nodes_lie_on_patch(st, s, patches.faces[best], faces, node_seen))
+        continue;
       std::vector<Index> both;
       std::merge(patches.faces[best].begin(), patches.faces[best].end(), faces.begin(), faces.end(),
                  std::back_inserter(both));

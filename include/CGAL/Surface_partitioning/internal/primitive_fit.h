@@ -703,6 +703,49 @@ inline Patch_fit fit_patches_primitive(const Mesh_state& st, const std::vector<I
   return fit;
 }
 
+// Whether the nodes of `faces`, at least 4 and too few for fit_patches_primitive (fewer than
+// 6), lie on one plane within `relative_tolerance` of the faces' mean edge length: an STL
+// tessellation's rectangle of 2 triangles is a CAD face, and 4 nodes over-determine a plane.
+inline bool few_nodes_lie_on_one_plane(const Face_graph_arrays& a, const std::vector<Index>& faces,
+                                       double relative_tolerance)
+{
+  std::vector<Index> nodes;
+  double edges = 0., length = 0.;
+  for(Index f : faces)
+    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+    {
+      nodes.push_back(a.corner_vertex[c]);
+      length += norm(sub(a.point(a.corner_vertex[next_corner(a, f, c)]), a.point(a.corner_vertex[c])));
+      edges += 1.;
+    }
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  if(nodes.size() < 4 || nodes.size() >= 6 || !(length > 0.)) return false;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for(Index v : nodes)
+  {
+    const Vec3 p = a.point(v);
+    mean += Eigen::Vector3d(p[0], p[1], p[2]);
+  }
+  mean /= double(nodes.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for(Index v : nodes)
+  {
+    const Vec3 p = a.point(v);
+    const Eigen::Vector3d d = Eigen::Vector3d(p[0], p[1], p[2]) - mean;
+    scatter += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
+  const Eigen::Vector3d normal = solver.eigenvectors().col(0); // of the smallest eigenvalue
+  double farthest = 0.;
+  for(Index v : nodes)
+  {
+    const Vec3 p = a.point(v);
+    farthest = (std::max)(farthest, std::abs((Eigen::Vector3d(p[0], p[1], p[2]) - mean).dot(normal)));
+  }
+  return farthest <= relative_tolerance * length / edges;
+}
+
 // The largest angle between the normals of `primitive` at two nodes of face f (its first 8),
 // in radians.
 inline double normal_turn_across_face(const Face_graph_arrays& a, Index f, const Fitted_primitive& primitive)

@@ -300,6 +300,23 @@ TEST_CASE("a tessellation's fillets and corner tori in one patch that fits a sph
   CHECK(s.patch_recall >= 0.65);
 }
 
+TEST_CASE("STL rectangles of two triangles beside their fillets: each its own patch", "[hybrid][data][tessellated]")
+{
+  // ps_pyocc_multishape_v3's STL exports: an arch (a cylinder of 64 slivers) runs tangent into
+  // two planes, each a rectangle of 2 triangles whose 4 nodes are too few for a fit. Before
+  // session 27 the arch and its planes were one "freeform" patch (26 patches for 28 on
+  // both exports, recall 0.89); the recursion also cut one triangle out of a rectangle.
+  for(const char* variant : {"stl_fine", "stl_coarse"})
+  {
+    const std::string stem = std::string(SP_SHARED_DATA_DIR) + "/tessellated/real/ps_pyocc_multishape_v3_" + variant + "_tri";
+    if(!std::ifstream(stem + ".off")) SP_SKIP(stem << ".off is absent; the rectangles did not run");
+    const sp_bench::Scores s = score_file(stem + ".off", stem + ".labels");
+    INFO(variant << ": " << s.patches << " patches for " << s.truth_patches << ", recall " << s.patch_recall);
+    CHECK(s.patches == s.truth_patches);
+    CHECK(s.patch_recall >= 0.95);
+  }
+}
+
 TEST_CASE("CAD tessellations: segment mIoU and patch recall of each family", "[hybrid][data][tessellated]")
 {
   // The STL exports of the development parts (../shared/data/tessellated: cad, 12 of random,
@@ -314,7 +331,8 @@ TEST_CASE("CAD tessellations: segment mIoU and patch recall of each family", "[h
   // on primitives of their own): 0.993 / 0.908 / 0.892 and 0.984 / 0.871 / 0.820; session 24
   // (exact fits told apart by the faces' normals; a face strictly on its own primitive joins
   // an exact neighbour's): 0.995 / 0.923 / 0.911 and 0.986 / 0.896 / 0.864; session 25 (the
-  // misfit split from 0.005 edge lengths): 0.995 / 0.926 / 0.915 and 0.986 / 0.899 / 0.869.
+  // misfit split from 0.005 edge lengths): 0.995 / 0.926 / 0.915 and 0.986 / 0.899 / 0.869;
+  // session 27 (planes of 4-5 nodes): 0.996 / 0.938 / 0.931 and 0.986 / 0.911 / 0.882.
   // Before session 18, 0.927 / 0.773 / 0.749 and 0.894 / 0.726 / 0.659:
   // a union of too few nodes for a fit (the two triangles of a plane) had residual 0 and
   // merged, faces across the primitive (a disk whose nodes are on its cylinder's rim) were

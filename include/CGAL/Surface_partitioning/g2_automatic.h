@@ -1022,6 +1022,33 @@ inline bool grow_primitives_into_misfits(const Mesh_state& st, const G2_settings
   return moved;
 }
 
+// Whether `faces` are a plane of few nodes that ends at kinks: their 4-5 nodes lie on one
+// plane within `exact_primitive_residual` of their mean edge length (nodes_on_one_plane; 4
+// nodes over-determine a plane but are too few for fit_patches_primitive), and every face
+// beside them in their G1 patch turns from that plane by at least 1 degree. An STL rectangle of 2 triangles meets its fillet
+// at a chord's kink (5.6 degrees for 16 rows over 90); two triangles of a gmsh mesh where a
+// freeform face is flat to 1e-4 of an edge (at an inflection, radius over 1000 edges) turn
+// from their neighbours by h/R, under 0.06 degrees (`rand_0024` medium: 10 -> 11 patches
+// without the kink test).
+inline bool is_plane_of_few_nodes(const Mesh_state& st, const G2_settings& s, const std::vector<Index>& faces)
+{
+  const Face_graph_arrays& a = st.arrays;
+  const Nodes_on_plane plane = nodes_on_one_plane(a, faces, s.automatic.exact_primitive_residual);
+  if(plane.nodes < 4 || plane.nodes >= 6 || !plane.on_plane) return false;
+  const double largest_cosine = std::cos(1. * CGAL_PI / 180.);
+  for(Index f : faces)
+    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+    {
+      const Index g = a.corner_neighbor[c];
+      if(g == NO_FACE || st.barrier_corner[c] || st.g1[g] != st.g1[f] ||
+         std::find(faces.begin(), faces.end(), g) != faces.end())
+        continue;
+      const Vec3 n = normalized(st.normals[g]);
+      if(std::abs(plane.normal.dot(Eigen::Vector3d(n[0], n[1], n[2]))) > largest_cosine) return false;
+    }
+  return true;
+}
+
 // Step 4 (issue 30, "no misfit is left"): a patch that lies on no primitive is either one
 // freeform face or several surfaces that curvature could not tell apart (two fillets of one
 // radius along different edges, a plane and its fillets in one coarse G1 patch). Such a patch
@@ -1145,7 +1172,7 @@ private:
   // set of them that lies on a primitive of its own is a piece too. A corner blend of 17 faces
   // between three fillets is no seed once the fillets have taken a row of it; the planes of 2
   // triangles that an STL tessellation puts beside a fillet have too few nodes for a fit, but
-  // lie on one plane exactly (few_nodes_lie_on_one_plane). Returns the faces the new pieces
+  // lie on one plane exactly (is_plane_of_few_nodes). Returns the faces the new pieces
   // took.
   std::size_t keep_free_pieces_on_primitives(const std::vector<Index>& faces, std::vector<std::vector<Index>>& pieces)
   {
@@ -1159,7 +1186,7 @@ private:
       std::sort(region.begin(), region.end());
       const Patch_fit fit = m_fits.fit_of(region);
       if((fit.primitive.kind != Fitted_primitive::NONE && fit.residual_per_edge <= m_s.automatic.maximum_merge_residual) ||
-         (region.size() >= 2 && few_nodes_lie_on_one_plane(m_st.arrays, region, m_s.automatic.exact_primitive_residual)))
+         (region.size() >= 2 && is_plane_of_few_nodes(m_st, m_s, region)))
       {
         taken += region.size();
         pieces.push_back(std::move(region));
@@ -1565,6 +1592,53 @@ inline bool move_border_faces_to_their_primitives(const Mesh_state& st, const G2
   return moved_any;
 }
 
+// Before step 4: a patch of 1-3 faces that is part of a plane of 4-5 nodes (the largest
+// connected set of faces in its G1 patch that lies on one plane with them exactly, see
+// is_plane_of_few_nodes) joins the patch that holds the rest of that plane, when one
+// patch does. The recursion cuts one triangle out of an STL tessellation's rectangle of two,
+// beside a fillet (`ps_pyocc_multishape_v3` STL fine); together again, the misfit split finds
+// the rectangle whole. Joining every patch of too few nodes there instead (step 6 before
+// step 4) lost 0.16 of recall on `rand_0008` STL fine.
+inline void join_pieces_of_few_node_planes(const Mesh_state& st, const G2_settings& s, Patch_set& patches,
+                                           std::size_t first_domain)
+{
+  const Face_graph_arrays& a = st.arrays;
+  const std::size_t at_most_faces = 3; // with a face of the rest, at most 4: a plane of 5 nodes
+  const double tolerance = s.automatic.exact_primitive_residual;
+  std::vector<Index> plane;
+  for(std::size_t p = first_domain; p < patches.size(); ++p)
+  {
+    const std::vector<Index>& faces = patches.faces[p];
+    if(faces.empty() || faces.size() > at_most_faces || s.user_markers.count(st.g1[faces.front()]) != 0) continue;
+    // the plane grown face by face over the faces that keep it one plane
+    plane.assign(faces.begin(), faces.end());
+    bool too_many_nodes = false;
+    for(std::size_t i = 0; i < plane.size() && !too_many_nodes; ++i)
+      for(std::size_t c = a.face_start[plane[i]]; c < a.face_start[plane[i] + 1] && !too_many_nodes; ++c)
+      {
+        const Index f = plane[i], g = a.corner_neighbor[c];
+        if(g == NO_FACE || st.barrier_corner[c] || st.g1[g] != st.g1[f] || patches.labels[g] < first_domain ||
+           std::find(plane.begin(), plane.end(), g) != plane.end())
+          continue;
+        plane.push_back(g);
+        const Nodes_on_plane nodes = nodes_on_one_plane(a, plane, tolerance);
+        if(!nodes.on_plane) plane.pop_back();
+        else too_many_nodes = nodes.nodes >= 6;
+      }
+    if(too_many_nodes || plane.size() == faces.size() || !is_plane_of_few_nodes(st, s, plane)) continue;
+    const Index rest = patches.labels[plane[faces.size()]];
+    if(std::any_of(plane.begin() + std::ptrdiff_t(faces.size()), plane.end(),
+                   [&](Index g) { return patches.labels[g] != rest; }))
+      continue;
+    std::vector<Index> both;
+    std::merge(patches.faces[rest].begin(), patches.faces[rest].end(), faces.begin(), faces.end(),
+               std::back_inserter(both));
+    for(Index f : faces) patches.labels[f] = rest;
+    patches.faces[rest].swap(both);
+    patches.faces[p].clear();
+  }
+}
+
 // Whether the nodes of `faces` lie on the primitive of the patch `patch` (its faces) within
 // the merge's residual of its mean edge length; no when it fits none.
 inline bool nodes_lie_on_patch(const Mesh_state& st, const G2_settings& s, const std::vector<Index>& patch,
@@ -1584,7 +1658,7 @@ inline bool nodes_lie_on_patch(const Mesh_state& st, const G2_settings& s, const
 // grown regions stay as patches of 1-2 faces that fit neither neighbour (101 on a 19k-face
 // filleted cylinder). A whole G1 patch, such as the two triangles of a tessellated plane, has
 // no such neighbour and stays; so does a plane of 2-4 faces whose nodes lie on one plane
-// exactly (few_nodes_lie_on_one_plane) but off that neighbour's primitive: an STL
+// exactly (is_plane_of_few_nodes) but off that neighbour's primitive: an STL
 // tessellation's rectangle beside its fillet. Returns whether any patch joined another.
 inline bool absorb_patches_without_a_surface(const Mesh_state& st, const G2_settings& s, Patch_set& patches,
                                              std::size_t first_domain)
@@ -1626,7 +1700,7 @@ inline bool absorb_patches_without_a_surface(const Mesh_state& st, const G2_sett
            (qb.second == border[best] && patches.faces[qb.first].size() > patches.faces[best].size()))
           best = qb.first;
       if(best == NO_FACE) continue;
-      if(faces.size() >= 2 && few_nodes_lie_on_one_plane(a, faces, s.automatic.exact_primitive_residual) &&
+      if(faces.size() >= 2 && is_plane_of_few_nodes(st, s, faces) &&
          !nodes_lie_on_patch(st, s, patches.faces[best], faces, node_seen))
         continue;
       std::vector<Index> both;
@@ -1682,7 +1756,9 @@ inline void automatic_g2_partition(const Mesh_state& st, const G2_settings& s,
   //    a misfit kept apart, so the merge runs again.
   if(s.automatic.grow_primitives && grow_primitives_into_misfits(st, s, patches, first_domain, scratch))
     merge_patches_on_one_primitive(st, s, patches, first_domain);
-  // 4. A patch on no primitive splits into the primitives that cover it, unless it is freeform.
+  // 4. A patch on no primitive splits into the primitives that cover it, unless it is freeform;
+  //    first the pieces of a plane of few nodes that the recursion cut apart join again.
+  join_pieces_of_few_node_planes(st, s, patches, first_domain);
   if(s.automatic.split_misfits && split_misfits(st, s, patches, first_domain, scratch))
     merge_patches_on_one_primitive(st, s, patches, first_domain);
   // 5. Border faces go to the neighbour whose primitive they lie on, and the merge runs again.

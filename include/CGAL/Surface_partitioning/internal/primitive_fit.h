@@ -703,12 +703,20 @@ inline Patch_fit fit_patches_primitive(const Mesh_state& st, const std::vector<I
   return fit;
 }
 
-// Whether the nodes of `faces`, at least 4 and too few for fit_patches_primitive (fewer than
-// 6), lie on one plane within `relative_tolerance` of the faces' mean edge length: an STL
-// tessellation's rectangle of 2 triangles is a CAD face, and 4 nodes over-determine a plane.
-inline bool few_nodes_lie_on_one_plane(const Face_graph_arrays& a, const std::vector<Index>& faces,
-                                       double relative_tolerance)
+// The distinct nodes of `faces` against the plane through them (PCA's): how many, whether they
+// lie on it within `relative_tolerance` of the faces' mean edge length (3 nodes always do),
+// and its unit normal.
+struct Nodes_on_plane
 {
+  std::size_t nodes = 0;
+  bool on_plane = false;
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+};
+
+inline Nodes_on_plane nodes_on_one_plane(const Face_graph_arrays& a, const std::vector<Index>& faces,
+                                         double relative_tolerance)
+{
+  Nodes_on_plane out;
   std::vector<Index> nodes;
   double edges = 0., length = 0.;
   for(Index f : faces)
@@ -720,7 +728,8 @@ inline bool few_nodes_lie_on_one_plane(const Face_graph_arrays& a, const std::ve
     }
   std::sort(nodes.begin(), nodes.end());
   nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-  if(nodes.size() < 4 || nodes.size() >= 6 || !(length > 0.)) return false;
+  out.nodes = nodes.size();
+  if(nodes.size() < 3 || !(length > 0.)) return out;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for(Index v : nodes)
   {
@@ -736,14 +745,15 @@ inline bool few_nodes_lie_on_one_plane(const Face_graph_arrays& a, const std::ve
     scatter += d * d.transpose();
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
-  const Eigen::Vector3d normal = solver.eigenvectors().col(0); // of the smallest eigenvalue
+  out.normal = solver.eigenvectors().col(0); // of the smallest eigenvalue
   double farthest = 0.;
   for(Index v : nodes)
   {
     const Vec3 p = a.point(v);
-    farthest = (std::max)(farthest, std::abs((Eigen::Vector3d(p[0], p[1], p[2]) - mean).dot(normal)));
+    farthest = (std::max)(farthest, std::abs((Eigen::Vector3d(p[0], p[1], p[2]) - mean).dot(out.normal)));
   }
-  return farthest <= relative_tolerance * length / edges;
+  out.on_plane = farthest <= relative_tolerance * length / edges;
+  return out;
 }
 
 // The largest angle between the normals of `primitive` at two nodes of face f (its first 8),

@@ -565,13 +565,45 @@ inline bool judged_by_larger_part(const G2_settings& s, const Patch_set& patches
   return (std::max)(a, b) >= s.automatic.own_fit_ratio * (std::min)(a, b);
 }
 
+// Whether `faces` are a plane of few nodes that ends at kinks: their 4-5 nodes lie on one
+// plane within `exact_primitive_residual` of their mean edge length (nodes_on_one_plane; 4
+// nodes over-determine a plane but are too few for fit_patches_primitive), and every face
+// beside them in their G1 patch turns from that plane by at least 1 degree. An STL rectangle of 2 triangles meets its fillet
+// at a chord's kink (5.6 degrees for 16 rows over 90); two triangles of a gmsh mesh where a
+// freeform face is flat to 1e-4 of an edge (at an inflection, radius over 1000 edges) turn
+// from their neighbours by h/R, under 0.06 degrees (`rand_0024` medium: 10 -> 11 patches
+// without the kink test).
+inline bool is_plane_of_few_nodes(const Mesh_state& st, const G2_settings& s, const std::vector<Index>& faces)
+{
+  const Face_graph_arrays& a = st.arrays;
+  // a face's nodes lie on its own plane, whatever surface it is on; 5 faces have 6 nodes
+  if(faces.size() < 2 || faces.size() > 4) return false;
+  const Nodes_on_plane plane = nodes_on_one_plane(a, faces, s.automatic.exact_primitive_residual);
+  if(plane.nodes < 4 || plane.nodes >= 6 || !plane.on_plane) return false;
+  const double largest_cosine = std::cos(1. * CGAL_PI / 180.);
+  for(Index f : faces)
+    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+    {
+      const Index g = a.corner_neighbor[c];
+      if(g == NO_FACE || st.barrier_corner[c] || st.g1[g] != st.g1[f] ||
+         std::find(faces.begin(), faces.end(), g) != faces.end())
+        continue;
+      const Vec3 n = normalized(st.normals[g]);
+      if(std::abs(plane.normal.dot(Eigen::Vector3d(n[0], n[1], n[2]))) > largest_cosine) return false;
+    }
+  return true;
+}
+
 // Whether patch x lies on a primitive of its own exactly (`exact_primitive_residual`), fitted
 // from at least 4 nodes per parameter of that primitive (3 for a plane, 4 for a sphere, else
-// refinable_parameters): fewer fit some primitive exactly whatever surface they lie on.
-// `own[x]` when made, else fitted here.
+// refinable_parameters): fewer fit some primitive exactly whatever surface they lie on. Or
+// it is a plane of few nodes (is_plane_of_few_nodes: an STL rectangle of 2 triangles, which
+// with 30 slivers of its tangent fillet fits a cone at 0.014 edge lengths,
+// `ps_trimesh_base_interface` STL fine). `own[x]` when made, else fitted here.
 inline bool lies_exactly_on_own_primitive(const Mesh_state& st, const G2_settings& s, const Patch_set& patches,
                                           const std::vector<Own_fit>& own, Index x, std::vector<char>& node_seen)
 {
+  if(is_plane_of_few_nodes(st, s, patches.faces[x])) return true;
   const Own_fit fitted = own[x].faces != 0 ? Own_fit() : own_fit_of(st, s, patches.faces[x], node_seen);
   return fits_exactly_from_enough_nodes((own[x].faces != 0 ? own[x] : fitted).fit, s.automatic.exact_primitive_residual);
 }
@@ -1022,33 +1054,6 @@ inline bool grow_primitives_into_misfits(const Mesh_state& st, const G2_settings
   return moved;
 }
 
-// Whether `faces` are a plane of few nodes that ends at kinks: their 4-5 nodes lie on one
-// plane within `exact_primitive_residual` of their mean edge length (nodes_on_one_plane; 4
-// nodes over-determine a plane but are too few for fit_patches_primitive), and every face
-// beside them in their G1 patch turns from that plane by at least 1 degree. An STL rectangle of 2 triangles meets its fillet
-// at a chord's kink (5.6 degrees for 16 rows over 90); two triangles of a gmsh mesh where a
-// freeform face is flat to 1e-4 of an edge (at an inflection, radius over 1000 edges) turn
-// from their neighbours by h/R, under 0.06 degrees (`rand_0024` medium: 10 -> 11 patches
-// without the kink test).
-inline bool is_plane_of_few_nodes(const Mesh_state& st, const G2_settings& s, const std::vector<Index>& faces)
-{
-  const Face_graph_arrays& a = st.arrays;
-  const Nodes_on_plane plane = nodes_on_one_plane(a, faces, s.automatic.exact_primitive_residual);
-  if(plane.nodes < 4 || plane.nodes >= 6 || !plane.on_plane) return false;
-  const double largest_cosine = std::cos(1. * CGAL_PI / 180.);
-  for(Index f : faces)
-    for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
-    {
-      const Index g = a.corner_neighbor[c];
-      if(g == NO_FACE || st.barrier_corner[c] || st.g1[g] != st.g1[f] ||
-         std::find(faces.begin(), faces.end(), g) != faces.end())
-        continue;
-      const Vec3 n = normalized(st.normals[g]);
-      if(std::abs(plane.normal.dot(Eigen::Vector3d(n[0], n[1], n[2]))) > largest_cosine) return false;
-    }
-  return true;
-}
-
 // Step 4 (issue 30, "no misfit is left"): a patch that lies on no primitive is either one
 // freeform face or several surfaces that curvature could not tell apart (two fillets of one
 // radius along different edges, a plane and its fillets in one coarse G1 patch). Such a patch
@@ -1186,7 +1191,7 @@ private:
       std::sort(region.begin(), region.end());
       const Patch_fit fit = m_fits.fit_of(region);
       if((fit.primitive.kind != Fitted_primitive::NONE && fit.residual_per_edge <= m_s.automatic.maximum_merge_residual) ||
-         (region.size() >= 2 && is_plane_of_few_nodes(m_st, m_s, region)))
+         is_plane_of_few_nodes(m_st, m_s, region))
       {
         taken += region.size();
         pieces.push_back(std::move(region));
@@ -1592,51 +1597,56 @@ inline bool move_border_faces_to_their_primitives(const Mesh_state& st, const G2
   return moved_any;
 }
 
-// Before step 4: a patch of 1-3 faces that is part of a plane of 4-5 nodes (the largest
-// connected set of faces in its G1 patch that lies on one plane with them exactly, see
-// is_plane_of_few_nodes) joins the patch that holds the rest of that plane, when one
-// patch does. The recursion cuts one triangle out of an STL tessellation's rectangle of two,
-// beside a fillet (`ps_pyocc_multishape_v3` STL fine); together again, the misfit split finds
-// the rectangle whole. Joining every patch of too few nodes there instead (step 6 before
-// step 4) lost 0.16 of recall on `rand_0008` STL fine.
-inline void join_pieces_of_few_node_planes(const Mesh_state& st, const G2_settings& s, Patch_set& patches,
-                                           std::size_t first_domain)
+// Before step 4: every plane of few nodes (is_plane_of_few_nodes) that meets a patch of fewer
+// than 6 nodes becomes a patch of its own; the plane is the largest connected set of faces of
+// one G1 patch, through a face of that small patch, that lies on one plane exactly. The
+// recursion cuts an STL tessellation's rectangle of two triangles beside its fillet apart
+// (`ps_pyocc_multishape_v3` STL fine: one triangle alone, its partner in the fillet's patch),
+// or makes one patch of the rectangle and a sliver of the fillet (`ps_trimesh_base_interface`);
+// step 6 then gave it all to the fillet. Joining every patch of too few nodes to a neighbour
+// here instead (step 6 before step 4) lost 0.16 of recall on `rand_0008` STL fine.
+inline void separate_planes_of_few_nodes(const Mesh_state& st, const G2_settings& s, Patch_set& patches,
+                                         std::size_t first_domain)
 {
   const Face_graph_arrays& a = st.arrays;
-  const std::size_t at_most_faces = 3; // with a face of the rest, at most 4: a plane of 5 nodes
+  const std::size_t small_faces = 4; // a patch of fewer than 6 nodes has at most 4 faces
   const double tolerance = s.automatic.exact_primitive_residual;
   std::vector<Index> plane;
-  for(std::size_t p = first_domain; p < patches.size(); ++p)
-  {
-    const std::vector<Index>& faces = patches.faces[p];
-    if(faces.empty() || faces.size() > at_most_faces || s.user_markers.count(st.g1[faces.front()]) != 0) continue;
-    // the plane grown face by face over the faces that keep it one plane
-    plane.assign(faces.begin(), faces.end());
-    bool too_many_nodes = false;
-    for(std::size_t i = 0; i < plane.size() && !too_many_nodes; ++i)
-      for(std::size_t c = a.face_start[plane[i]]; c < a.face_start[plane[i] + 1] && !too_many_nodes; ++c)
+  for(std::size_t p = first_domain, patches_before = patches.size(); p < patches_before; ++p)
+    for(std::size_t i = 0; i < patches.faces[p].size() && patches.faces[p].size() <= small_faces; ++i)
+    {
+      if(s.user_markers.count(st.g1[patches.faces[p][i]]) != 0) break;
+      // the plane grown face by face over the faces that keep it one plane of few nodes
+      plane.assign(1, patches.faces[p][i]);
+      bool too_many_nodes = false;
+      for(std::size_t k = 0; k < plane.size() && !too_many_nodes; ++k)
+        for(std::size_t c = a.face_start[plane[k]]; c < a.face_start[plane[k] + 1] && !too_many_nodes; ++c)
+        {
+          const Index f = plane[k], g = a.corner_neighbor[c];
+          if(g == NO_FACE || st.barrier_corner[c] || st.g1[g] != st.g1[f] || patches.labels[g] < first_domain ||
+             std::find(plane.begin(), plane.end(), g) != plane.end())
+            continue;
+          plane.push_back(g);
+          const Nodes_on_plane nodes = nodes_on_one_plane(a, plane, tolerance);
+          if(!nodes.on_plane) plane.pop_back();
+          else too_many_nodes = nodes.nodes >= 6;
+        }
+      if(too_many_nodes || !is_plane_of_few_nodes(st, s, plane)) continue;
+      std::sort(plane.begin(), plane.end());
+      const Index holder = patches.labels[plane.front()];
+      if(patches.faces[holder] == plane) continue; // a patch already
+      const Index id = Index(patches.size());
+      patches.faces.emplace_back();
+      patches.markers.push_back(patches.markers[p]);
+      for(Index f : plane)
       {
-        const Index f = plane[i], g = a.corner_neighbor[c];
-        if(g == NO_FACE || st.barrier_corner[c] || st.g1[g] != st.g1[f] || patches.labels[g] < first_domain ||
-           std::find(plane.begin(), plane.end(), g) != plane.end())
-          continue;
-        plane.push_back(g);
-        const Nodes_on_plane nodes = nodes_on_one_plane(a, plane, tolerance);
-        if(!nodes.on_plane) plane.pop_back();
-        else too_many_nodes = nodes.nodes >= 6;
+        std::vector<Index>& old = patches.faces[patches.labels[f]];
+        old.erase(std::lower_bound(old.begin(), old.end(), f));
+        patches.labels[f] = id;
       }
-    if(too_many_nodes || plane.size() == faces.size() || !is_plane_of_few_nodes(st, s, plane)) continue;
-    const Index rest = patches.labels[plane[faces.size()]];
-    if(std::any_of(plane.begin() + std::ptrdiff_t(faces.size()), plane.end(),
-                   [&](Index g) { return patches.labels[g] != rest; }))
-      continue;
-    std::vector<Index> both;
-    std::merge(patches.faces[rest].begin(), patches.faces[rest].end(), faces.begin(), faces.end(),
-               std::back_inserter(both));
-    for(Index f : faces) patches.labels[f] = rest;
-    patches.faces[rest].swap(both);
-    patches.faces[p].clear();
-  }
+      patches.faces[id] = plane;
+      i = std::size_t(-1); // the faces of p moved: look at what is left from its start
+    }
 }
 
 // Whether the nodes of `faces` lie on the primitive of the patch `patch` (its faces) within
@@ -1657,9 +1667,10 @@ inline bool nodes_lie_on_patch(const Mesh_state& st, const G2_settings& s, const
 // the longest border (ties: the larger one). With clusters of one face, the faces between two
 // grown regions stay as patches of 1-2 faces that fit neither neighbour (101 on a 19k-face
 // filleted cylinder). A whole G1 patch, such as the two triangles of a tessellated plane, has
-// no such neighbour and stays; so does a plane of 2-4 faces whose nodes lie on one plane
-// exactly (is_plane_of_few_nodes) but off that neighbour's primitive: an STL
-// tessellation's rectangle beside its fillet. Returns whether any patch joined another.
+// no such neighbour and stays. A plane of few nodes (is_plane_of_few_nodes) joins only a
+// neighbour whose primitive holds its nodes (a chord strip of a coarse cylinder), and stays
+// when none does: an STL tessellation's rectangle beside its fillet. Returns whether any
+// patch joined another.
 inline bool absorb_patches_without_a_surface(const Mesh_state& st, const G2_settings& s, Patch_set& patches,
                                              std::size_t first_domain)
 {
@@ -1700,9 +1711,14 @@ inline bool absorb_patches_without_a_surface(const Mesh_state& st, const G2_sett
            (qb.second == border[best] && patches.faces[qb.first].size() > patches.faces[best].size()))
           best = qb.first;
       if(best == NO_FACE) continue;
-      if(faces.size() >= 2 && is_plane_of_few_nodes(st, s, faces) &&
-         !nodes_lie_on_patch(st, s, patches.faces[best], faces, node_seen))
-        continue;
+      if(is_plane_of_few_nodes(st, s, faces))
+      { // the neighbour of the longest border among those whose primitive holds its nodes
+        best = NO_FACE;
+        for(const auto& qb : border)
+          if((best == NO_FACE || qb.second > border[best]) && nodes_lie_on_patch(st, s, patches.faces[qb.first], faces, node_seen))
+            best = qb.first;
+        if(best == NO_FACE) continue;
+      }
       std::vector<Index> both;
       std::merge(patches.faces[best].begin(), patches.faces[best].end(), faces.begin(), faces.end(),
                  std::back_inserter(both));
@@ -1757,8 +1773,9 @@ inline void automatic_g2_partition(const Mesh_state& st, const G2_settings& s,
   if(s.automatic.grow_primitives && grow_primitives_into_misfits(st, s, patches, first_domain, scratch))
     merge_patches_on_one_primitive(st, s, patches, first_domain);
   // 4. A patch on no primitive splits into the primitives that cover it, unless it is freeform;
-  //    first the pieces of a plane of few nodes that the recursion cut apart join again.
-  join_pieces_of_few_node_planes(st, s, patches, first_domain);
+  //    First the planes of few nodes that the recursion cut apart, or joined to a sliver of
+  //    their neighbour, come out whole.
+  separate_planes_of_few_nodes(st, s, patches, first_domain);
   if(s.automatic.split_misfits && split_misfits(st, s, patches, first_domain, scratch))
     merge_patches_on_one_primitive(st, s, patches, first_domain);
   // 5. Border faces go to the neighbour whose primitive they lie on, and the merge runs again.

@@ -568,11 +568,11 @@ inline bool judged_by_larger_part(const G2_settings& s, const Patch_set& patches
 // Whether `faces` are a plane of few nodes that ends at kinks: their 4-5 nodes lie on one
 // plane within `exact_primitive_residual` of their mean edge length (nodes_on_one_plane; 4
 // nodes over-determine a plane but are too few for fit_patches_primitive), and every face
-// beside them in their G1 patch turns from that plane by at least 1 degree. An STL rectangle of 2 triangles meets its fillet
-// at a chord's kink (5.6 degrees for 16 rows over 90); two triangles of a gmsh mesh where a
-// freeform face is flat to 1e-4 of an edge (at an inflection, radius over 1000 edges) turn
-// from their neighbours by h/R, under 0.06 degrees (`rand_0024` medium: 10 -> 11 patches
-// without the kink test).
+// beside them in their G1 patch turns from that plane by at least 1 degree. An STL rectangle
+// of 2 triangles meets its fillet at a chord's kink (5.6 degrees for 16 rows over 90); two
+// triangles of a gmsh mesh where a freeform face is flat to 1e-4 of an edge (at an
+// inflection, radius over 1000 edges) turn from their neighbours by h/R, under 0.06 degrees
+// (`rand_0024` medium: 10 -> 11 patches without the kink test).
 inline bool is_plane_of_few_nodes(const Mesh_state& st, const G2_settings& s, const std::vector<Index>& faces)
 {
   const Face_graph_arrays& a = st.arrays;
@@ -1715,7 +1715,8 @@ inline bool absorb_patches_without_a_surface(const Mesh_state& st, const G2_sett
       { // the neighbour of the longest border among those whose primitive holds its nodes
         best = NO_FACE;
         for(const auto& qb : border)
-          if((best == NO_FACE || qb.second > border[best]) && nodes_lie_on_patch(st, s, patches.faces[qb.first], faces, node_seen))
+          if((best == NO_FACE || qb.second > border[best]) &&
+             nodes_lie_on_patch(st, s, patches.faces[qb.first], faces, node_seen))
             best = qb.first;
         if(best == NO_FACE) continue;
       }
@@ -1773,7 +1774,7 @@ inline void automatic_g2_partition(const Mesh_state& st, const G2_settings& s,
   if(s.automatic.grow_primitives && grow_primitives_into_misfits(st, s, patches, first_domain, scratch))
     merge_patches_on_one_primitive(st, s, patches, first_domain);
   // 4. A patch on no primitive splits into the primitives that cover it, unless it is freeform;
-  //    First the planes of few nodes that the recursion cut apart, or joined to a sliver of
+  //    first the planes of few nodes that the recursion cut apart, or joined to a sliver of
   //    their neighbour, come out whole.
   separate_planes_of_few_nodes(st, s, patches, first_domain);
   if(s.automatic.split_misfits && split_misfits(st, s, patches, first_domain, scratch))

@@ -332,7 +332,7 @@ TEST_CASE("CAD tessellations: segment mIoU and patch recall of each family", "[h
   // (exact fits told apart by the faces' normals; a face strictly on its own primitive joins
   // an exact neighbour's): 0.995 / 0.923 / 0.911 and 0.986 / 0.896 / 0.864; session 25 (the
   // misfit split from 0.005 edge lengths): 0.995 / 0.926 / 0.915 and 0.986 / 0.899 / 0.869;
-  // session 27 (planes of 4-5 nodes): 0.996 / 0.938 / 0.931 and 0.986 / 0.911 / 0.882.
+  // session 27 (planes of 4-5 nodes): 0.996 / 0.938 / 0.929 and 0.986 / 0.914 / 0.886.
   // Before session 18, 0.927 / 0.773 / 0.749 and 0.894 / 0.726 / 0.659:
   // a union of too few nodes for a fit (the two triangles of a plane) had residual 0 and
   // merged, faces across the primitive (a disk whose nodes are on its cylinder's rim) were

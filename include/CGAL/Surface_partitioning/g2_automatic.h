@@ -1672,7 +1672,7 @@ inline bool nodes_lie_on_patch(const Mesh_state& st, const G2_settings& s, const
 // when none does: an STL tessellation's rectangle beside its fillet. Returns whether any
 // patch joined another.
 inline bool absorb_patches_without_a_surface(const Mesh_state& st, const G2_settings& s, Patch_set& patches,
-                                             std::size_t first_domain)
+                                             std::size_t first_domain, G2_scratch& scratch)
 {
   const Face_graph_arrays& a = st.arrays;
   // a connected set of k >= 5 triangles or quads has at least 6 nodes
@@ -1680,7 +1680,7 @@ inline bool absorb_patches_without_a_surface(const Mesh_state& st, const G2_sett
   bool any = false;
   std::vector<Index> nodes;
   std::map<Index, double> border;
-  std::vector<char> node_seen(a.number_of_vertices, 0);
+  std::vector<char>& node_seen = scratch.node_seen;
   // a patch may join a neighbour that is too small itself; the union is looked at again
   for(bool changed = true; changed;)
   {
@@ -1783,7 +1783,7 @@ inline void automatic_g2_partition(const Mesh_state& st, const G2_settings& s,
   if(move_border_faces_to_their_primitives(st, s, patches, first_domain, scratch))
     merge_patches_on_one_primitive(st, s, patches, first_domain);
   // 6. What is too small to hold a surface joins a neighbour.
-  absorb_patches_without_a_surface(st, s, patches, first_domain);
+  absorb_patches_without_a_surface(st, s, patches, first_domain, scratch);
 }
 
 } // namespace internal

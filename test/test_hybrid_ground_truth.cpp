@@ -287,6 +287,32 @@ TEST_CASE("a plane and its tangent torus fillet, each exact, do not merge on a l
   }
 }
 
+TEST_CASE("coarse corner spheres cut by a crease of their chords: each sphere whole", "[hybrid][data][random]")
+{
+  // gmsh's coarse meshes of corner blends: an octant of a sphere in 6 triangles, whose chords
+  // turn by 43 degrees where the fillets around them turn by 11, so that mark_creases finds a
+  // crease inside the G1 patch. The 2 triangles behind it, too few nodes for a fit, went to a
+  // fillet ("freeform"), although their nodes lie on the sphere across the crease to 3e-8.
+  // Before session 28: box_fillet recall 0.69 (all 8 spheres), rand_0018 0.90, rand_0036 0.90.
+  const std::string shared = SP_SHARED_DATA_DIR;
+  if(!std::ifstream(shared + "/cad/box_fillet/box_fillet_coarse_tri.off") ||
+     !std::ifstream(shared + "/random/rand_0036/rand_0036_coarse_tri.off.gz"))
+    SP_SKIP(shared << " is absent; the coarse corner spheres did not run");
+  for(const char* stem : {"cad/box_fillet/box_fillet_coarse_tri", "random/rand_0018/rand_0018_coarse_tri",
+                          "random/rand_0036/rand_0036_coarse_tri"})
+  {
+    const std::string base = shared + "/" + stem;
+    const std::string off = sp_bench::plain_copy(base + ".off", ".off");
+    const std::string labels = sp_bench::plain_copy(base + ".labels", ".labels");
+    REQUIRE(!off.empty());
+    REQUIRE(!labels.empty());
+    const sp_bench::Scores s = score_file(off, labels);
+    INFO(stem << ": " << s.patches << " patches for " << s.truth_patches << ", recall " << s.patch_recall);
+    CHECK(s.patches == s.truth_patches);
+    CHECK(s.patch_recall >= 0.99); // measured 1.000 on all three
+  }
+}
+
 TEST_CASE("a tessellation's fillets and corner tori in one patch that fits a sphere loosely: it splits", "[hybrid][data][tessellated]")
 {
   // rand_0007's STL fine export: cylindrical fillets of 32 faces and the tori they run into,

@@ -1679,7 +1679,8 @@ inline bool absorb_patches_without_a_surface(const Mesh_state& st, const G2_sett
   const std::size_t surely_enough_faces = 5, minimum_nodes = 6;
   bool any = false;
   std::vector<Index> nodes;
-  std::map<Index, double> border;
+  std::map<Index, double> border, open_border;
+  std::vector<std::size_t>& crossed = patches.creases_crossed;
   std::vector<char>& node_seen = scratch.node_seen;
   // a patch may join a neighbour that is too small itself; the union is looked at again
   for(bool changed = true; changed;)
@@ -1696,30 +1697,46 @@ inline bool absorb_patches_without_a_surface(const Mesh_state& st, const G2_sett
       std::sort(nodes.begin(), nodes.end());
       if(std::size_t(std::unique(nodes.begin(), nodes.end()) - nodes.begin()) >= minimum_nodes) continue;
       border.clear();
+      open_border.clear();
       for(Index f : faces)
         for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
         {
           const Index g = a.corner_neighbor[c];
-          if(g == NO_FACE || st.barrier_corner[c] || st.g1[g] != st.g1[f] || patches.labels[g] == Index(p) ||
-             patches.labels[g] < first_domain)
+          if(g == NO_FACE || st.g1[g] != st.g1[f] || patches.labels[g] == Index(p) || patches.labels[g] < first_domain)
             continue;
-          border[patches.labels[g]] += norm(sub(a.point(a.corner_vertex[next_corner(a, f, c)]), a.point(a.corner_vertex[c])));
+          const double length = norm(sub(a.point(a.corner_vertex[next_corner(a, f, c)]), a.point(a.corner_vertex[c])));
+          border[patches.labels[g]] += length;
+          if(!st.barrier_corner[c]) open_border[patches.labels[g]] += length;
         }
+      // the neighbour of the longest border among those whose primitive holds its nodes, even
+      // across a crease inside the G1 patch: a crease that such a patch lies across is none
       Index best = NO_FACE;
       for(const auto& qb : border)
-        if(best == NO_FACE || qb.second > border[best] ||
-           (qb.second == border[best] && patches.faces[qb.first].size() > patches.faces[best].size()))
+        if((best == NO_FACE || qb.second > border[best]) &&
+           nodes_lie_on_patch(st, s, patches.faces[qb.first], faces, node_seen))
           best = qb.first;
-      if(best == NO_FACE) continue;
-      if(is_plane_of_few_nodes(st, s, faces))
-      { // the neighbour of the longest border among those whose primitive holds its nodes
-        best = NO_FACE;
-        for(const auto& qb : border)
-          if((best == NO_FACE || qb.second > border[best]) &&
-             nodes_lie_on_patch(st, s, patches.faces[qb.first], faces, node_seen))
+      if(best == NO_FACE)
+      { // else the neighbour of the longest border without a crease (ties: the larger one)
+        if(is_plane_of_few_nodes(st, s, faces)) continue;
+        for(const auto& qb : open_border)
+          if(best == NO_FACE || qb.second > open_border[best] ||
+             (qb.second == open_border[best] && patches.faces[qb.first].size() > patches.faces[best].size()))
             best = qb.first;
         if(best == NO_FACE) continue;
       }
+      for(Index f : faces) // the creases crossed, on both sides
+        for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+        {
+          const Index g = a.corner_neighbor[c];
+          if(g == NO_FACE || !st.barrier_corner[c] || st.g1[g] != st.g1[f] || patches.labels[g] != best) continue;
+          const Index u = a.corner_vertex[c];
+          for(std::size_t d = a.face_start[g]; d < a.face_start[g + 1]; ++d)
+            if(a.corner_neighbor[d] == f && a.corner_vertex[next_corner(a, g, d)] == u)
+            {
+              crossed.push_back(c);
+              crossed.push_back(d);
+            }
+        }
       std::vector<Index> both;
       std::merge(patches.faces[best].begin(), patches.faces[best].end(), faces.begin(), faces.end(),
                  std::back_inserter(both));
@@ -1729,6 +1746,8 @@ inline bool absorb_patches_without_a_surface(const Mesh_state& st, const G2_sett
       changed = any = true;
     }
   }
+  std::sort(crossed.begin(), crossed.end());
+  crossed.erase(std::unique(crossed.begin(), crossed.end()), crossed.end());
   return any;
 }
 

@@ -31,7 +31,8 @@ namespace internal {
 // Splits every patch into its connected components across the barriers: a crease that closes
 // a loop with other boundaries separates patches even where no marker splits the curvature
 // (two planes meeting at a shallow crease have one curvature). A border of two G1 patches
-// that the automatic merge crossed (merge_across_creases) joins its two sides.
+// that the automatic merge crossed (merge_across_creases) joins its two sides, and so does a
+// crease inside a G1 patch that the automatic mode crossed (Patch_set::creases_crossed).
 inline void split_at_creases(const Mesh_state& st, Patch_set& patches)
 {
   // Each patch's components in parallel (numbered in the patch by their smallest face), then
@@ -46,7 +47,9 @@ inline void split_at_creases(const Mesh_state& st, Patch_set& patches)
     {
       if(component[seed] != NO_FACE) continue;
       grow_faces</*accept_first=*/true>(a, component, seed, n, [&](Index f, std::size_t c, Index g) {
-        return (!st.barrier_corner[c] || st.g1[g] != st.g1[f]) && patches.labels[g] == p;
+        return (!st.barrier_corner[c] || st.g1[g] != st.g1[f] ||
+                std::binary_search(patches.creases_crossed.begin(), patches.creases_crossed.end(), c)) &&
+               patches.labels[g] == p;
       }, queue);
       ++n;
     }

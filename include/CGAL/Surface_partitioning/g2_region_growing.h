@@ -400,6 +400,9 @@ struct Patch_set
   std::vector<Index> labels;
   std::vector<std::vector<Index>> faces;
   std::vector<std::pair<Curvature_type, std::vector<double>>> markers;
+  // corners (both sides, sorted) of creases inside G1 patches that the automatic mode found
+  // to be none (absorb_patches_without_a_surface); split_at_creases does not split there
+  std::vector<std::size_t> creases_crossed;
 
   std::size_t size() const { return faces.size(); }
 

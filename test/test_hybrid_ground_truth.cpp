@@ -313,6 +313,36 @@ TEST_CASE("coarse corner spheres cut by a crease of their chords: each sphere wh
   }
 }
 
+TEST_CASE("border faces that lie exactly on their own primitive stay, whatever their nodes' normals", "[hybrid][data][random]")
+{
+  // rand_0035 coarse: a torus fillet of radius 2.6 meshed with edges of 2, whose nodes'
+  // quadric normals miss the torus's by over 5 degrees (the strict test of step 5), though
+  // its faces lie on it to 1e-8. Step 5 moved them to the tangent plane beside it, whose fit
+  // (with 3 of them, a torus at 6e-5 edge lengths) held them loosely; the merge then joined
+  // the plane and the fillet again, a "freeform" patch of both (11 patches for 12, recall
+  // 0.67 before session 28). The same on ps_trimesh_base_interface's STL coarse export
+  // (recall 0.83 before).
+  const std::string shared = SP_SHARED_DATA_DIR;
+  if(!std::ifstream(shared + "/random/rand_0035/rand_0035_coarse_tri.off.gz") ||
+     !std::ifstream(shared + "/tessellated/real/ps_trimesh_base_interface_stl_coarse_tri.off"))
+    SP_SKIP(shared << " is absent; the exact border faces did not run");
+  const struct { const char* stem; double recall; } cases[] = {
+    {"random/rand_0035/rand_0035_coarse_tri", 0.8},                       // measured 0.833
+    {"tessellated/real/ps_trimesh_base_interface_stl_coarse_tri", 0.95}}; // measured 1.000
+  for(const auto& c : cases)
+  {
+    const std::string base = shared + "/" + c.stem;
+    const std::string off = sp_bench::plain_copy(base + ".off", ".off");
+    const std::string labels = sp_bench::plain_copy(base + ".labels", ".labels");
+    REQUIRE(!off.empty());
+    REQUIRE(!labels.empty());
+    const sp_bench::Scores s = score_file(off, labels);
+    INFO(c.stem << ": " << s.patches << " patches for " << s.truth_patches << ", recall " << s.patch_recall);
+    CHECK(s.patches == s.truth_patches);
+    CHECK(s.patch_recall >= c.recall);
+  }
+}
+
 TEST_CASE("a tessellation's fillets and corner tori in one patch that fits a sphere loosely: it splits", "[hybrid][data][tessellated]")
 {
   // rand_0007's STL fine export: cylindrical fillets of 32 faces and the tori they run into,

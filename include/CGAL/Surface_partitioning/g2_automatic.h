@@ -1441,9 +1441,13 @@ inline void split_into_connected_pieces(const Mesh_state& st, Patch_set& patches
 // strictly still joins a neighbour whose primitive fits it exactly and holds the face's nodes
 // far closer (`closer_primitive_ratio`): a fine fillet's first row beside a plane of long
 // slivers is within the share of the plane's tolerances, whose unit is the slivers' mean edge
-// (session 24: STL coarse recall 0.857 -> 0.864, RI 0.9847 -> 0.9855). A patch's own
-// primitive counts when the patch lies on it and along it (as the merge's own fits): a strip
-// of one row lies on a torus through its two circles of nodes, at 90 degrees. It is refitted only when the patch's faces
+// (session 24: STL coarse recall 0.857 -> 0.864, RI 0.9847 -> 0.9855). A face whose nodes
+// lie on its patch's exact primitive within `exact_primitive_residual` lies on it strictly,
+// whatever its nodes' estimated normals: on a coarse torus fillet those miss by over the
+// share of the angle, and its faces went to the tangent plane beside it (session 28:
+// `rand_0035` coarse recall 0.67 -> 0.83). A patch's own primitive counts when the patch
+// lies on it and along it (as the merge's own fits): a strip of one row lies on a torus
+// through its two circles of nodes, at 90 degrees. It is refitted only when the patch's faces
 // change; the face lists stay increasing, so a kept fit is the one a refit would give
 // (refitting every patch in every round: 17.0 s against 11.1 s for the whole automatic mode,
 // summed over the scorer's 247 meshes, with the same patches). Returns whether any face moved.
@@ -1477,6 +1481,14 @@ public:
   bool lies_strictly_on_patch(Index f, Index p) const
   {
     return on_primitive(m_patches.faces[p], m_own[p]) && lies_strictly_on(f, m_own[p].fit);
+  }
+  // p's primitive fits p exactly and holds the nodes of f as closely: then f's estimated
+  // normals do not matter (on a coarse fillet, the nodes' quadrics straddle its tangent border)
+  bool lies_exactly_on_patch(Index f, Index p) const
+  {
+    const double exact = m_s.automatic.exact_primitive_residual;
+    return on_primitive(m_patches.faces[p], m_own[p]) && m_own[p].fit.residual_per_edge <= exact &&
+           face_distance_to_primitive(m_st.arrays, f, m_own[p].fit.primitive) <= exact * m_own[p].fit.mean_edge_length;
   }
   // f lies on q's primitive, which fits its patch exactly, far closer than on p's (see
   // `closer_primitive_ratio`)
@@ -1525,7 +1537,7 @@ inline std::vector<std::pair<Index, Index>> border_face_moves(const Mesh_state& 
         asked = true;
         if(tests.lies_on_patch(f, p))
         {
-          strictly = tests.lies_strictly_on_patch(f, p);
+          strictly = tests.lies_strictly_on_patch(f, p) || tests.lies_exactly_on_patch(f, p);
           loosely = !strictly;
         }
       }

@@ -1727,7 +1727,8 @@ inline bool absorb_patches_without_a_surface(const Mesh_state& st, const G2_sett
         if((best == NO_FACE || qb.second > border[best]) &&
            nodes_lie_on_patch(st, s, patches.faces[qb.first], faces, node_seen))
           best = qb.first;
-      if(best == NO_FACE)
+      const bool held = best != NO_FACE;
+      if(!held)
       { // else the neighbour of the longest border without a crease (ties: the larger one)
         if(is_plane_of_few_nodes(st, s, faces)) continue;
         for(const auto& qb : open_border)
@@ -1736,8 +1737,8 @@ inline bool absorb_patches_without_a_surface(const Mesh_state& st, const G2_sett
             best = qb.first;
         if(best == NO_FACE) continue;
       }
-      for(Index f : faces) // the creases crossed, on both sides
-        for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+      for(Index f : faces) // the creases crossed to a holder, on both sides
+        for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1] && held; ++c)
         {
           const Index g = a.corner_neighbor[c];
           if(g == NO_FACE || !st.barrier_corner[c] || st.g1[g] != st.g1[f] || patches.labels[g] != best) continue;

@@ -476,6 +476,7 @@ inline void build_g2_domains(const Mesh_state& st, const std::vector<Index>& pla
     grow_faces(a, patches.labels, seed, id, [&](Index, std::size_t, Index g) { return st.g1[g] == st.g1[seed]; });
   }
   patches.markers.assign(next, {Curvature_type::MEAN, {}});
+  patches.creases_crossed.clear();
   patches.rebuild_faces(next);
 }
 

@@ -37,6 +37,16 @@ sp_bench::Scores score_file(const std::string& off, const std::string& labels, S
   return sp_bench::score(ours, truth, hp.face_areas());
 }
 
+// The scores of a mesh of ../shared/data by its path without extension (plain or .gz files).
+sp_bench::Scores score_shared_mesh(const std::string& stem)
+{
+  const std::string off = sp_bench::plain_copy(stem + ".off", ".off");
+  const std::string labels = sp_bench::plain_copy(stem + ".labels", ".labels");
+  REQUIRE(!off.empty());
+  REQUIRE(!labels.empty());
+  return score_file(off, labels);
+}
+
 // The names in `dir` that end with `suffix`, without it.
 std::vector<std::string> names_ending_with(const std::string& dir, const std::string& suffix)
 {
@@ -253,12 +263,7 @@ TEST_CASE("plates whose fillets are one or two elements wide: the planes come ap
   const struct { const char* name; double rand_index; } cases[] = {{"rand_0016", 0.92}, {"rand_0023", 0.98}};
   for(const auto& c : cases)
   {
-    const std::string stem = dir + "/" + c.name + "/" + c.name + "_coarse_quad";
-    const std::string off = sp_bench::plain_copy(stem + ".off", ".off");
-    const std::string labels = sp_bench::plain_copy(stem + ".labels", ".labels");
-    REQUIRE(!off.empty());
-    REQUIRE(!labels.empty());
-    const sp_bench::Scores s = score_file(off, labels);
+    const sp_bench::Scores s = score_shared_mesh(dir + "/" + c.name + "/" + c.name + "_coarse_quad");
     INFO(c.name << ": " << s.patches << " patches, RI " << s.rand_index);
     CHECK(s.rand_index >= c.rand_index);
   }
@@ -275,12 +280,7 @@ TEST_CASE("a plane and its tangent torus fillet, each exact, do not merge on a l
     SP_SKIP(dir << " is absent; the tangent torus fillets did not run");
   for(const char* name : {"rand_0017/rand_0017_coarse_tri", "rand_0035/rand_0035_medium_tri"})
   {
-    const std::string stem = dir + "/" + name;
-    const std::string off = sp_bench::plain_copy(stem + ".off", ".off");
-    const std::string labels = sp_bench::plain_copy(stem + ".labels", ".labels");
-    REQUIRE(!off.empty());
-    REQUIRE(!labels.empty());
-    const sp_bench::Scores s = score_file(off, labels);
+    const sp_bench::Scores s = score_shared_mesh(dir + "/" + name);
     INFO(name << ": " << s.patches << " patches (truth " << s.truth_patches << "), recall " << s.patch_recall);
     CHECK(s.patches == s.truth_patches);
     CHECK(s.patch_recall >= 0.95);
@@ -301,12 +301,7 @@ TEST_CASE("coarse corner spheres cut by a crease of their chords: each sphere wh
   for(const char* stem : {"cad/box_fillet/box_fillet_coarse_tri", "random/rand_0018/rand_0018_coarse_tri",
                           "random/rand_0036/rand_0036_coarse_tri"})
   {
-    const std::string base = shared + "/" + stem;
-    const std::string off = sp_bench::plain_copy(base + ".off", ".off");
-    const std::string labels = sp_bench::plain_copy(base + ".labels", ".labels");
-    REQUIRE(!off.empty());
-    REQUIRE(!labels.empty());
-    const sp_bench::Scores s = score_file(off, labels);
+    const sp_bench::Scores s = score_shared_mesh(shared + "/" + stem);
     INFO(stem << ": " << s.patches << " patches for " << s.truth_patches << ", recall " << s.patch_recall);
     CHECK(s.patches == s.truth_patches);
     CHECK(s.patch_recall >= 0.99); // measured 1.000 on all three
@@ -331,12 +326,7 @@ TEST_CASE("border faces that lie exactly on their own primitive stay, whatever t
     {"tessellated/real/ps_trimesh_base_interface_stl_coarse_tri", 0.95}}; // measured 1.000
   for(const auto& c : cases)
   {
-    const std::string base = shared + "/" + c.stem;
-    const std::string off = sp_bench::plain_copy(base + ".off", ".off");
-    const std::string labels = sp_bench::plain_copy(base + ".labels", ".labels");
-    REQUIRE(!off.empty());
-    REQUIRE(!labels.empty());
-    const sp_bench::Scores s = score_file(off, labels);
+    const sp_bench::Scores s = score_shared_mesh(shared + "/" + c.stem);
     INFO(c.stem << ": " << s.patches << " patches for " << s.truth_patches << ", recall " << s.patch_recall);
     CHECK(s.patches == s.truth_patches);
     CHECK(s.patch_recall >= c.recall);

@@ -723,6 +723,48 @@ TEST_CASE("fitted primitives: distances and normals off the fitted points", "[g2
   }
 }
 
+TEST_CASE("fitted primitives' normals in closed form are the gradients of their signed distances", "[g2][primitive]")
+{
+  // The closed form must keep the sign of the gradient (the merge orients faces by it), for
+  // every kind, a cone (revolved line) too. Central differences of step 1e-6 in coordinates
+  // of size 1 are exact to about 1e-10; 1e-7 leaves room for rounding.
+  using SP::internal::Fitted_primitive;
+  std::vector<Fitted_primitive> kinds(5);
+  kinds[0].kind = Fitted_primitive::PLANE;
+  kinds[0].a = Eigen::Vector3d(1., -2., 0.5).normalized();
+  kinds[1].kind = Fitted_primitive::SPHERE;
+  kinds[1].c = Eigen::Vector3d(0.1, 0.2, -0.3);
+  kinds[1].r = 0.7;
+  kinds[2].kind = Fitted_primitive::CYLINDER;
+  kinds[2].a = Eigen::Vector3d(1., 1., 0.).normalized();
+  kinds[2].b = Eigen::Vector3d(0., 0., 1.);
+  kinds[2].centre2 = Eigen::Vector2d(0.2, -0.1);
+  kinds[2].r = 0.5;
+  for(int k = 3; k < 5; ++k)
+  {
+    kinds[k].kind = k == 3 ? Fitted_primitive::REVOLVED_LINE : Fitted_primitive::REVOLVED_CIRCLE;
+    kinds[k].a = Eigen::Vector3d(0.3, -0.2, 1.).normalized();
+    kinds[k].c = Eigen::Vector3d(0.1, 0., 0.2);
+    kinds[k].mean2 = Eigen::Vector2d(0.6, 0.1);
+    kinds[k].normal2 = Eigen::Vector2d(0.8, -0.6);
+    kinds[k].centre2 = Eigen::Vector2d(-0.1, 0.05);
+    kinds[k].r = 0.3;
+  }
+  const double eps = 1e-6;
+  for(const Fitted_primitive& f : kinds)
+    for(const Eigen::Vector3d& q : {Eigen::Vector3d(0.9, 0.4, -0.2), Eigen::Vector3d(-0.5, 0.7, 0.3), Eigen::Vector3d(0.2, -0.8, 0.6)})
+    {
+      Eigen::Vector3d g;
+      for(int k = 0; k < 3; ++k)
+      {
+        const Eigen::Vector3d e = Eigen::Vector3d::Unit(k) * eps;
+        g[k] = (f.scaled_distance(q + e) - f.scaled_distance(q - e)) / (2. * eps);
+      }
+      INFO("kind " << int(f.kind) << " at " << q.transpose());
+      CHECK((f.scaled_normal(q) - g.normalized()).norm() < 1e-7);
+    }
+}
+
 TEST_CASE("the refinement takes a fit from tilted normals to the surface its points lie on", "[g2][primitive]")
 {
   // Points exactly on a cylinder, a torus and a cone, with normals tilted by up to 2.3

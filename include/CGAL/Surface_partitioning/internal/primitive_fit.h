@@ -136,12 +136,44 @@ struct Fitted_primitive
     }
   }
   double distance(const Eigen::Vector3d& p) const { return std::abs(scaled_distance((p - origin) / scale)) * scale; }
-  // the unit normal at (near) p, up to its sign: the gradient of the distance, by central
-  // differences (eps: the primitives are of size about 1 in scaled coordinates)
+  // the unit normal at (near) p, up to its sign: the gradient of the distance
   Eigen::Vector3d normal(const Eigen::Vector3d& p) const { return scaled_normal((p - origin) / scale); }
-  // the same at a point q in scaled coordinates
+  // the same at a point q in scaled coordinates: in closed form, one evaluation where central
+  // differences took six (the merge's alignment tests were a fifth of its time on the bench's
+  // 20k torus); by central differences on an axis, centre or circle centre, where it has none.
   Eigen::Vector3d scaled_normal(const Eigen::Vector3d& q) const
   {
+    switch(kind)
+    {
+    case PLANE: return a.normalized();
+    case SPHERE:
+    {
+      const Eigen::Vector3d d = q - c;
+      if(d.norm() > 0.) return d.normalized();
+      break;
+    }
+    case CYLINDER:
+    {
+      const Eigen::Vector2d w = Eigen::Vector2d(q.dot(a), q.dot(b)) - centre2;
+      if(w.norm() > 0.) return (w[0] * a + w[1] * b).normalized();
+      break;
+    }
+    case REVOLVED_LINE:
+    case REVOLVED_CIRCLE:
+    {
+      const Eigen::Vector3d d = q - c, radial = d - d.dot(a) * a;
+      const double rho = radial.norm();
+      if(!(rho > 0.)) break;
+      Eigen::Vector2d u = normal2; // d distance / d (rho, along)
+      if(kind == REVOLVED_CIRCLE)
+      {
+        u = Eigen::Vector2d(rho, d.dot(a)) - mean2 - centre2;
+        if(!(u.norm() > 0.)) break;
+      }
+      return (u[0] / rho * radial + u[1] * a).normalized();
+    }
+    default: break;
+    }
     const double eps = 1e-6;
     Eigen::Vector3d g;
     for(int k = 0; k < 3; ++k)

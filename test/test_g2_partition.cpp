@@ -1428,6 +1428,47 @@ TEST_CASE("a union judged by its larger part's own fit merges as the union's fit
   }
 }
 
+TEST_CASE("an exact fit known for one part judges a union only when the other part lies on it exactly", "[g2][automatic][primitive]")
+{
+  // The merge judges a pair by an exact fit known for one part, without fitting their union,
+  // when the other's nodes lie on it within exact_primitive_residual. The two halves of an
+  // exact torus must merge as their union's fit merges them, and keep that fit for the joined
+  // patch; a plane's exact fit must not judge its fillet and wall, which do not lie on it.
+  const SP::G2_settings s;
+  auto trial = [&](const Mesh& m, auto&& in_first, bool first_fit_known) {
+    SP::internal::Mesh_state st;
+    build_state_of_one_g1_patch(m, st);
+    SP::internal::Patch_set patches;
+    for(auto f : m.faces()) patches.labels.push_back(in_first(f) ? 0 : 1);
+    patches.rebuild_faces(2);
+    std::vector<char> seen(st.arrays.number_of_vertices, 0);
+    std::vector<SP::internal::Own_fit> own(2), exact(2);
+    if(first_fit_known)
+    {
+      exact[0] = SP::internal::own_fit_of(st, s, patches.faces[0], seen);
+      REQUIRE(SP::internal::fits_exactly_from_enough_nodes(exact[0].fit, s.automatic.exact_primitive_residual));
+    }
+    return SP::internal::merge_residual(st, s, patches, 0, 1, own, exact, seen);
+  };
+  const Mesh torus = to_mesh(torus_soup(3., 1., 24, 24));
+  auto left = [&](Mesh::Face_index f) { return centroid(torus, f).x() < 0.; };
+  const SP::internal::Merge_trial judged = trial(torus, left, true), fitted = trial(torus, left, false);
+  INFO("torus halves: judged by the known fit " << judged.residual << ", by the union's fit " << fitted.residual);
+  CHECK(judged.residual <= s.automatic.exact_primitive_residual);
+  CHECK(fitted.residual <= s.automatic.exact_primitive_residual);
+  CHECK(judged.exact_union.faces != 0); // the known fit, which join_patches gives the joined patch
+  CHECK(fitted.exact_union.faces == torus.number_of_faces());
+  const Mesh rounded = rounded_edge();
+  auto plane = [&](Mesh::Face_index f) { return centroid(rounded, f).x() < 0.; };
+  for(bool known : {true, false})
+  {
+    INFO("plane's fit known: " << known);
+    const SP::internal::Merge_trial fillet = trial(rounded, plane, known);
+    CHECK(fillet.exact_union.faces == 0);
+    CHECK(fillet.residual > s.automatic.maximum_merge_residual);
+  }
+}
+
 TEST_CASE("stage_callback names the stages of Algorithm 1 in order", "[hybrid][parameters]")
 {
   Mesh m = rounded_edge();

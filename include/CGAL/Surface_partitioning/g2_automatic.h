@@ -608,6 +608,33 @@ inline bool lies_exactly_on_own_primitive(const Mesh_state& st, const G2_setting
   return fits_exactly_from_enough_nodes((own[x].faces != 0 ? own[x] : fitted).fit, s.automatic.exact_primitive_residual);
 }
 
+// The merge's measure for a pair of neighbours, and the exact fit that their union lies on
+// when one is known (`faces` 0 for none; see merge_residual).
+struct Merge_trial
+{
+  double residual = std::numeric_limits<double>::infinity();
+  Own_fit exact_union;
+};
+
+// Whether patch `other` lies exactly on `known`, an exact fit of its neighbour (made from
+// enough nodes, see fits_exactly_from_enough_nodes): its nodes within `exact_primitive_residual`
+// of the fit's mean edge length, its faces along it on the fit's side (leaning as on an exact
+// fit, see alignment_with_primitive). Their union's fit could then only find a primitive as
+// exact. `residual` receives the union's measure, the worse of the fit's and the other's.
+inline bool lies_exactly_on_known_fit(const Mesh_state& st, const G2_settings& s, const std::vector<Index>& other,
+                                      const Own_fit& known, std::vector<char>& node_seen, double& residual)
+{
+  if(known.faces == 0 || !known.along) return false;
+  const double minimum_cosine = std::cos(s.automatic.merge_normal_angle * CGAL_PI / 180.);
+  const double rms = nodes_rms_to_primitive(st, other, known.fit.primitive, node_seen, s.automatic.primitive_sample_faces);
+  if(!(rms <= s.automatic.exact_primitive_residual * known.fit.mean_edge_length)) return false;
+  if(alignment_with_primitive(st, other, known.fit.primitive, minimum_cosine, s.automatic.primitive_sample_faces, true)
+       .share_across(known.side) > 0.1)
+    return false;
+  residual = (std::max)(known.fit.residual_per_edge, rms / known.fit.mean_edge_length);
+  return true;
+}
+
 // The merge's measure for the neighbours p and q: the residual per edge length of their
 // union's primitive (union_primitive_residual_per_edge), infinite unless the creases between
 // them that G1 saw are chord kinks of it, and infinite beyond `exact_parts_merge_residual`
@@ -617,58 +644,91 @@ inline bool lies_exactly_on_own_primitive(const Mesh_state& st, const G2_setting
 // two parts' RMS distances to it over the larger part's mean edge length, and both parts
 // along it. Without this, a patch that takes in its many small neighbours one by one refits
 // all its pairs each time; with clusters of 1 face, that was 90 % of the automatic mode's time.
-inline double merge_residual(const Mesh_state& st, const G2_settings& s, const Patch_set& patches, Index p, Index q,
-                             const std::vector<Own_fit>& own, std::vector<char>& node_seen)
+// A part with an exact fit known for its faces as they are (`exact`: its own fit, or its
+// parts' union fit when they merged) judges the union by it when the other part lies exactly
+// on it (lies_exactly_on_known_fit), whatever their sizes: the pieces into which curvature
+// cuts one exact primitive are then fitted once each, not once per union (the bench's 20k
+// torus: 24 fits of up to 7000 nodes were 2/3 of its automatic G2 stage).
+inline Merge_trial merge_residual(const Mesh_state& st, const G2_settings& s, const Patch_set& patches, Index p, Index q,
+                                  const std::vector<Own_fit>& own, const std::vector<Own_fit>& exact,
+                                  std::vector<char>& node_seen)
 {
   const double none = std::numeric_limits<double>::infinity();
   const double minimum_cosine = std::cos(s.automatic.merge_normal_angle * CGAL_PI / 180.);
   const Index larger = larger_patch(patches, p, q), smaller = larger == p ? q : p;
+  Merge_trial trial;
   Fitted_primitive primitive;
   int side = 0;
   double residual = none;
-  if(judged_by_larger_part(s, patches, p, q))
+  if(lies_exactly_on_known_fit(st, s, patches.faces[smaller], exact[larger], node_seen, residual))
+    trial.exact_union = exact[larger];
+  else if(lies_exactly_on_known_fit(st, s, patches.faces[larger], exact[smaller], node_seen, residual))
+    trial.exact_union = exact[smaller];
+  if(trial.exact_union.faces != 0)
+  {
+    primitive = trial.exact_union.fit.primitive;
+    side = trial.exact_union.side;
+  }
+  else if(judged_by_larger_part(s, patches, p, q))
   {
     const Own_fit& o = own[larger];
-    if(!o.along) return none;
+    if(!o.along) return trial;
     const double rms = nodes_rms_to_primitive(st, patches.faces[smaller], o.fit.primitive, node_seen,
                                               s.automatic.primitive_sample_faces);
     // the smaller part leans further only when its nodes lie on the exact primitive too
-    const bool exact = fits_exactly_from_enough_nodes(o.fit, s.automatic.exact_primitive_residual) &&
-                       rms <= s.automatic.exact_primitive_residual * o.fit.mean_edge_length;
+    const bool exact_fit = fits_exactly_from_enough_nodes(o.fit, s.automatic.exact_primitive_residual) &&
+                           rms <= s.automatic.exact_primitive_residual * o.fit.mean_edge_length;
     if(alignment_with_primitive(st, patches.faces[smaller], o.fit.primitive, minimum_cosine,
-                                s.automatic.primitive_sample_faces, exact).share_across(o.side) > 0.1)
-      return none;
+                                s.automatic.primitive_sample_faces, exact_fit).share_across(o.side) > 0.1)
+      return trial;
     residual = (std::max)(o.fit.residual_per_edge, rms / o.fit.mean_edge_length);
     primitive = o.fit.primitive;
     side = o.side;
   }
   else
+  {
+    Patch_fit fit;
     residual = union_primitive_residual_per_edge(st, patches.faces[p], patches.faces[q], node_seen,
                                                  s.automatic.primitive_sample_faces, minimum_cosine, &primitive, &side,
-                                                 s.automatic.primitive_refinement_steps, s.automatic.exact_primitive_residual);
-  if(!(residual <= s.automatic.maximum_merge_residual)) return residual;
+                                                 s.automatic.primitive_refinement_steps, s.automatic.exact_primitive_residual,
+                                                 &fit);
+    if(residual < none && fits_exactly_from_enough_nodes(fit, s.automatic.exact_primitive_residual))
+    {
+      trial.exact_union.fit = fit;
+      trial.exact_union.faces = patches.faces[p].size() + patches.faces[q].size();
+      trial.exact_union.side = side;
+      trial.exact_union.along = true; // both parts are (union_primitive_residual_per_edge)
+    }
+  }
+  trial.residual = residual;
+  if(!(residual <= s.automatic.maximum_merge_residual)) return trial;
   if(residual > s.automatic.exact_parts_merge_residual && lies_exactly_on_own_primitive(st, s, patches, own, p, node_seen) &&
      lies_exactly_on_own_primitive(st, s, patches, own, q, node_seen))
-    return none;
-  if(!s.automatic.merge_across_creases) return residual;
-  return creases_are_chord_kinks(st, s, patches, patches.faces[smaller], larger, primitive, side) ? residual : none;
+    trial.residual = none;
+  else if(s.automatic.merge_across_creases &&
+          !creases_are_chord_kinks(st, s, patches, patches.faces[smaller], larger, primitive, side))
+    trial.residual = none;
+  return trial;
 }
 
-// A pair's measure in the merge, and the patch by whose own fit it was judged
-// (judged_by_larger_part), or NO_FACE for a fit of the union.
+// A pair's measure in the merge, the patch by whose own fit it was judged
+// (judged_by_larger_part), or NO_FACE for a fit of the union, and the exact fit the union
+// lies on when one is known (Merge_trial).
 struct Merge_judgement
 {
   double residual;
   Index judge;
+  Own_fit exact_union;
 };
 
 // The merge's step: q joins p, and the pairs, own fits and judgements follow. The larger
 // part's own fit is kept until the patch has grown by a share of 1 / own_fit_ratio since it
 // was made; while it is, the larger part's judgements of the neighbours that the smaller part
-// did not touch stay as they were.
+// did not touch stay as they were. The exact fit that the union lies on, when one is known,
+// is the joined patch's (`exact`, see merge_residual).
 inline void join_patches(const G2_settings& s, Index p, Index q, Patch_set& patches,
                          std::vector<std::pair<Index, Index>>& pairs, std::vector<Own_fit>& own,
-                         std::map<std::pair<Index, Index>, Merge_judgement>& judged)
+                         std::vector<Own_fit>& exact, std::map<std::pair<Index, Index>, Merge_judgement>& judged)
 {
   const Index larger = larger_patch(patches, p, q), smaller = larger == p ? q : p;
   Own_fit kept = own[larger];
@@ -677,6 +737,9 @@ inline void join_patches(const G2_settings& s, Index p, Index q, Patch_set& patc
     kept = Own_fit();
   own[p] = kept;
   own[q] = Own_fit();
+  exact[p] = judged.at({(std::min)(p, q), (std::max)(p, q)}).exact_union;
+  if(exact[p].faces != 0) exact[p].faces = patches.faces[p].size() + patches.faces[q].size();
+  exact[q] = Own_fit();
   std::vector<Index> neighbours_of_smaller;
   for(const auto& xy : pairs)
     if(xy.first == smaller || xy.second == smaller) neighbours_of_smaller.push_back(xy.first == smaller ? xy.second : xy.first);
@@ -704,7 +767,7 @@ inline void join_patches(const G2_settings& s, Index p, Index q, Patch_set& patc
     const Index other = (x == p || x == q) ? y : x;
     if(kept.faces != 0 && it->second.judge == larger && other != smaller &&
        !std::binary_search(neighbours_of_smaller.begin(), neighbours_of_smaller.end(), other))
-      still_valid.push_back({{(std::min)(p, other), (std::max)(p, other)}, Merge_judgement{it->second.residual, p}});
+      still_valid.push_back({{(std::min)(p, other), (std::max)(p, other)}, Merge_judgement{it->second.residual, p, Own_fit()}});
     it = judged.erase(it);
   }
   for(const auto& kv : still_valid) judged.insert(kv);
@@ -739,10 +802,10 @@ inline void merge_patches_on_one_primitive(const Mesh_state& st, const G2_settin
     if(seen.size() != st.arrays.number_of_vertices) seen.assign(st.arrays.number_of_vertices, 0);
     return seen;
   };
-  std::vector<Own_fit> own(patches.size());
+  std::vector<Own_fit> own(patches.size()), exact(patches.size());
   std::vector<Index> to_own;
   std::vector<std::pair<Index, Index>> to_judge;
-  std::vector<double> residual;
+  std::vector<Merge_trial> trial;
   while(true)
   {
     to_judge.clear();
@@ -763,17 +826,26 @@ inline void merge_patches_on_one_primitive(const Mesh_state& st, const G2_settin
         to_own.push_back(larger_patch(patches, pq.first, pq.second));
     std::sort(to_own.begin(), to_own.end());
     to_own.erase(std::unique(to_own.begin(), to_own.end()), to_own.end());
+    // an exact fit known for a patch's faces is as good as its own
+    for(Index x : to_own)
+      if(exact[x].faces != 0) own[x] = exact[x];
+    to_own.erase(std::remove_if(to_own.begin(), to_own.end(), [&](Index x) { return exact[x].faces != 0; }), to_own.end());
     for_each_task_with_scratch<CGAL::Parallel_if_available_tag>(to_own.size(), [&](std::size_t i, std::vector<char>& seen) {
       own[to_own[i]] = own_fit_of(st, s, patches.faces[to_own[i]], sized(seen));
     }, node_seen);
-    residual.assign(to_judge.size(), 0.);
+    for(Index x : to_own)
+      if(exact[x].faces == 0 && fits_exactly_from_enough_nodes(own[x].fit, s.automatic.exact_primitive_residual))
+        exact[x] = own[x];
+    trial.assign(to_judge.size(), Merge_trial());
     for_each_task_with_scratch<CGAL::Parallel_if_available_tag>(to_judge.size(), [&](std::size_t i, std::vector<char>& seen) {
-      residual[i] = merge_residual(st, s, patches, to_judge[i].first, to_judge[i].second, own, sized(seen));
+      trial[i] = merge_residual(st, s, patches, to_judge[i].first, to_judge[i].second, own, exact, sized(seen));
     }, node_seen);
     for(std::size_t i = 0; i < to_judge.size(); ++i)
     {
       const Index x = to_judge[i].first, y = to_judge[i].second;
-      judged.emplace(to_judge[i], Merge_judgement{residual[i], judged_by_larger_part(s, patches, x, y) ? larger_patch(patches, x, y) : NO_FACE});
+      judged.emplace(to_judge[i], Merge_judgement{trial[i].residual,
+                                                  judged_by_larger_part(s, patches, x, y) ? larger_patch(patches, x, y) : NO_FACE,
+                                                  trial[i].exact_union});
     }
     std::pair<Index, Index> best{NO_FACE, NO_FACE};
     double best_residual = std::numeric_limits<double>::infinity();
@@ -789,7 +861,7 @@ inline void merge_patches_on_one_primitive(const Mesh_state& st, const G2_settin
       }
     }
     if(best.first == NO_FACE) break;
-    join_patches(s, best.first, best.second, patches, pairs, own, judged);
+    join_patches(s, best.first, best.second, patches, pairs, own, exact, judged);
   }
 }
 

@@ -911,14 +911,16 @@ inline double nodes_rms_to_primitive(const Mesh_state& st, const std::vector<Ind
 // more than a tenth of a part's area lies across it, on the side of the first part's majority
 // (Primitive_alignment; `side` receives that side; the faces lean further when the union fits
 // within `exact_residual` from enough nodes, see alignment_with_primitive). Shares of 0 to 0.3
-// scored within 0.001 on ../shared/data.
+// scored within 0.001 on ../shared/data. `fitted` receives the union's fit.
 inline double union_primitive_residual_per_edge(const Mesh_state& st, const std::vector<Index>& first,
                                                 const std::vector<Index>& second, std::vector<char>& node_seen,
                                                 std::size_t maximum_faces, double minimum_cosine,
                                                 Fitted_primitive* primitive = nullptr, int* side = nullptr,
-                                                std::size_t refinement_steps = 0, double exact_residual = -1.)
+                                                std::size_t refinement_steps = 0, double exact_residual = -1.,
+                                                Patch_fit* fitted = nullptr)
 {
   const Patch_fit fit = fit_patches_primitive(st, first, second, node_seen, maximum_faces, refinement_steps);
+  if(fitted) *fitted = fit;
   if(!(fit.mean_edge_length > 0.)) return std::numeric_limits<double>::infinity();
   const bool exact = fits_exactly_from_enough_nodes(fit, exact_residual);
   const Primitive_alignment of_first = alignment_with_primitive(st, first, fit.primitive, minimum_cosine, maximum_faces, exact);

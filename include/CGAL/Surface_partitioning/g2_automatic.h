@@ -1126,6 +1126,177 @@ inline bool grow_primitives_into_misfits(const Mesh_state& st, const G2_settings
   return moved;
 }
 
+// Pieces of one smooth (freeform) surface join (the misfit split's last step, and step 5b of
+// the automatic mode). `piece` maps a face to its piece while joining (NO_FACE elsewhere; the
+// caller clears it); `may_enter(c, g)` says whether a seam may cross corner c into face g.
+template <typename MayEnter>
+class Smooth_surface_join
+{
+public:
+  Smooth_surface_join(const Mesh_state& st, const G2_settings& s, const Patch_fits& fits, std::vector<Index>& piece,
+                      MayEnter may_enter)
+    : m_st(st), m_s(s), m_fits(fits), m_piece(piece), m_may_enter(may_enter)
+  {}
+
+  // Pieces that meet with continuous curvature on their seam are one smooth (freeform) surface:
+  // curvature variation alone is no boundary. The jump is measured, not taken from the
+  // pieces' primitives: on a freeform face, each primitive fits its piece only roughly, worst
+  // on the seam where its growth stopped (a plane piece and a bump's sphere piece differ by
+  // the bump's whole curvature there), while two exact primitives (a fillet and its corner
+  // torus) meet with their true jump. It is the norm of the difference of the mean measured
+  // shape operators one and two faces either side of the seam, against the largest of the
+  // primitives' median curvature on the seam, the two measured ones, and one over the two
+  // pieces' size (a jump below that bends neither piece visibly); below
+  // `minimum_curvature_jump` of it, the pieces join. Unless their union fits a primitive
+  // `distinct_surfaces_fit_ratio` times worse than either piece its own: then they are two
+  // surfaces whose jump is too small to measure (two fillets of one radius along edges a few
+  // degrees apart), not one freeform face, whose pieces each fit only roughly.
+  // `pieces` joined, those of a pair only when `allowed(fit of one, fit of the other)`; `piece`
+  // receives each face's piece before the join.
+  template <typename Allowed>
+  std::vector<std::vector<Index>> operator()(std::vector<std::vector<Index>> pieces, Allowed allowed)
+  {
+    const Face_graph_arrays& a = m_st.arrays;
+    const std::size_t n = pieces.size();
+    std::vector<Patch_fit> fit(n);
+    std::vector<Bounding_box> box(n);
+    for(std::size_t k = 0; k < n; ++k)
+    {
+      for(Index f : pieces[k]) m_piece[f] = Index(k);
+      fit[k] = m_fits.fit_of(pieces[k]);
+      for(Index f : pieces[k])
+        for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c) box[k].add(a.point(a.corner_vertex[c]));
+    }
+    // each pair of pieces' seam: its nodes with the normal of their record, its faces either side
+    struct Seam
+    {
+      std::vector<std::pair<Index, Vec3>> nodes;
+      std::vector<Index> first_faces, second_faces;
+    };
+    std::map<std::pair<Index, Index>, Seam> seams;
+    for(std::size_t k = 0; k < n; ++k)
+      for(Index f : pieces[k])
+        for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+        {
+          const Index g = a.corner_neighbor[c];
+          if(g == NO_FACE || !may_cross(c, g) || m_piece[g] <= Index(k)) continue; // each pair once
+          Seam& seam = seams[{Index(k), m_piece[g]}];
+          const Curvature_record& r = m_st.corner(c);
+          if(r.valid) seam.nodes.emplace_back(a.corner_vertex[c], r.normal());
+          seam.first_faces.push_back(f);
+          seam.second_faces.push_back(g);
+        }
+    std::vector<Index> root(n);
+    for(std::size_t k = 0; k < n; ++k) root[k] = Index(k);
+    auto find = [&](Index x) { while(root[x] != x) x = root[x] = root[root[x]]; return x; };
+    for(auto& pair_seam : seams)
+    {
+      const Index i = pair_seam.first.first, j = pair_seam.first.second;
+      Seam& seam = pair_seam.second;
+      if(fit[i].primitive.kind == Fitted_primitive::NONE || fit[j].primitive.kind == Fitted_primitive::NONE ||
+         seam.nodes.empty() || !allowed(fit[i], fit[j]))
+        continue;
+      std::vector<double> curvature;
+      for(const auto& node : seam.nodes)
+      {
+        const Vec3 p = a.point(node.first);
+        const Eigen::Vector3d x(p[0], p[1], p[2]), normal(node.second[0], node.second[1], node.second[2]);
+        curvature.push_back((std::max)(fit[i].primitive.shape_operator(x, normal).norm(),
+                                       fit[j].primitive.shape_operator(x, normal).norm()));
+      }
+      for(std::vector<Index>* faces : {&seam.first_faces, &seam.second_faces}) // a face meets a seam at 1-2 corners
+      {
+        std::sort(faces->begin(), faces->end());
+        faces->erase(std::unique(faces->begin(), faces->end()), faces->end());
+      }
+      const Eigen::Matrix3d measured_i = measured_shape_operator_near(seam.first_faces, i),
+                            measured_j = measured_shape_operator_near(seam.second_faces, j);
+      Bounding_box both = box[i];
+      both.add(box[j].lo);
+      both.add(box[j].hi);
+      const double scale = (std::max)({quantile_in_place(curvature, 0.5), measured_i.norm(), measured_j.norm(),
+                                       1. / both.diagonal()});
+      // the union's fit only for the pairs the jump would join
+      if((measured_i - measured_j).norm() <= m_s.automatic.minimum_curvature_jump * scale &&
+         !two_surfaces(pieces[i], pieces[j], fit[i], fit[j]))
+        root[find(i)] = find(j);
+    }
+    std::vector<std::vector<Index>> joined;
+    std::vector<Index> joined_id(n, NO_FACE);
+    for(std::size_t k = 0; k < n; ++k)
+    {
+      const Index r = find(Index(k));
+      if(joined_id[r] == NO_FACE) { joined_id[r] = Index(joined.size()); joined.emplace_back(); }
+      std::vector<Index>& out = joined[joined_id[r]];
+      out.insert(out.end(), pieces[k].begin(), pieces[k].end());
+    }
+    for(std::vector<Index>& r : joined) std::sort(r.begin(), r.end());
+    return joined;
+  }
+
+private:
+  bool may_cross(std::size_t c, Index g) const { return m_piece[g] != NO_FACE && m_may_enter(c, g); }
+
+
+  // Whether the union of two pieces (sorted faces, their fits) fits a primitive of its own
+  // `distinct_surfaces_fit_ratio` times worse than the worse of the two, and beyond
+  // `exact_primitive_residual` (two exact pieces of one surface differ by rounding alone).
+  bool two_surfaces(const std::vector<Index>& first, const std::vector<Index>& second, const Patch_fit& first_fit,
+                    const Patch_fit& second_fit)
+  {
+    std::vector<Index> both;
+    both.reserve(first.size() + second.size());
+    std::merge(first.begin(), first.end(), second.begin(), second.end(), std::back_inserter(both));
+    const Patch_fit union_fit = m_fits.fit_of(both);
+    const double worse = (std::max)(first_fit.residual_per_edge, second_fit.residual_per_edge);
+    return union_fit.primitive.kind != Fitted_primitive::NONE &&
+           union_fit.residual_per_edge > (std::max)(m_s.automatic.distinct_surfaces_fit_ratio * worse,
+                                       m_s.automatic.exact_primitive_residual);
+  }
+
+  // The mean measured shape operator (k1 d1 d1^T + k2 d2 d2^T of the corners' records) over
+  // the faces of piece k one and two faces from `seam_faces`, its faces on a seam; over those
+  // when the piece is narrower. Not the seam's own faces: their nodes' fits straddle the seam.
+  // `seam_faces` holds each face once.
+  Eigen::Matrix3d measured_shape_operator_near(const std::vector<Index>& seam_faces, Index k) const
+  {
+    const Face_graph_arrays& a = m_st.arrays;
+    std::unordered_set<Index> seen(seam_faces.begin(), seam_faces.end());
+    std::vector<Index> band, ring = seam_faces, next;
+    for(int depth = 1; depth <= 2; ++depth, ring.swap(next))
+    {
+      next.clear();
+      for(Index f : ring)
+        for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+        {
+          const Index g = a.corner_neighbor[c];
+          if(g != NO_FACE && m_piece[g] == k && may_cross(c, g) && seen.insert(g).second) next.push_back(g);
+        }
+      band.insert(band.end(), next.begin(), next.end());
+    }
+    const std::vector<Index>& faces = band.empty() ? seam_faces : band;
+    Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
+    std::size_t records = 0;
+    for(Index f : faces)
+      for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
+      {
+        const Curvature_record& r = m_st.corner(c);
+        if(!r.valid) continue;
+        const Curvature_record::Vector d1 = r.max_direction(), d2 = r.min_direction();
+        const Eigen::Vector3d e1(d1[0], d1[1], d1[2]), e2(d2[0], d2[1], d2[2]);
+        sum += r.k1 * e1 * e1.transpose() + r.k2 * e2 * e2.transpose();
+        ++records;
+      }
+    return records == 0 ? sum : Eigen::Matrix3d(sum / double(records));
+  }
+
+  const Mesh_state& m_st;
+  const G2_settings& m_s;
+  const Patch_fits& m_fits;
+  std::vector<Index>& m_piece;
+  MayEnter m_may_enter;
+};
+
 // Step 4 (issue 30, "no misfit is left"): a patch that lies on no primitive is either one
 // freeform face or several surfaces that curvature could not tell apart (two fillets of one
 // radius along different edges, a plane and its fillets in one coarse G1 patch). Such a patch
@@ -1288,149 +1459,12 @@ private:
     for(Index f : faces) pieces[m_piece[f] == NO_FACE ? 0 : m_piece[f]].push_back(f); // unreached: the first piece
   }
 
-  // Pieces that meet with continuous curvature on their seam are one smooth (freeform) surface:
-  // curvature variation alone is no boundary. The jump is measured, not taken from the
-  // pieces' primitives: on a freeform face, each primitive fits its piece only roughly, worst
-  // on the seam where its growth stopped (a plane piece and a bump's sphere piece differ by
-  // the bump's whole curvature there), while two exact primitives (a fillet and its corner
-  // torus) meet with their true jump. It is the norm of the difference of the mean measured
-  // shape operators one and two faces either side of the seam, against the largest of the
-  // primitives' median curvature on the seam, the two measured ones, and one over the two
-  // pieces' size (a jump below that bends neither piece visibly); below
-  // `minimum_curvature_jump` of it, the pieces join. Unless their union fits a primitive
-  // `distinct_surfaces_fit_ratio` times worse than either piece its own: then they are two
-  // surfaces whose jump is too small to measure (two fillets of one radius along edges a few
-  // degrees apart), not one freeform face, whose pieces each fit only roughly.
+  // see Smooth_surface_join
   void join_pieces_of_one_smooth_surface(std::vector<std::vector<Index>>& pieces)
   {
-    const Face_graph_arrays& a = m_st.arrays;
-    const std::size_t n = pieces.size();
-    std::vector<Patch_fit> fit(n);
-    std::vector<Bounding_box> box(n);
-    for(std::size_t k = 0; k < n; ++k)
-    {
-      for(Index f : pieces[k]) m_piece[f] = Index(k);
-      fit[k] = m_fits.fit_of(pieces[k]);
-      for(Index f : pieces[k])
-        for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c) box[k].add(a.point(a.corner_vertex[c]));
-    }
-    // each pair of pieces' seam: its nodes with the normal of their record, its faces either side
-    struct Seam
-    {
-      std::vector<std::pair<Index, Vec3>> nodes;
-      std::vector<Index> first_faces, second_faces;
-    };
-    std::map<std::pair<Index, Index>, Seam> seams;
-    for(std::size_t k = 0; k < n; ++k)
-      for(Index f : pieces[k])
-        for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
-        {
-          const Index g = a.corner_neighbor[c];
-          if(g == NO_FACE || !may_enter(c, g) || m_piece[g] <= Index(k)) continue; // each pair once
-          Seam& seam = seams[{Index(k), m_piece[g]}];
-          const Curvature_record& r = m_st.corner(c);
-          if(r.valid) seam.nodes.emplace_back(a.corner_vertex[c], r.normal());
-          seam.first_faces.push_back(f);
-          seam.second_faces.push_back(g);
-        }
-    std::vector<Index> root(n);
-    for(std::size_t k = 0; k < n; ++k) root[k] = Index(k);
-    auto find = [&](Index x) { while(root[x] != x) x = root[x] = root[root[x]]; return x; };
-    for(auto& pair_seam : seams)
-    {
-      const Index i = pair_seam.first.first, j = pair_seam.first.second;
-      Seam& seam = pair_seam.second;
-      if(fit[i].primitive.kind == Fitted_primitive::NONE || fit[j].primitive.kind == Fitted_primitive::NONE ||
-         seam.nodes.empty())
-        continue;
-      std::vector<double> curvature;
-      for(const auto& node : seam.nodes)
-      {
-        const Vec3 p = a.point(node.first);
-        const Eigen::Vector3d x(p[0], p[1], p[2]), normal(node.second[0], node.second[1], node.second[2]);
-        curvature.push_back((std::max)(fit[i].primitive.shape_operator(x, normal).norm(),
-                                       fit[j].primitive.shape_operator(x, normal).norm()));
-      }
-      for(std::vector<Index>* faces : {&seam.first_faces, &seam.second_faces}) // a face meets a seam at 1-2 corners
-      {
-        std::sort(faces->begin(), faces->end());
-        faces->erase(std::unique(faces->begin(), faces->end()), faces->end());
-      }
-      const Eigen::Matrix3d measured_i = measured_shape_operator_near(seam.first_faces, i),
-                            measured_j = measured_shape_operator_near(seam.second_faces, j);
-      Bounding_box both = box[i];
-      both.add(box[j].lo);
-      both.add(box[j].hi);
-      const double scale = (std::max)({quantile_in_place(curvature, 0.5), measured_i.norm(), measured_j.norm(),
-                                       1. / both.diagonal()});
-      // the union's fit only for the pairs the jump would join
-      if((measured_i - measured_j).norm() <= m_s.automatic.minimum_curvature_jump * scale &&
-         !two_surfaces(pieces[i], pieces[j], fit[i], fit[j]))
-        root[find(i)] = find(j);
-    }
-    std::vector<std::vector<Index>> joined;
-    std::vector<Index> joined_id(n, NO_FACE);
-    for(std::size_t k = 0; k < n; ++k)
-    {
-      const Index r = find(Index(k));
-      if(joined_id[r] == NO_FACE) { joined_id[r] = Index(joined.size()); joined.emplace_back(); }
-      std::vector<Index>& out = joined[joined_id[r]];
-      out.insert(out.end(), pieces[k].begin(), pieces[k].end());
-    }
-    for(std::vector<Index>& r : joined) std::sort(r.begin(), r.end());
-    pieces.swap(joined);
-  }
-
-  // Whether the union of two pieces (sorted faces, their fits) fits a primitive of its own
-  // `distinct_surfaces_fit_ratio` times worse than the worse of the two, and beyond
-  // `exact_primitive_residual` (two exact pieces of one surface differ by rounding alone).
-  bool two_surfaces(const std::vector<Index>& first, const std::vector<Index>& second, const Patch_fit& first_fit,
-                    const Patch_fit& second_fit)
-  {
-    std::vector<Index> both;
-    both.reserve(first.size() + second.size());
-    std::merge(first.begin(), first.end(), second.begin(), second.end(), std::back_inserter(both));
-    const Patch_fit union_fit = m_fits.fit_of(both);
-    const double worse = (std::max)(first_fit.residual_per_edge, second_fit.residual_per_edge);
-    return union_fit.primitive.kind != Fitted_primitive::NONE &&
-           union_fit.residual_per_edge > (std::max)(m_s.automatic.distinct_surfaces_fit_ratio * worse,
-                                       m_s.automatic.exact_primitive_residual);
-  }
-
-  // The mean measured shape operator (k1 d1 d1^T + k2 d2 d2^T of the corners' records) over
-  // the faces of piece k one and two faces from `seam_faces`, its faces on a seam; over those
-  // when the piece is narrower. Not the seam's own faces: their nodes' fits straddle the seam.
-  // `seam_faces` holds each face once.
-  Eigen::Matrix3d measured_shape_operator_near(const std::vector<Index>& seam_faces, Index k) const
-  {
-    const Face_graph_arrays& a = m_st.arrays;
-    std::unordered_set<Index> seen(seam_faces.begin(), seam_faces.end());
-    std::vector<Index> band, ring = seam_faces, next;
-    for(int depth = 1; depth <= 2; ++depth, ring.swap(next))
-    {
-      next.clear();
-      for(Index f : ring)
-        for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
-        {
-          const Index g = a.corner_neighbor[c];
-          if(g != NO_FACE && m_piece[g] == k && may_enter(c, g) && seen.insert(g).second) next.push_back(g);
-        }
-      band.insert(band.end(), next.begin(), next.end());
-    }
-    const std::vector<Index>& faces = band.empty() ? seam_faces : band;
-    Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
-    std::size_t records = 0;
-    for(Index f : faces)
-      for(std::size_t c = a.face_start[f]; c < a.face_start[f + 1]; ++c)
-      {
-        const Curvature_record& r = m_st.corner(c);
-        if(!r.valid) continue;
-        const Curvature_record::Vector d1 = r.max_direction(), d2 = r.min_direction();
-        const Eigen::Vector3d e1(d1[0], d1[1], d1[2]), e2(d2[0], d2[1], d2[2]);
-        sum += r.k1 * e1 * e1.transpose() + r.k2 * e2 * e2.transpose();
-        ++records;
-      }
-    return records == 0 ? sum : Eigen::Matrix3d(sum / double(records));
+    auto may_cross = [&](std::size_t c, Index g) { return may_enter(c, g); };
+    Smooth_surface_join<decltype(may_cross)> join(m_st, m_s, m_fits, m_piece, may_cross);
+    pieces = join(std::move(pieces), [](const Patch_fit&, const Patch_fit&) { return true; });
   }
 
   const Mesh_state& m_st;

@@ -1469,6 +1469,51 @@ TEST_CASE("an exact fit known for one part judges a union only when the other pa
   }
 }
 
+namespace {
+
+// The patches that step 5b leaves of a one-G1-patch mesh cut into patches by `label`.
+template <typename Label>
+std::size_t patches_after_freeform_join(const Mesh& m, Label label, std::size_t labels)
+{
+  SP::internal::Mesh_state st;
+  build_state_of_one_g1_patch(m, st);
+  SP::internal::Patch_set patches;
+  for(auto f : m.faces()) patches.labels.push_back(SP::internal::Index(label(f)));
+  patches.rebuild_faces(labels);
+  patches.markers.resize(labels);
+  const SP::G2_settings s;
+  SP::internal::G2_scratch scratch;
+  scratch.resize(st);
+  SP::internal::join_neighbours_of_one_smooth_surface(st, s, patches, 0, scratch);
+  std::size_t n = 0;
+  for(const auto& faces : patches.faces) n += !faces.empty();
+  return n;
+}
+
+} // namespace
+
+TEST_CASE("pieces of one freeform face join; a plane, its fillet and its wall do not", "[g2][automatic][primitive]")
+{
+  // A smooth bump z = exp(-(x^2 + y^2) / 8) over [-4, 4]^2, cut across its flank where the
+  // curvature varies: neither piece lies on a primitive, and their union fits no worse than
+  // the worse piece, so they are one freeform face (step 5b).
+  const Mesh bump = to_mesh(grid_soup(32, 32, false, false, [](double u, double v) {
+    const double x = 8. * u - 4., y = 8. * v - 4.;
+    return Point(x, y, 1.5 * std::exp(-(x * x + y * y) / 8.));
+  }));
+  for(double cut : {0.0, 1.0, -2.0})
+  {
+    INFO("cut at x = " << cut);
+    CHECK(patches_after_freeform_join(bump, [&](Mesh::Face_index f) { return centroid(bump, f).x() < cut ? 0 : 1; }, 2) == 1);
+  }
+  // Exact primitives are surfaces of their own, whatever the curvature where they meet.
+  const Mesh rounded = rounded_edge();
+  CHECK(patches_after_freeform_join(rounded, [&](Mesh::Face_index f) {
+    const Point c = centroid(rounded, f);
+    return c.x() < 0. ? 0 : c.y() < 1. ? 1 : 2;
+  }, 3) == 3);
+}
+
 TEST_CASE("stage_callback names the stages of Algorithm 1 in order", "[hybrid][parameters]")
 {
   Mesh m = rounded_edge();

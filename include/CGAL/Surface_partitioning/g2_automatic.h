@@ -1154,7 +1154,7 @@ public:
   // `pieces` joined, those of a pair only when `allowed(fit of one, fit of the other)`; `piece`
   // receives each face's piece before the join.
   template <typename Allowed>
-  std::vector<std::vector<Index>> operator()(std::vector<std::vector<Index>> pieces, Allowed allowed)
+  std::vector<std::vector<Index>> operator()(std::vector<std::vector<Index>> pieces, Allowed allowed, double distinct_ratio)
   {
     const Face_graph_arrays& a = m_st.arrays;
     const std::size_t n = pieces.size();
@@ -1218,7 +1218,7 @@ public:
                                        1. / both.diagonal()});
       // the union's fit only for the pairs the jump would join
       if((measured_i - measured_j).norm() <= m_s.automatic.minimum_curvature_jump * scale &&
-         !two_surfaces(pieces[i], pieces[j], fit[i], fit[j]))
+         !two_surfaces(pieces[i], pieces[j], fit[i], fit[j], distinct_ratio))
         root[find(i)] = find(j);
     }
     std::vector<std::vector<Index>> joined;
@@ -1242,7 +1242,7 @@ private:
   // `distinct_surfaces_fit_ratio` times worse than the worse of the two, and beyond
   // `exact_primitive_residual` (two exact pieces of one surface differ by rounding alone).
   bool two_surfaces(const std::vector<Index>& first, const std::vector<Index>& second, const Patch_fit& first_fit,
-                    const Patch_fit& second_fit)
+                    const Patch_fit& second_fit, double distinct_ratio)
   {
     std::vector<Index> both;
     both.reserve(first.size() + second.size());
@@ -1250,7 +1250,7 @@ private:
     const Patch_fit union_fit = m_fits.fit_of(both);
     const double worse = (std::max)(first_fit.residual_per_edge, second_fit.residual_per_edge);
     return union_fit.primitive.kind != Fitted_primitive::NONE &&
-           union_fit.residual_per_edge > (std::max)(m_s.automatic.distinct_surfaces_fit_ratio * worse,
+           union_fit.residual_per_edge > (std::max)(distinct_ratio * worse,
                                        m_s.automatic.exact_primitive_residual);
   }
 
@@ -1464,7 +1464,8 @@ private:
   {
     auto may_cross = [&](std::size_t c, Index g) { return may_enter(c, g); };
     Smooth_surface_join<decltype(may_cross)> join(m_st, m_s, m_fits, m_piece, may_cross);
-    pieces = join(std::move(pieces), [](const Patch_fit&, const Patch_fit&) { return true; });
+    pieces = join(std::move(pieces), [](const Patch_fit&, const Patch_fit&) { return true; },
+                  m_s.automatic.distinct_surfaces_fit_ratio);
   }
 
   const Mesh_state& m_st;
@@ -1767,6 +1768,50 @@ inline void separate_planes_of_few_nodes(const Mesh_state& st, const G2_settings
     }
 }
 
+// Step 5b (issue 30 item 5, one smooth freeform field): neighbouring patches of one G1
+// patch, neither of which lies exactly on a primitive of its own (`exact_primitive_residual`)
+// and one of which lies on none (beyond `maximum_merge_residual`), join when they meet with
+// continuous curvature (Smooth_surface_join, as the misfit split's pieces) and their union
+// fits at most `freeform_join_fit_ratio` times worse than the worse of the two. The
+// recursion cuts a small freeform face where its curvature varies, and the misfit split
+// never sees it whole, since each piece fits some primitive loosely (`rand_0001` medium: a
+// B-spline face of 28 faces in two halves that fit cylinders at 0.07 and 0.24 edge lengths,
+// their union 0.11). An exact primitive (a gmsh or CAD plane, cylinder, fillet) is a surface
+// of its own, whatever its neighbour's curvature. Returns whether any joined.
+inline bool join_neighbours_of_one_smooth_surface(const Mesh_state& st, const G2_settings& s, Patch_set& patches,
+                                                  std::size_t first_domain, G2_scratch& scratch)
+{
+  Patch_fits fits(st, s, patches, scratch);
+  std::vector<Index> piece(st.arrays.number_of_faces, NO_FACE);
+  std::vector<std::vector<Index>> pieces;
+  for(std::size_t p = first_domain; p < patches.size(); ++p)
+    if(!patches.faces[p].empty() && in_automatic_domain(st, s, patches, first_domain, patches.faces[p].front()))
+      pieces.push_back(patches.faces[p]);
+  // G1 borders are barriers: the seams stay inside G1 patches
+  auto may_enter = [&](std::size_t c, Index) { return !st.barrier_corner[c]; };
+  Smooth_surface_join<decltype(may_enter)> join(st, s, fits, piece, may_enter);
+  const double exact = s.automatic.exact_primitive_residual, loose = s.automatic.maximum_merge_residual;
+  const std::vector<std::vector<Index>> joined = join(pieces, [&](const Patch_fit& x, const Patch_fit& y) {
+    return x.residual_per_edge > exact && y.residual_per_edge > exact &&
+           (std::max)(x.residual_per_edge, y.residual_per_edge) > loose;
+  }, s.automatic.freeform_join_fit_ratio);
+  if(joined.size() == pieces.size()) return false;
+  for(const std::vector<Index>& faces : joined)
+  {
+    // the joined patch keeps the id of its largest part
+    std::map<Index, std::size_t> parts;
+    for(Index f : faces) ++parts[patches.labels[f]];
+    if(parts.size() < 2) continue;
+    const Index id = std::max_element(parts.begin(), parts.end(), [](const auto& x, const auto& y) {
+                       return x.second < y.second;
+                     })->first;
+    for(const auto& part : parts) patches.faces[part.first].clear();
+    for(Index f : faces) patches.labels[f] = id;
+    patches.faces[id] = faces;
+  }
+  return true;
+}
+
 // Whether the nodes of `faces` lie on the primitive of the patch `patch` (its faces) within
 // the merge's residual of its mean edge length; no when it fits none.
 inline bool nodes_lie_on_patch(const Mesh_state& st, const G2_settings& s, const std::vector<Index>& patch,
@@ -1920,6 +1965,8 @@ inline void automatic_g2_partition(const Mesh_state& st, const G2_settings& s,
   // 5. Border faces go to the neighbour whose primitive they lie on, and the merge runs again.
   if(move_border_faces_to_their_primitives(st, s, patches, first_domain, scratch))
     merge_patches_on_one_primitive(st, s, patches, first_domain);
+  //    Neighbours that are pieces of one freeform face join.
+  join_neighbours_of_one_smooth_surface(st, s, patches, first_domain, scratch);
   // 6. What is too small to hold a surface joins a neighbour.
   absorb_patches_without_a_surface(st, s, patches, first_domain, scratch);
 }

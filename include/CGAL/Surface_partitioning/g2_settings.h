@@ -293,6 +293,16 @@ struct G2_automatic_settings
   /// 15 and 20 scored alike (random medium recall 0.955 -> 0.959, real coarse 0.916 -> 0.937,
   /// no mesh worse); 5 and 7 split a freeform face of `rand_0019`, 40 lost half of the gain
   double distinct_surfaces_fit_ratio = 15.;
+  /// neighbouring patches of one G1 patch, neither on a primitive exactly and one of them on
+  /// none (beyond `maximum_merge_residual`), are pieces of one freeform face and join when they
+  /// meet as the misfit split's pieces do (`minimum_curvature_jump`) and their union fits its
+  /// best primitive at most this many times worse than the worse of the two, >= 1 (step 5b;
+  /// the manual, "the misfit split"). Pieces of one freeform face fit about as well together
+  /// as the worse alone (0.4-1.0 times on `random`); a misfit beside a tangent face of its own
+  /// fits worse with it (1.07-1.7 on `ps_occt_linkrods` and `rand_0031` medium). 1.05 and 1.25
+  /// gave the random medium exact count 0.72 -> 0.78 alike, but at 1.25 and 15 the real medium
+  /// recall fell 0.960 -> 0.955 (linkrods), against 0.957 at 1.05 (a countersunk screw's thread)
+  double freeform_join_fit_ratio = 1.05;
   /// @}
 
 };
@@ -372,6 +382,7 @@ inline void check_automatic_settings(const G2_automatic_settings& a)
     {"misfit_refits", a.misfit_refits >= 1}, {"own_fit_ratio", a.own_fit_ratio >= 2},
     {"minimum_curvature_jump", in(a.minimum_curvature_jump, 0., 2.)},
     {"distinct_surfaces_fit_ratio", in(a.distinct_surfaces_fit_ratio, 1., inf)},
+    {"freeform_join_fit_ratio", in(a.freeform_join_fit_ratio, 1., inf)},
     {"freeform_border_share", in(a.freeform_border_share, 0., 1.)},
     {"closer_primitive_ratio", in(a.closer_primitive_ratio, 0., 1.)}, {"closer_primitive_floor", in(a.closer_primitive_floor, 0., inf)},
     {"exact_primitive_residual", in(a.exact_primitive_residual, 0., inf)},

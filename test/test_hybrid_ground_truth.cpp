@@ -308,6 +308,25 @@ TEST_CASE("coarse corner spheres cut by a crease of their chords: each sphere wh
   }
 }
 
+TEST_CASE("freeform faces cut by their curvature variation: each whole again", "[hybrid][data][random]")
+{
+  // B-spline faces that the recursion cut where their curvature varies, into pieces that each
+  // fit some primitive loosely (one of them beyond the merge's residual): step 5b joins them.
+  // Before session 29: rand_0001 49 patches for 48 (a 28-face face in two halves), rand_0020
+  // 11 for 10, rand_0027 11 for 10.
+  const std::string shared = SP_SHARED_DATA_DIR;
+  if(!std::ifstream(shared + "/random/rand_0001/rand_0001_medium_tri.off.gz"))
+    SP_SKIP(shared << " is absent; the freeform faces did not run");
+  for(const char* stem : {"random/rand_0001/rand_0001_medium_tri", "random/rand_0020/rand_0020_medium_tri",
+                          "random/rand_0027/rand_0027_medium_tri"})
+  {
+    const sp_bench::Scores s = score_shared_mesh(shared + "/" + stem);
+    INFO(stem << ": " << s.patches << " patches for " << s.truth_patches << ", recall " << s.patch_recall);
+    CHECK(s.patches == s.truth_patches);
+    CHECK(s.patch_recall >= 0.97); // measured 1.000, 1.000 and 1.000
+  }
+}
+
 TEST_CASE("border faces that lie exactly on their own primitive stay, whatever their nodes' normals", "[hybrid][data][random]")
 {
   // rand_0035 coarse: a torus fillet of radius 2.6 meshed with edges of 2, whose nodes'

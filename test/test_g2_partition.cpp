@@ -1514,6 +1514,61 @@ TEST_CASE("pieces of one freeform face join; a plane, its fillet and its wall do
   }, 3) == 3);
 }
 
+TEST_CASE("a fully filleted disk: top, bottom, rim and both rim fillets each a patch", "[g2][automatic][primitive]")
+{
+  // Every edge of a disk filleted: one G1 patch of five surfaces (bottom plane, torus fillet,
+  // cylinder rim, torus fillet, top plane). Issue 30's worst case came out as one patch that
+  // the report called a plane 13 mm off its nodes; each surface must be its own patch.
+  const double R = 10., h = 4., rf = 1.;
+  Profile p;
+  p.add_line(0., 0., R - rf, 0., 24);
+  p.add_arc(R - rf, rf, rf, -0.5 * CGAL_PI, 0., 8);
+  p.add_line(R, rf, R, h - rf, 8);
+  p.add_arc(R - rf, h - rf, rf, 0., 0.5 * CGAL_PI, 8);
+  p.add_line(R - rf, h, 0., h, 24);
+  Mesh m = to_mesh(revolution_soup(p, 96));
+  auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+  auto g1 = m.add_property_map<Mesh::Face_index, std::size_t>("f:g1", 0).first;
+  const std::size_t n = SP::hybrid_partition(m, pid, SP::parameters::face_g1_patch_id_map(g1));
+  std::set<std::size_t> g1_patches;
+  for(auto f : m.faces()) g1_patches.insert(g1[f]);
+  auto truth = [&](Mesh::Face_index f) {
+    const Point q = centroid(m, f);
+    const double r = std::hypot(q.x(), q.y());
+    if(q.z() < 1e-9) return 0;                   // bottom
+    if(q.z() > h - 1e-9) return 4;               // top
+    if(r < R - rf) return q.z() < 0.5 * h ? 0 : 4;
+    if(q.z() < rf) return 1;                     // lower fillet
+    if(q.z() > h - rf) return 3;                 // upper fillet
+    return 2;                                    // rim
+  };
+  INFO(n << " patches, " << g1_patches.size() << " G1 patches");
+  CHECK(g1_patches.size() == 1); // G1-smooth: the automatic G2 alone must find the five
+  CHECK(n == 5);
+  CHECK(agreement(m, pid, truth) > 0.97); // boundaries within a row of cells of 8 on each fillet
+}
+
+TEST_CASE("a jittered cylinder cut across its seam comes out whole", "[g2][automatic][primitive]")
+{
+  // A periodic cylinder (its nodes shared across the seam, as a mesher leaves a CAD
+  // cylinder) with jittered nodes, so that its curvature varies: the automatic mode gives one
+  // patch, and two halves cut across the seam merge into one.
+  Mesh m = to_mesh(cylinder_soup(2., 6., 48, 24, 0.3, 11u));
+  auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:p", 0).first;
+  CHECK(SP::hybrid_partition(m, pid) == 1);
+  SP::internal::Mesh_state st;
+  build_state_of_one_g1_patch(m, st);
+  SP::internal::Patch_set patches;
+  for(auto f : m.faces()) patches.labels.push_back(centroid(m, f).y() < 0. ? 0 : 1);
+  patches.rebuild_faces(2);
+  patches.markers.resize(2);
+  const SP::G2_settings s;
+  SP::internal::merge_patches_on_one_primitive(st, s, patches, 0);
+  std::size_t left = 0;
+  for(const auto& faces : patches.faces) left += !faces.empty();
+  CHECK(left == 1);
+}
+
 TEST_CASE("stage_callback names the stages of Algorithm 1 in order", "[hybrid][parameters]")
 {
   Mesh m = rounded_edge();

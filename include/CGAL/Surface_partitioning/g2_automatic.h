@@ -1148,11 +1148,12 @@ public:
   // primitives' median curvature on the seam, the two measured ones, and one over the two
   // pieces' size (a jump below that bends neither piece visibly); below
   // `minimum_curvature_jump` of it, the pieces join. Unless their union fits a primitive
-  // `distinct_surfaces_fit_ratio` times worse than either piece its own: then they are two
-  // surfaces whose jump is too small to measure (two fillets of one radius along edges a few
-  // degrees apart), not one freeform face, whose pieces each fit only roughly.
-  // `pieces` joined, those of a pair only when `allowed(fit of one, fit of the other)`; `piece`
-  // receives each face's piece before the join.
+  // `distinct_ratio` times worse than either piece its own: then they are two surfaces whose
+  // jump is too small to measure (two fillets of one radius along edges a few degrees apart),
+  // not one freeform face, whose pieces each fit only roughly (the misfit split passes
+  // `distinct_surfaces_fit_ratio`, step 5b `freeform_join_fit_ratio`).
+  // Returns `pieces` joined, the two of a pair only when `allowed(fit of one, fit of the
+  // other)`; `piece` receives each face's piece.
   template <typename Allowed>
   std::vector<std::vector<Index>> operator()(std::vector<std::vector<Index>> pieces, Allowed allowed, double distinct_ratio)
   {
@@ -1237,9 +1238,8 @@ public:
 private:
   bool may_cross(std::size_t c, Index g) const { return m_piece[g] != NO_FACE && m_may_enter(c, g); }
 
-
   // Whether the union of two pieces (sorted faces, their fits) fits a primitive of its own
-  // `distinct_surfaces_fit_ratio` times worse than the worse of the two, and beyond
+  // `distinct_ratio` times worse than the worse of the two, and beyond
   // `exact_primitive_residual` (two exact pieces of one surface differ by rounding alone).
   bool two_surfaces(const std::vector<Index>& first, const std::vector<Index>& second, const Patch_fit& first_fit,
                     const Patch_fit& second_fit, double distinct_ratio)

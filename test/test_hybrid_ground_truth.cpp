@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <dirent.h>
 #include <cstdlib>
+#include <initializer_list>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -287,6 +288,23 @@ TEST_CASE("a plane and its tangent torus fillet, each exact, do not merge on a l
   }
 }
 
+namespace {
+
+// Each mesh of `stems` (under `shared`) comes out with the truth's patch count and at least
+// `minimum_recall` of patch recall.
+void check_exact_counts(const std::string& shared, std::initializer_list<const char*> stems, double minimum_recall)
+{
+  for(const char* stem : stems)
+  {
+    const sp_bench::Scores s = score_shared_mesh(shared + "/" + stem);
+    INFO(stem << ": " << s.patches << " patches for " << s.truth_patches << ", recall " << s.patch_recall);
+    CHECK(s.patches == s.truth_patches);
+    CHECK(s.patch_recall >= minimum_recall);
+  }
+}
+
+} // namespace
+
 TEST_CASE("coarse corner spheres cut by a crease of their chords: each sphere whole", "[hybrid][data][random]")
 {
   // gmsh's coarse meshes of corner blends: an octant of a sphere in 6 triangles, whose chords
@@ -298,14 +316,9 @@ TEST_CASE("coarse corner spheres cut by a crease of their chords: each sphere wh
   if(!std::ifstream(shared + "/cad/box_fillet/box_fillet_coarse_tri.off") ||
      !std::ifstream(shared + "/random/rand_0036/rand_0036_coarse_tri.off.gz"))
     SP_SKIP(shared << " is absent; the coarse corner spheres did not run");
-  for(const char* stem : {"cad/box_fillet/box_fillet_coarse_tri", "random/rand_0018/rand_0018_coarse_tri",
-                          "random/rand_0036/rand_0036_coarse_tri"})
-  {
-    const sp_bench::Scores s = score_shared_mesh(shared + "/" + stem);
-    INFO(stem << ": " << s.patches << " patches for " << s.truth_patches << ", recall " << s.patch_recall);
-    CHECK(s.patches == s.truth_patches);
-    CHECK(s.patch_recall >= 0.99); // measured 1.000 on all three
-  }
+  // measured 1.000 on all three
+  check_exact_counts(shared, {"cad/box_fillet/box_fillet_coarse_tri", "random/rand_0018/rand_0018_coarse_tri",
+                              "random/rand_0036/rand_0036_coarse_tri"}, 0.99);
 }
 
 TEST_CASE("freeform faces cut by their curvature variation: each whole again", "[hybrid][data][random]")
@@ -317,14 +330,9 @@ TEST_CASE("freeform faces cut by their curvature variation: each whole again", "
   const std::string shared = SP_SHARED_DATA_DIR;
   if(!std::ifstream(shared + "/random/rand_0001/rand_0001_medium_tri.off.gz"))
     SP_SKIP(shared << " is absent; the freeform faces did not run");
-  for(const char* stem : {"random/rand_0001/rand_0001_medium_tri", "random/rand_0020/rand_0020_medium_tri",
-                          "random/rand_0027/rand_0027_medium_tri"})
-  {
-    const sp_bench::Scores s = score_shared_mesh(shared + "/" + stem);
-    INFO(stem << ": " << s.patches << " patches for " << s.truth_patches << ", recall " << s.patch_recall);
-    CHECK(s.patches == s.truth_patches);
-    CHECK(s.patch_recall >= 0.97); // measured 1.000, 1.000 and 1.000
-  }
+  // measured 1.000, 1.000 and 1.000
+  check_exact_counts(shared, {"random/rand_0001/rand_0001_medium_tri", "random/rand_0020/rand_0020_medium_tri",
+                              "random/rand_0027/rand_0027_medium_tri"}, 0.97);
 }
 
 TEST_CASE("border faces that lie exactly on their own primitive stay, whatever their nodes' normals", "[hybrid][data][random]")
